@@ -1,0 +1,45 @@
+/*
+ * shade_triangle_strip.c - flat versus smooth shading for GL_TRIANGLE_STRIP.  Left half
+ * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
+ * different colour at every vertex.  Flat shading takes the colour of the
+ * provoking vertex: vertex i+2 (the last vertex of each triangle).
+ * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ */
+#include "common.h"
+
+static const GLfloat v[][2] = {
+        { -0.9000f, 1.9130f },
+        { 0.9000f, 1.4630f },
+        { -0.9000f, 0.9130f },
+        { 0.9000f, 0.4630f },
+        { -0.9000f, -0.0870f },
+        { 0.9000f, -0.5370f },
+        { -0.9000f, -1.0870f },
+        { 0.9000f, -1.5370f } };
+
+static void draw(void)
+{
+    int i, n = (int)(sizeof(v) / sizeof(v[0]));
+    glBegin(GL_TRIANGLE_STRIP);
+    for (i = 0; i < n; i++) {
+        color_index(i);
+        glVertex3f(v[i][0], v[i][1], 0.0f);
+    }
+    glEnd();
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = common_output(argc, argv);
+    unsigned char *buf;
+    OSMesaContext ctx;
+
+    if (!out)
+        return 2;
+    ctx = common_begin(CT_W, CT_H, 16, &buf);
+    if (!ctx)
+        return 1;
+    glClear(GL_COLOR_BUFFER_BIT);
+    draw_flat_vs_smooth(draw);
+    return common_end(ctx, buf, CT_W, CT_H, out);
+}

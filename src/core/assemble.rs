@@ -1,0 +1,136 @@
+//! Primitive assembly: the ten `glBegin` modes decomposed into points, lines and
+//! triangles (OpenGL 1.5, section 2.6.1), with the provoking vertex of table 2.2
+//! for flat shading and the edge flags of section 2.6.2 for `GL_LINE`/`GL_POINT`
+//! polygon modes.
+//!
+//! The triangle order of quads, quad strips and polygons follows Mesa's draw
+//! module as observed on Mesa 22.3 llvmpipe, because the diagonal a quad is split
+//! along decides how smooth colours interpolate across it: quads split along
+//! 0-2 as (0,1,2) and (0,2,3); quad strip quad `i` along i-(i+3) as (i+2,i,i+3)
+//! and (i,i+1,i+3); polygons fan from vertex 0 as (i+1,i+2,0).
+
+use super::types::Primitive;
+
+/// One assembled primitive, by vertex index into the batch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Assembled {
+    Point(usize),
+    /// Line from `.0` to `.1`; `.2` is the provoking vertex.
+    Line(usize, usize, usize),
+    /// Triangle `v`, provoking vertex, and edge flags: bit k set when the edge
+    /// from `v[k]` to `v[(k+1)%3]` is a boundary edge to draw in line mode.
+    Triangle([usize; 3], usize, u8),
+}
+
+/// Decomposes `n` vertices of `prim`. `edge(i)` is vertex i's edge flag (used for
+/// independent triangles, quads and polygons only, as the spec says).
+pub fn assemble(prim: Primitive, n: usize, edge: impl Fn(usize) -> bool, mut emit: impl FnMut(Assembled)) {
+    let ef = |i: usize, bit: u8| if edge(i) { bit } else { 0 };
+    match prim {
+        Primitive::Points => (0..n).for_each(|i| emit(Assembled::Point(i))),
+        Primitive::Lines => (0..n / 2).for_each(|i| emit(Assembled::Line(2 * i, 2 * i + 1, 2 * i + 1))),
+        Primitive::LineStrip | Primitive::LineLoop => {
+            if n >= 2 {
+                (0..n - 1).for_each(|i| emit(Assembled::Line(i, i + 1, i + 1)));
+                if prim == Primitive::LineLoop {
+                    emit(Assembled::Line(n - 1, 0, 0));
+                }
+            }
+        }
+        Primitive::Triangles => (0..n / 3).for_each(|t| {
+            let i = 3 * t;
+            let flags = ef(i, 1) | ef(i + 1, 2) | ef(i + 2, 4);
+            emit(Assembled::Triangle([i, i + 1, i + 2], i + 2, flags))
+        }),
+        Primitive::TriangleStrip => {
+            for i in 0..n.saturating_sub(2) {
+                let v = if i & 1 == 1 { [i + 1, i, i + 2] } else { [i, i + 1, i + 2] };
+                emit(Assembled::Triangle(v, i + 2, 7));
+            }
+        }
+        Primitive::TriangleFan => {
+            for i in 0..n.saturating_sub(2) {
+                emit(Assembled::Triangle([0, i + 1, i + 2], i + 2, 7));
+            }
+        }
+        Primitive::Quads => {
+            for q in 0..n / 4 {
+                let i = 4 * q;
+                emit(Assembled::Triangle([i, i + 1, i + 2], i + 3, ef(i, 1) | ef(i + 1, 2)));
+                emit(Assembled::Triangle([i, i + 2, i + 3], i + 3, ef(i + 2, 2) | ef(i + 3, 4)));
+            }
+        }
+        Primitive::QuadStrip => {
+            let mut i = 0;
+            while i + 3 < n {
+                emit(Assembled::Triangle([i + 2, i, i + 3], i + 3, 1 | 4));
+                emit(Assembled::Triangle([i, i + 1, i + 3], i + 3, 1 | 2));
+                i += 2;
+            }
+        }
+        Primitive::Polygon => {
+            for i in 0..n.saturating_sub(2) {
+                let mut flags = ef(i + 1, 1);
+                if i == 0 {
+                    flags |= ef(0, 4);
+                }
+                if i + 3 == n {
+                    flags |= ef(i + 2, 2);
+                }
+                emit(Assembled::Triangle([i + 1, i + 2, 0], 0, flags));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn collect(prim: Primitive, n: usize) -> Vec<Assembled> {
+        let mut v = Vec::new();
+        assemble(prim, n, |_| true, |a| v.push(a));
+        v
+    }
+
+    #[test]
+    fn provoking_vertex_follows_table_2_2() {
+        assert_eq!(collect(Primitive::Lines, 4)[1], Assembled::Line(2, 3, 3));
+        assert_eq!(collect(Primitive::LineLoop, 3)[2], Assembled::Line(2, 0, 0));
+        assert!(matches!(collect(Primitive::TriangleStrip, 5)[1], Assembled::Triangle([2, 1, 3], 3, _)));
+        assert!(matches!(collect(Primitive::TriangleFan, 5)[2], Assembled::Triangle([0, 3, 4], 4, _)));
+        assert!(matches!(collect(Primitive::Quads, 4)[0], Assembled::Triangle(_, 3, _)));
+        assert!(matches!(collect(Primitive::QuadStrip, 6)[2], Assembled::Triangle(_, 5, _)));
+        assert!(matches!(collect(Primitive::Polygon, 5)[1], Assembled::Triangle(_, 0, _)));
+    }
+
+    #[test]
+    fn incomplete_primitives_are_dropped() {
+        assert_eq!(collect(Primitive::Triangles, 5).len(), 1);
+        assert_eq!(collect(Primitive::Quads, 7).len(), 2);
+        assert_eq!(collect(Primitive::QuadStrip, 3).len(), 0);
+        assert_eq!(collect(Primitive::Lines, 1).len(), 0);
+        assert_eq!(collect(Primitive::Polygon, 2).len(), 0);
+    }
+
+    #[test]
+    fn polygon_boundary_edges_are_flagged_once_and_diagonals_never() {
+        let tris = collect(Primitive::Polygon, 5);
+        let edges: u32 = tris
+            .iter()
+            .map(|t| match t {
+                Assembled::Triangle(_, _, f) => f.count_ones(),
+                _ => 0,
+            })
+            .sum();
+        assert_eq!(edges, 5);
+        let quad_edges: u32 = collect(Primitive::Quads, 4)
+            .iter()
+            .map(|t| match t {
+                Assembled::Triangle(_, _, f) => f.count_ones(),
+                _ => 0,
+            })
+            .sum();
+        assert_eq!(quad_edges, 4);
+    }
+}

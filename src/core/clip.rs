@@ -1,0 +1,249 @@
+//! Homogeneous clipping (OpenGL 1.5, section 2.12): against the view volume
+//! `-w <= x, y, z <= w` and the enabled user planes, before perspective
+//! division, so geometry that crosses the near plane or lies behind the eye is
+//! cut correctly.
+//!
+//! Like llvmpipe, x and y are clipped only against a guard band well outside the
+//! viewport: inside it the rasterizer's scissor to the viewport does the same job
+//! without creating new vertices. Near, far and user planes are always clipped.
+//! A new vertex is always interpolated from the inside vertex toward the outside
+//! one, so an edge shared by two triangles is cut at bit-identical points.
+
+use glam::Vec4;
+
+/// User clip planes (`GL_MAX_CLIP_PLANES`).
+pub const MAX_CLIP_PLANES: usize = 6;
+/// Per-vertex interpolated attributes: front primary, front secondary, back
+/// primary, back secondary, texture coordinate.
+pub const NUM_ATTRS: usize = 5;
+
+/// A vertex as clipping sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipVertex {
+    pub clip: Vec4,
+    pub attrs: [Vec4; NUM_ATTRS],
+    /// Signed distances to the enabled user planes (eye space; inside >= 0).
+    pub dist: [f32; MAX_CLIP_PLANES],
+}
+
+impl ClipVertex {
+    fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
+        let mut out = *self;
+        out.clip = self.clip + (other.clip - self.clip) * t;
+        for k in 0..NUM_ATTRS {
+            out.attrs[k] = self.attrs[k] + (other.attrs[k] - self.attrs[k]) * t;
+        }
+        for k in 0..MAX_CLIP_PLANES {
+            out.dist[k] = self.dist[k] + (other.dist[k] - self.dist[k]) * t;
+        }
+        out
+    }
+}
+
+/// The planes to clip against, as a distance function of a vertex.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipPlanes {
+    /// Guard-band factors: x is clipped at `|x| <= gx * w`.
+    pub guard_x: f32,
+    pub guard_y: f32,
+    /// Bit k set: user plane k is enabled.
+    pub user_mask: u8,
+}
+
+/// Number of planes the clipper visits: 6 volume planes then the user planes.
+const NUM_PLANES: usize = 6 + MAX_CLIP_PLANES;
+
+impl ClipPlanes {
+    #[inline]
+    fn distance(&self, plane: usize, v: &ClipVertex) -> f32 {
+        let c = v.clip;
+        match plane {
+            0 => c.z + c.w,
+            1 => c.w - c.z,
+            2 => self.guard_x * c.w + c.x,
+            3 => self.guard_x * c.w - c.x,
+            4 => self.guard_y * c.w + c.y,
+            5 => self.guard_y * c.w - c.y,
+            k => v.dist[k - 6],
+        }
+    }
+
+    #[inline]
+    fn active(&self, plane: usize) -> bool {
+        plane < 6 || self.user_mask & (1 << (plane - 6)) != 0
+    }
+
+    /// Bit mask of the planes `v` is outside of (NaN counts as outside).
+    #[inline]
+    pub fn outcode(&self, v: &ClipVertex) -> u16 {
+        let mut code = 0;
+        for p in 0..NUM_PLANES {
+            if self.active(p) && !(self.distance(p, v) >= 0.0) {
+                code |= 1 << p;
+            }
+        }
+        code
+    }
+}
+
+/// Maximum vertices of a clipped triangle (3 plus one per plane).
+pub const MAX_POLY: usize = 3 + NUM_PLANES;
+
+/// A clipped polygon. `edges[k]` is the edge flag of the edge from vertex k to k+1.
+#[derive(Clone, Debug)]
+pub struct Polygon {
+    pub verts: [ClipVertex; MAX_POLY],
+    pub edges: [bool; MAX_POLY],
+    pub len: usize,
+}
+
+impl Polygon {
+    pub fn vertices(&self) -> &[ClipVertex] {
+        &self.verts[..self.len]
+    }
+}
+
+/// Clips a triangle (Sutherland-Hodgman over each active plane the triangle
+/// crosses). Returns `None` when nothing is left. `edge_flags` bit k is the flag of
+/// the edge from `tri[k]`; edges created along a clip plane are not boundary edges.
+pub fn clip_triangle(planes: &ClipPlanes, tri: [&ClipVertex; 3], edge_flags: u8, out: &mut Polygon) -> bool {
+    let codes = [planes.outcode(tri[0]), planes.outcode(tri[1]), planes.outcode(tri[2])];
+    if codes[0] & codes[1] & codes[2] != 0 {
+        return false;
+    }
+    for k in 0..3 {
+        out.verts[k] = *tri[k];
+        out.edges[k] = edge_flags & (1 << k) != 0;
+    }
+    out.len = 3;
+    let crossing = codes[0] | codes[1] | codes[2];
+    if crossing == 0 {
+        return true;
+    }
+    let mut tmp = out.clone();
+    for plane in 0..NUM_PLANES {
+        if crossing & (1 << plane) == 0 {
+            continue;
+        }
+        std::mem::swap(out, &mut tmp);
+        out.len = 0;
+        let n = tmp.len;
+        for i in 0..n {
+            let a = &tmp.verts[i];
+            let b = &tmp.verts[(i + 1) % n];
+            let da = planes.distance(plane, a);
+            let db = planes.distance(plane, b);
+            let a_in = da >= 0.0;
+            let b_in = db >= 0.0;
+            if a_in {
+                push(out, *a, tmp.edges[i]);
+            }
+            if a_in != b_in {
+                // Interpolate from the inside vertex toward the outside one.
+                let v = if a_in { a.lerp(b, da / (da - db)) } else { b.lerp(a, db / (db - da)) };
+                // Entering the inside: the new vertex starts the remainder of the
+                // original edge; leaving: it starts an edge along the clip plane.
+                push(out, v, if a_in { false } else { tmp.edges[i] });
+            }
+        }
+        if out.len < 3 {
+            return false;
+        }
+    }
+    true
+}
+
+fn push(p: &mut Polygon, v: ClipVertex, edge: bool) {
+    if p.len < MAX_POLY {
+        p.verts[p.len] = v;
+        p.edges[p.len] = edge;
+        p.len += 1;
+    }
+}
+
+/// Clips a line segment; returns the (possibly shortened) endpoints.
+pub fn clip_line(planes: &ClipPlanes, a: &ClipVertex, b: &ClipVertex) -> Option<(ClipVertex, ClipVertex)> {
+    let (ca, cb) = (planes.outcode(a), planes.outcode(b));
+    if ca & cb != 0 {
+        return None;
+    }
+    if ca | cb == 0 {
+        return Some((*a, *b));
+    }
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for plane in 0..NUM_PLANES {
+        if (ca | cb) & (1 << plane) == 0 {
+            continue;
+        }
+        let da = planes.distance(plane, a);
+        let db = planes.distance(plane, b);
+        if !(da >= 0.0) && !(db >= 0.0) {
+            return None;
+        }
+        let t = da / (da - db);
+        if !(da >= 0.0) {
+            t0 = t0.max(t);
+        } else if !(db >= 0.0) {
+            t1 = t1.min(t);
+        }
+        if t0 > t1 {
+            return None;
+        }
+    }
+    let na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
+    let nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    Some((na, nb))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
+        ClipVertex { clip: Vec4::new(x, y, z, w), attrs: [Vec4::ZERO; NUM_ATTRS], dist: [0.0; MAX_CLIP_PLANES] }
+    }
+
+    const PLANES: ClipPlanes = ClipPlanes { guard_x: 1.0, guard_y: 1.0, user_mask: 0 };
+
+    #[test]
+    fn triangle_inside_is_untouched() {
+        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
+        let (a, b, c) = (v(0.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0));
+        assert!(clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
+        assert_eq!(p.len, 3);
+    }
+
+    #[test]
+    fn triangle_crossing_near_plane_stays_in_front_of_it() {
+        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
+        // One vertex behind the eye (w < 0).
+        let (a, b, c) = (v(0.0, 0.0, 0.5, 1.0), v(0.5, 0.0, 0.5, 1.0), v(0.0, 0.5, -3.0, -1.0));
+        assert!(clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
+        assert_eq!(p.len, 4);
+        for cv in p.vertices() {
+            assert!(cv.clip.z + cv.clip.w >= -1e-6);
+            assert!(cv.clip.w > 0.0);
+        }
+    }
+
+    #[test]
+    fn triangle_behind_the_eye_is_rejected() {
+        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
+        let (a, b, c) = (v(0.0, 0.0, 2.0, -1.0), v(0.5, 0.0, 2.0, -1.0), v(0.0, 0.5, 2.0, -1.0));
+        assert!(!clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
+    }
+
+    #[test]
+    fn nan_vertex_is_clipped_away() {
+        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
+        let (a, b, c) = (v(f32::NAN, 0.0, 0.0, 1.0), v(f32::NAN, 0.0, 0.0, 1.0), v(f32::NAN, 0.5, 0.0, 1.0));
+        assert!(!clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
+    }
+
+    #[test]
+    fn line_is_cut_at_the_far_plane() {
+        let (a, b) = (v(0.0, 0.0, 0.0, 1.0), v(0.0, 0.0, 3.0, 1.0));
+        let (_, nb) = clip_line(&PLANES, &a, &b).unwrap();
+        assert!((nb.clip.z - 1.0).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,478 @@
+//! The GL context: every piece of state the implemented subset of OpenGL 1.5
+//! defines, and the commands that change it.
+//!
+//! Commands validate first and change state only when valid, returning the
+//! [`GlError`] the spec names otherwise; the C layer records it. Derived state
+//! (the compiled lighting routine) is marked stale by the commands that affect it
+//! and rebuilt at the next draw, as Mesa does: setting a light does no lighting work.
+
+use super::batch::{Batch, Open};
+use super::clip::MAX_CLIP_PLANES;
+use super::error::{GlError, GlResult};
+use super::light::{LightParam, LightingState, MaterialParam, MAX_LIGHTS};
+use super::lighting::compiled::{CompiledLighting, Scratch};
+use super::matrix::{self, MatrixStack, MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH, TEXTURE_STACK_DEPTH};
+use super::pipeline::PipelineBuffers;
+use super::types::*;
+use crate::raster::framebuffer::Framebuffer;
+use crate::raster::Rect;
+use glam::{Mat4, Vec3, Vec4};
+
+/// Largest viewport and framebuffer dimension (`GL_MAX_VIEWPORT_DIMS`, OSMesa's max width/height).
+pub const MAX_VIEWPORT_DIM: i32 = 16384;
+
+/// `glMatrixMode` targets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MatrixMode {
+    Modelview,
+    Projection,
+    Texture,
+}
+
+/// Capabilities of `glEnable`/`glDisable` the core models.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cap {
+    Lighting,
+    Light(usize),
+    Normalize,
+    RescaleNormal,
+    ColorMaterial,
+    DepthTest,
+    CullFace,
+    ClipPlane(usize),
+    /// A capability that is stored and queried but has no effect on rendering yet
+    /// (the GL enum value is kept).
+    Other(u32),
+}
+
+/// Which lighting implementation draws (the reference one is for comparison).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightingPath {
+    Compiled,
+    General,
+}
+
+/// Current vertex attributes (section 2.7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Current {
+    pub color: Vec4,
+    pub normal: Vec3,
+    pub texcoord: Vec4,
+    pub edge_flag: bool,
+}
+
+/// `glViewport` rectangle and `glDepthRange`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Viewport {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+    pub near: f32,
+    pub far: f32,
+}
+
+/// Rasterization state (chapter 3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterState {
+    pub shade_model: ShadeModel,
+    pub cull_enabled: bool,
+    pub cull_face: Face,
+    pub front_face: FrontFace,
+    pub polygon_mode_front: PolygonMode,
+    pub polygon_mode_back: PolygonMode,
+    pub point_size: f32,
+    pub line_width: f32,
+}
+
+/// Per-fragment and framebuffer state (chapter 4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FragmentState {
+    pub depth_test: bool,
+    pub depth_func: CompareFunc,
+    pub depth_mask: bool,
+    pub color_mask: [bool; 4],
+    pub clear_color: Vec4,
+    pub clear_depth: f32,
+}
+
+/// Pixel pack or unpack storage modes (`glPixelStore`, section 3.6.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelStore {
+    pub alignment: i32,
+    pub row_length: i32,
+    pub skip_rows: i32,
+    pub skip_pixels: i32,
+    pub swap_bytes: bool,
+    pub lsb_first: bool,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        PixelStore { alignment: 4, row_length: 0, skip_rows: 0, skip_pixels: 0, swap_bytes: false, lsb_first: false }
+    }
+}
+
+pub struct Context {
+    pub current: Current,
+    pub matrix_mode: MatrixMode,
+    pub modelview: MatrixStack,
+    pub projection: MatrixStack,
+    pub texture: MatrixStack,
+    pub viewport: Viewport,
+    lighting: LightingState,
+    pub(crate) compiled: Option<CompiledLighting>,
+    pub lighting_path: LightingPath,
+    pub normalize: bool,
+    pub rescale_normal: bool,
+    pub raster: RasterState,
+    pub fragment: FragmentState,
+    /// User clip planes in eye coordinates, and which are enabled.
+    pub clip_planes: [Vec4; MAX_CLIP_PLANES],
+    pub clip_enabled: u8,
+    /// Enabled state of capabilities stored without effect.
+    other_caps: Vec<u32>,
+    /// `glHint` targets set to something other than `GL_DONT_CARE`.
+    hints: Vec<(u32, u32)>,
+    pub pack: PixelStore,
+    pub unpack: PixelStore,
+    pub(crate) open: Option<Open>,
+    pub(crate) batch: Batch,
+    pub(crate) pipe: PipelineBuffers,
+    pub(crate) scratch: Scratch,
+    pub fb: Framebuffer,
+    error: Option<GlError>,
+}
+
+impl Context {
+    /// A context with the spec's initial state and a framebuffer of the given size.
+    pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
+        Context {
+            current: Current { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0), edge_flag: true },
+            matrix_mode: MatrixMode::Modelview,
+            modelview: MatrixStack::new(MODELVIEW_STACK_DEPTH),
+            projection: MatrixStack::new(PROJECTION_STACK_DEPTH),
+            texture: MatrixStack::new(TEXTURE_STACK_DEPTH),
+            viewport: Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 },
+            lighting: LightingState::default(),
+            compiled: None,
+            lighting_path: LightingPath::Compiled,
+            normalize: false,
+            rescale_normal: false,
+            raster: RasterState {
+                shade_model: ShadeModel::Smooth,
+                cull_enabled: false,
+                cull_face: Face::Back,
+                front_face: FrontFace::Ccw,
+                polygon_mode_front: PolygonMode::Fill,
+                polygon_mode_back: PolygonMode::Fill,
+                point_size: 1.0,
+                line_width: 1.0,
+            },
+            fragment: FragmentState {
+                depth_test: false,
+                depth_func: CompareFunc::Less,
+                depth_mask: true,
+                color_mask: [true; 4],
+                clear_color: Vec4::ZERO,
+                clear_depth: 1.0,
+            },
+            clip_planes: [Vec4::ZERO; MAX_CLIP_PLANES],
+            clip_enabled: 0,
+            other_caps: vec![0x0BD0], // GL_DITHER is enabled initially
+            hints: Vec::new(),
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
+            open: None,
+            batch: Batch::default(),
+            pipe: PipelineBuffers::default(),
+            scratch: Scratch::default(),
+            fb: Framebuffer::new(width, height, depth_bits),
+            error: None,
+        }
+    }
+
+    // ---- errors (section 2.5) ----
+
+    /// Records `e` unless an earlier error is still pending (the spec keeps the first).
+    pub fn record_error(&mut self, e: GlError) {
+        if self.error.is_none() {
+            self.error = Some(e);
+        }
+    }
+
+    /// `glGetError`: returns and clears the pending error.
+    pub fn take_error(&mut self) -> Option<GlError> {
+        self.error.take()
+    }
+
+    /// True between `glBegin` and `glEnd`.
+    pub fn in_begin_end(&self) -> bool {
+        self.open.is_some()
+    }
+
+    // ---- lighting state ----
+
+    pub fn lighting(&self) -> &LightingState {
+        &self.lighting
+    }
+
+    /// Mutable lighting state; marks the compiled lighting stale.
+    pub fn lighting_mut(&mut self) -> &mut LightingState {
+        self.compiled = None;
+        &mut self.lighting
+    }
+
+    /// Rebuilds the compiled lighting if stale.
+    pub(crate) fn ensure_compiled(&mut self) {
+        if self.compiled.is_none() {
+            self.compiled = Some(CompiledLighting::compile(&self.lighting));
+        }
+    }
+
+    /// `glLight*`.
+    pub fn light(&mut self, index: usize, param: LightParam) -> GlResult {
+        if index >= MAX_LIGHTS {
+            return Err(GlError::InvalidEnum);
+        }
+        let mv = *self.modelview.top();
+        self.lighting_mut().lights[index].set(param, &mv)
+    }
+
+    /// `glMaterial*`: inside `glBegin`/`glEnd` it applies from the next vertex on.
+    pub fn material(&mut self, face: Face, param: MaterialParam) -> GlResult {
+        param.validate()?;
+        if self.open.is_some() {
+            let at = self.batch.len();
+            self.batch.material_events.push((at, face, param));
+        }
+        // Materials are not part of the compiled state: no invalidation needed.
+        self.lighting.materials.apply(face, param);
+        Ok(())
+    }
+
+    /// `glColorMaterial`.
+    pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) {
+        let cm = &mut self.lighting_mut().color_material;
+        cm.face = face;
+        cm.mode = mode;
+        self.track_current_color();
+    }
+
+    /// With `GL_COLOR_MATERIAL` on, the tracked material properties follow the current colour.
+    fn track_current_color(&mut self) {
+        let cm = self.lighting.color_material;
+        if cm.enabled {
+            self.lighting.materials.apply_color(cm.face, cm.mode, self.current.color);
+        }
+    }
+
+    // ---- current attributes ----
+
+    pub fn set_color(&mut self, c: Vec4) {
+        self.current.color = c;
+        if self.open.is_none() {
+            self.track_current_color();
+        }
+    }
+
+    pub fn set_normal(&mut self, n: Vec3) {
+        self.current.normal = n;
+    }
+
+    pub fn set_texcoord(&mut self, t: Vec4) {
+        self.current.texcoord = t;
+    }
+
+    pub fn set_edge_flag(&mut self, e: bool) {
+        self.current.edge_flag = e;
+    }
+
+    // ---- enables ----
+
+    pub fn set_enabled(&mut self, cap: Cap, on: bool) -> GlResult {
+        match cap {
+            Cap::Lighting => self.lighting_mut().enabled = on,
+            Cap::Light(i) if i < MAX_LIGHTS => self.lighting_mut().lights[i].enabled = on,
+            Cap::Light(_) => return Err(GlError::InvalidEnum),
+            Cap::Normalize => self.normalize = on,
+            Cap::RescaleNormal => self.rescale_normal = on,
+            Cap::ColorMaterial => {
+                self.lighting_mut().color_material.enabled = on;
+                self.track_current_color();
+            }
+            Cap::DepthTest => self.fragment.depth_test = on,
+            Cap::CullFace => self.raster.cull_enabled = on,
+            Cap::ClipPlane(i) if i < MAX_CLIP_PLANES => {
+                if on {
+                    self.clip_enabled |= 1 << i;
+                } else {
+                    self.clip_enabled &= !(1 << i);
+                }
+            }
+            Cap::ClipPlane(_) => return Err(GlError::InvalidEnum),
+            Cap::Other(e) => {
+                let pos = self.other_caps.iter().position(|&c| c == e);
+                match (on, pos) {
+                    (true, None) => self.other_caps.push(e),
+                    (false, Some(p)) => {
+                        self.other_caps.swap_remove(p);
+                    }
+                    _ => {}
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn is_enabled(&self, cap: Cap) -> bool {
+        match cap {
+            Cap::Lighting => self.lighting.enabled,
+            Cap::Light(i) => self.lighting.lights.get(i).is_some_and(|l| l.enabled),
+            Cap::Normalize => self.normalize,
+            Cap::RescaleNormal => self.rescale_normal,
+            Cap::ColorMaterial => self.lighting.color_material.enabled,
+            Cap::DepthTest => self.fragment.depth_test,
+            Cap::CullFace => self.raster.cull_enabled,
+            Cap::ClipPlane(i) => i < MAX_CLIP_PLANES && self.clip_enabled & (1 << i) != 0,
+            Cap::Other(e) => self.other_caps.contains(&e),
+        }
+    }
+
+    /// `glHint`: stored for queries; rendering is the same for every hint.
+    pub fn set_hint(&mut self, target: u32, mode: u32) {
+        self.hints.retain(|h| h.0 != target);
+        self.hints.push((target, mode));
+    }
+
+    /// The hint mode of `target` (`GL_DONT_CARE` initially).
+    pub fn hint(&self, target: u32) -> u32 {
+        self.hints.iter().find(|h| h.0 == target).map_or(0x1100, |h| h.1)
+    }
+
+    // ---- matrices (section 2.11) ----
+
+    pub fn current_stack(&mut self) -> &mut MatrixStack {
+        match self.matrix_mode {
+            MatrixMode::Modelview => &mut self.modelview,
+            MatrixMode::Projection => &mut self.projection,
+            MatrixMode::Texture => &mut self.texture,
+        }
+    }
+
+    pub fn load_matrix(&mut self, m: Mat4) {
+        *self.current_stack().top_mut() = m;
+    }
+
+    pub fn mult_matrix(&mut self, m: Mat4) {
+        let top = self.current_stack().top_mut();
+        *top = *top * m;
+    }
+
+    pub fn push_matrix(&mut self) -> GlResult {
+        self.current_stack().push()
+    }
+
+    pub fn pop_matrix(&mut self) -> GlResult {
+        self.current_stack().pop()
+    }
+
+    /// `glFrustum`: `GL_INVALID_VALUE` for non-positive near/far or empty ranges.
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
+        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+            return Err(GlError::InvalidValue);
+        }
+        self.mult_matrix(matrix::frustum(l, r, b, t, n, f));
+        Ok(())
+    }
+
+    /// `glOrtho`: `GL_INVALID_VALUE` for empty ranges.
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
+        if l == r || b == t || n == f {
+            return Err(GlError::InvalidValue);
+        }
+        self.mult_matrix(matrix::ortho(l, r, b, t, n, f));
+        Ok(())
+    }
+
+    /// `glViewport`: negative sizes are `GL_INVALID_VALUE`; sizes clamp to the maximum.
+    pub fn set_viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        if w < 0 || h < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        self.viewport.x = x;
+        self.viewport.y = y;
+        self.viewport.width = w.min(MAX_VIEWPORT_DIM);
+        self.viewport.height = h.min(MAX_VIEWPORT_DIM);
+        Ok(())
+    }
+
+    /// `glDepthRange`, clamped to [0, 1].
+    pub fn depth_range(&mut self, n: f64, f: f64) {
+        self.viewport.near = n.clamp(0.0, 1.0) as f32;
+        self.viewport.far = f.clamp(0.0, 1.0) as f32;
+    }
+
+    /// `glClipPlane`: the plane is transformed to eye space by the inverse modelview.
+    pub fn clip_plane(&mut self, i: usize, plane: Vec4) -> GlResult {
+        if i >= MAX_CLIP_PLANES {
+            return Err(GlError::InvalidEnum);
+        }
+        let inv = matrix::inverse_or_identity(self.modelview.top());
+        // p_eye = p_obj * M^-1 (a row vector times the matrix).
+        self.clip_planes[i] = inv.transpose() * plane;
+        Ok(())
+    }
+
+    // ---- begin / end (section 2.6) ----
+
+    pub fn begin(&mut self, prim: Primitive) -> GlResult {
+        if self.open.is_some() {
+            return Err(GlError::InvalidOperation);
+        }
+        self.batch.clear();
+        self.batch.start_materials = self.lighting.materials;
+        self.open = Some(Open { prim });
+        Ok(())
+    }
+
+    /// `glVertex`: outside `glBegin`/`glEnd` it has no effect (the spec leaves it undefined).
+    #[inline]
+    pub fn vertex(&mut self, p: Vec4) {
+        if self.open.is_some() {
+            let c = self.current;
+            self.batch.push(p, c.normal, c.color, c.texcoord, c.edge_flag);
+        }
+    }
+
+    pub fn end(&mut self) -> GlResult {
+        let Some(open) = self.open.take() else {
+            return Err(GlError::InvalidOperation);
+        };
+        super::pipeline::draw_batch(self, open.prim);
+        self.track_current_color();
+        Ok(())
+    }
+
+    // ---- framebuffer ----
+
+    /// `glClear` of the colour and/or depth buffer within the viewport-independent
+    /// window (scissor is not implemented yet, so the whole buffer).
+    pub fn clear(&mut self, color: bool, depth: bool) {
+        let rect = self.fb.bounds();
+        if color {
+            let c = crate::raster::fragment::to_rgba8(self.fragment.clear_color);
+            self.fb.clear_color(rect, c, self.fragment.color_mask);
+        }
+        if depth && self.fragment.depth_mask {
+            self.fb.clear_depth(rect, self.fragment.clear_depth);
+        }
+    }
+
+    /// The viewport rectangle clipped to the framebuffer.
+    pub fn viewport_rect(&self) -> Rect {
+        let v = &self.viewport;
+        Rect { x0: v.x, y0: v.y, x1: v.x.saturating_add(v.width), y1: v.y.saturating_add(v.height) }
+            .intersect(&self.fb.bounds())
+    }
+}

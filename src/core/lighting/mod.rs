@@ -1,0 +1,97 @@
+//! Per-vertex lighting: the equation of OpenGL 1.5, section 2.14.1.
+//!
+//! Two implementations of the same equation live side by side, as tiny-skia keeps
+//! its high- and low-precision pipelines:
+//! - [`general`] evaluates every term for every light exactly as the spec writes it.
+//!   It is the reference: short, obviously right, slow.
+//! - [`compiled`] turns the lighting state into a [`compiled::CompiledLighting`]
+//!   once per state change (Mesa builds its fixed-function vertex program from a
+//!   state key the same way) and then evaluates only the terms that state enables:
+//!   no spot math without a spotlight, no attenuation for directional lights or
+//!   unit attenuation, a constant half vector for an infinite light with an infinite
+//!   viewer, no back colour without two-sided lighting.
+//!
+//! Both perform the same floating-point operations in the same order for every
+//! term they do evaluate (a skipped term is a multiplication by exactly 1 or an
+//! addition of exactly 0 in the general path), so their results are bit-identical;
+//! `tests` checks that on randomized states.
+//!
+//! Where the spec leaves room the behaviour follows Mesa 22.3 (see each function).
+
+pub mod compiled;
+pub mod general;
+
+use glam::Vec4;
+
+/// The colours lighting produces for one vertex and one face, clamped to [0, 1]
+/// (section 2.14.6). `secondary` is zero unless `GL_SEPARATE_SPECULAR_COLOR`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LitColor {
+    pub primary: Vec4,
+    pub secondary: Vec4,
+}
+
+/// `1 / (k0 + k1 d + k2 d^2)`, kept finite: all-zero constants give `f32::MAX`
+/// rather than infinity so that a black term stays black instead of NaN.
+#[inline]
+pub(crate) fn attenuation(k: [f32; 3], d: f32) -> f32 {
+    // A zero coefficient contributes nothing, even for an infinite distance.
+    let mut denom = k[0];
+    if k[1] != 0.0 {
+        denom += k[1] * d;
+    }
+    if k[2] != 0.0 {
+        denom += k[2] * (d * d);
+    }
+    let a = 1.0 / denom;
+    if a.is_nan() {
+        0.0
+    } else {
+        a.min(f32::MAX)
+    }
+}
+
+/// Cosine of the spot cutoff, clamped at 0 as Mesa does.
+#[inline]
+pub(crate) fn cos_cutoff(cutoff_deg: f32) -> f32 {
+    ((cutoff_deg as f64).to_radians().cos() as f32).max(0.0)
+}
+
+/// The spot factor for a unit vector `vp` from the vertex to the light (section 2.14.1):
+/// zero outside the cone (strictly: a vertex exactly on the cone gets nothing, as in Mesa).
+#[inline]
+pub(crate) fn spot_factor(vp: glam::Vec3, dir_unit: glam::Vec3, cos_cut: f32, exponent: f32) -> f32 {
+    let c = (-vp).dot(dir_unit);
+    if c > cos_cut {
+        c.powf(exponent)
+    } else {
+        0.0
+    }
+}
+
+/// Normalize, with a zero (or non-finite) vector left as zero rather than NaN.
+#[inline]
+pub(crate) fn normalize_or_zero(v: glam::Vec3) -> glam::Vec3 {
+    let len2 = v.dot(v);
+    if len2 > 0.0 && len2.is_finite() {
+        v * (1.0 / len2.sqrt())
+    } else {
+        glam::Vec3::ZERO
+    }
+}
+
+/// Specular power `(n.h)^s`; `0^0` is 1 as in Mesa (and IEEE `pow`).
+#[inline]
+pub(crate) fn spec_power(ndoth: f32, shininess: f32) -> f32 {
+    ndoth.powf(shininess)
+}
+
+/// Final per-vertex clamp (section 2.14.6).
+#[inline]
+pub(crate) fn clamp01(c: Vec4) -> Vec4 {
+    // max/min order maps NaN to 0.
+    Vec4::new(c.x.max(0.0).min(1.0), c.y.max(0.0).min(1.0), c.z.max(0.0).min(1.0), c.w.max(0.0).min(1.0))
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,19 @@
+//! The safe Rust core: GL state, the vertex pipeline and primitive assembly.
+//!
+//! Nothing in here knows about C: pointers, `GLenum` validation and error
+//! reporting to the user live in [`crate::ffi`]. Every operation that can fail
+//! returns a [`GlError`] and leaves state untouched when it does.
+
+pub mod assemble;
+pub mod batch;
+pub mod clip;
+pub mod context;
+pub mod error;
+pub mod light;
+pub mod lighting;
+pub mod matrix;
+pub mod pipeline;
+pub mod types;
+
+pub use context::Context;
+pub use error::GlError;

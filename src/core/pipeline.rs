@@ -1,0 +1,346 @@
+//! The vertex pipeline over one batch: transform (OpenGL 1.5, section 2.11),
+//! normal transformation with `GL_NORMALIZE`/`GL_RESCALE_NORMAL` (2.11.3),
+//! lighting (2.14), then primitive assembly, clipping (2.12), facing and culling
+//! (3.5.1), and rasterization. Data flows one way; nothing here calls back up
+//! into the API layer.
+//!
+//! Every stage runs over the whole batch in structure-of-arrays form, with
+//! buffers that live in the context and are reused across batches (no
+//! per-vertex allocation).
+
+use super::assemble::{assemble, Assembled};
+use super::clip::{clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY, NUM_ATTRS};
+use super::context::{Context, LightingPath};
+use super::light::Materials;
+use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
+use super::matrix::inverse_or_identity;
+use super::types::{Face, FrontFace, PolygonMode, Primitive, ShadeModel};
+use crate::raster::fragment::FragmentOps;
+use crate::raster::line::draw_line;
+use crate::raster::point::draw_point;
+use crate::raster::triangle::draw_triangle;
+use crate::raster::{Shading, WinVertex};
+use glam::{Mat3, Vec3, Vec4};
+
+/// Per-batch working arrays, reused across batches.
+#[derive(Default, Debug)]
+pub struct PipelineBuffers {
+    eye: Vec<Vec4>,
+    clip: Vec<Vec4>,
+    normals: Vec<Vec3>,
+    front: Vec<LitColor>,
+    back: Vec<LitColor>,
+    dist: Vec<[f32; MAX_CLIP_PLANES]>,
+}
+
+/// Largest window coordinate magnitude the guard band lets through unclipped.
+const GUARD_BAND_PIXELS: f32 = 16384.0;
+
+/// Transforms, lights and draws the context's current batch as `prim`.
+pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
+    let n = ctx.batch.len();
+    if n == 0 {
+        return;
+    }
+    let mut pipe = std::mem::take(&mut ctx.pipe);
+    transform(ctx, &mut pipe);
+    if ctx.lighting().enabled {
+        transform_normals(ctx, &mut pipe);
+        light(ctx, &mut pipe);
+    } else {
+        pipe.front.clear();
+        pipe.front.extend(ctx.batch.colors.iter().map(|c| LitColor { primary: clamp01(*c), secondary: Vec4::ZERO }));
+    }
+    user_clip_distances(ctx, &mut pipe);
+    rasterize(ctx, &pipe, prim);
+    ctx.pipe = pipe;
+}
+
+fn transform(ctx: &Context, pipe: &mut PipelineBuffers) {
+    let mv = *ctx.modelview.top();
+    let proj = *ctx.projection.top();
+    pipe.eye.clear();
+    pipe.eye.extend(ctx.batch.positions.iter().map(|p| mv * *p));
+    pipe.clip.clear();
+    pipe.clip.extend(pipe.eye.iter().map(|e| proj * *e));
+}
+
+/// Section 2.11.3: normals by the inverse transpose of the modelview's upper 3x3,
+/// then normalized or rescaled. A zero normal stays zero under `GL_NORMALIZE`
+/// (Mesa: lighting then gives emission and ambient terms only).
+fn transform_normals(ctx: &Context, pipe: &mut PipelineBuffers) {
+    let inv = inverse_or_identity(ctx.modelview.top());
+    let m = Mat3::from_mat4(inv).transpose();
+    pipe.normals.clear();
+    if ctx.normalize {
+        pipe.normals.extend(ctx.batch.normals.iter().map(|n| normalize_or_zero(m * *n)));
+    } else if ctx.rescale_normal {
+        let row = inv.row(2).truncate();
+        let len = row.length();
+        let f = if len > 0.0 && len.is_finite() { 1.0 / len } else { 1.0 };
+        pipe.normals.extend(ctx.batch.normals.iter().map(|n| (m * *n) * f));
+    } else {
+        pipe.normals.extend(ctx.batch.normals.iter().map(|n| m * *n));
+    }
+}
+
+/// Lights every vertex, splitting the batch where `glMaterial` was called inside it.
+fn light(ctx: &mut Context, pipe: &mut PipelineBuffers) {
+    let n = ctx.batch.len();
+    let two_side = ctx.lighting().model.two_side;
+    pipe.front.clear();
+    pipe.front.resize(n, LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO });
+    pipe.back.clear();
+    if two_side {
+        pipe.back.resize(n, LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO });
+    }
+    // Replay the batch's glMaterial events from the materials at glBegin.
+    let events = std::mem::take(&mut ctx.batch.material_events);
+    let mut mats = if events.is_empty() { ctx.lighting().materials } else { ctx.batch.start_materials };
+    let mut start = 0;
+    let mut ev = events.iter().peekable();
+    while start < n {
+        while let Some((_, face, param)) = ev.next_if(|e| e.0 <= start) {
+            mats.apply(*face, *param);
+        }
+        let end = ev.peek().map_or(n, |e| e.0.min(n));
+        light_segment(ctx, pipe, &mats, start, end, two_side);
+        start = end;
+    }
+    ctx.batch.material_events = events;
+}
+
+fn light_segment(ctx: &mut Context, pipe: &mut PipelineBuffers, mats: &Materials, s: usize, e: usize, two_side: bool) {
+    if s >= e {
+        return;
+    }
+    ctx.ensure_compiled();
+    let eye = &pipe.eye[s..e];
+    let normals = &pipe.normals[s..e];
+    let colors = &ctx.batch.colors[s..e];
+    match ctx.lighting_path {
+        LightingPath::Compiled => {
+            let compiled = ctx.compiled.as_ref().expect("compiled above");
+            let scratch = &mut ctx.scratch;
+            compiled.run(&mats.front, false, eye, normals, colors, scratch, &mut pipe.front[s..e]);
+            if two_side {
+                compiled.run(&mats.back, true, eye, normals, colors, scratch, &mut pipe.back[s..e]);
+            }
+        }
+        LightingPath::General => {
+            let st = ctx.lighting();
+            let cm = st.color_material;
+            for i in 0..e - s {
+                let mut m = *mats;
+                if cm.enabled {
+                    m.apply_color(cm.face, cm.mode, colors[i]);
+                }
+                pipe.front[s + i] = general::light_vertex(&st.lights, &st.model, &m.front, eye[i], normals[i]);
+                if two_side {
+                    pipe.back[s + i] = general::light_vertex(&st.lights, &st.model, &m.back, eye[i], -normals[i]);
+                }
+            }
+        }
+    }
+}
+
+fn user_clip_distances(ctx: &Context, pipe: &mut PipelineBuffers) {
+    pipe.dist.clear();
+    if ctx.clip_enabled == 0 {
+        return;
+    }
+    let planes = ctx.clip_planes;
+    let mask = ctx.clip_enabled;
+    pipe.dist.extend(pipe.eye.iter().map(|e| {
+        let mut d = [0.0; MAX_CLIP_PLANES];
+        for (k, dk) in d.iter_mut().enumerate() {
+            if mask & (1 << k) != 0 {
+                *dk = planes[k].dot(*e);
+            }
+        }
+        d
+    }));
+}
+
+/// The viewport transform (section 2.11.1) as scale and offset.
+#[derive(Clone, Copy)]
+struct WindowMap {
+    scale: Vec3,
+    offset: Vec3,
+}
+
+impl WindowMap {
+    fn new(ctx: &Context) -> Self {
+        let v = &ctx.viewport;
+        let (hw, hh) = (v.width as f32 * 0.5, v.height as f32 * 0.5);
+        WindowMap {
+            scale: Vec3::new(hw, hh, (v.far - v.near) * 0.5),
+            offset: Vec3::new(v.x as f32 + hw, v.y as f32 + hh, (v.far + v.near) * 0.5),
+        }
+    }
+
+    #[inline]
+    fn map(&self, c: Vec4) -> (Vec3, f32) {
+        let inv_w = 1.0 / c.w;
+        (c.truncate() * inv_w * self.scale + self.offset, inv_w)
+    }
+}
+
+/// A clipped vertex in window space with both faces' colours.
+#[derive(Clone, Copy, Debug)]
+struct Win {
+    pos: Vec3,
+    inv_w: f32,
+    attrs: [Vec4; NUM_ATTRS],
+}
+
+impl Win {
+    fn for_face(&self, back: bool) -> WinVertex {
+        let k = if back { 2 } else { 0 };
+        WinVertex {
+            x: self.pos.x,
+            y: self.pos.y,
+            z: self.pos.z,
+            inv_w: self.inv_w,
+            color: self.attrs[k],
+            spec: self.attrs[k + 1],
+        }
+    }
+}
+
+fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
+    let vp = &ctx.viewport;
+    let planes = ClipPlanes {
+        guard_x: (GUARD_BAND_PIXELS / (vp.width.max(1) as f32 * 0.5)).max(1.0),
+        guard_y: (GUARD_BAND_PIXELS / (vp.height.max(1) as f32 * 0.5)).max(1.0),
+        user_mask: ctx.clip_enabled,
+    };
+    let map = WindowMap::new(ctx);
+    let rect = ctx.viewport_rect();
+    let lit = ctx.lighting().enabled;
+    let two_side = lit && ctx.lighting().model.two_side;
+    let ops = FragmentOps {
+        depth_func: (ctx.fragment.depth_test && ctx.fb.has_depth()).then_some(ctx.fragment.depth_func),
+        depth_write: ctx.fragment.depth_mask,
+        color_mask: ctx.fragment.color_mask,
+        color_sum: lit && ctx.lighting().model.separate_specular,
+    };
+    let raster = ctx.raster;
+    let flat = raster.shade_model == ShadeModel::Flat;
+    let batch = &ctx.batch;
+    let fb = &mut ctx.fb;
+    let clip_vertex = |i: usize| {
+        let f = pipe.front[i];
+        let b = if two_side { pipe.back[i] } else { f };
+        ClipVertex {
+            clip: pipe.clip[i],
+            attrs: [f.primary, f.secondary, b.primary, b.secondary, batch.texcoords[i]],
+            dist: pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]),
+        }
+    };
+    let mut poly = Polygon {
+        verts: [clip_vertex(0); MAX_POLY],
+        edges: [false; MAX_POLY],
+        len: 0,
+    };
+    let mut wins = [Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: [Vec4::ZERO; NUM_ATTRS] }; MAX_POLY];
+    assemble(prim, batch.len(), |i| batch.edge_flags[i], |a| match a {
+        Assembled::Point(i) => {
+            let v = clip_vertex(i);
+            if !v.clip.is_finite() || planes.outcode(&v) != 0 {
+                return;
+            }
+            let (pos, inv_w) = map.map(v.clip);
+            let w = Win { pos, inv_w, attrs: v.attrs }.for_face(false);
+            draw_point(fb, &ops, rect, &w, raster.point_size);
+        }
+        Assembled::Line(i, j, p) => {
+            let (a, b) = (clip_vertex(i), clip_vertex(j));
+            if !a.clip.is_finite() || !b.clip.is_finite() {
+                return;
+            }
+            let Some((a, b)) = clip_line(&planes, &a, &b) else { return };
+            let to_win = |v: &ClipVertex| {
+                let (pos, inv_w) = map.map(v.clip);
+                Win { pos, inv_w, attrs: v.attrs }.for_face(false)
+            };
+            let shading = if flat {
+                Shading::Flat { color: pipe.front[p].primary, spec: pipe.front[p].secondary }
+            } else {
+                Shading::Smooth
+            };
+            draw_line(fb, &ops, rect, &to_win(&a), &to_win(&b), raster.line_width, shading);
+        }
+        Assembled::Triangle(t, p, edges) => {
+            let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
+            if v.iter().any(|v| !v.clip.is_finite()) {
+                return;
+            }
+            if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
+                return;
+            }
+            let len = poly.len;
+            for k in 0..len {
+                let (pos, inv_w) = map.map(poly.verts[k].clip);
+                wins[k] = Win { pos, inv_w, attrs: poly.verts[k].attrs };
+            }
+            // Facing in window space (section 3.5.1): the sign of the polygon's area.
+            let mut area = 0.0f32;
+            for k in 0..len {
+                let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
+                area += a.x * b.y - b.x * a.y;
+            }
+            if area == 0.0 || !area.is_finite() {
+                return;
+            }
+            let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
+            if raster.cull_enabled {
+                let culled = match raster.cull_face {
+                    Face::Front => front,
+                    Face::Back => !front,
+                    Face::FrontAndBack => true,
+                };
+                if culled {
+                    return;
+                }
+            }
+            let back = two_side && !front;
+            let shading = if flat {
+                let c = if back { pipe.back[p] } else { pipe.front[p] };
+                Shading::Flat { color: c.primary, spec: c.secondary }
+            } else {
+                Shading::Smooth
+            };
+            let mode = if front { raster.polygon_mode_front } else { raster.polygon_mode_back };
+            match mode {
+                PolygonMode::Fill => {
+                    let w0 = wins[0].for_face(back);
+                    for k in 1..len - 1 {
+                        let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
+                        draw_triangle(fb, &ops, rect, [&w0, &w1, &w2], shading);
+                    }
+                }
+                PolygonMode::Line => {
+                    for k in 0..len {
+                        if poly.edges[k] {
+                            let (a, b) = (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
+                            draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading);
+                        }
+                    }
+                }
+                PolygonMode::Point => {
+                    for k in 0..len {
+                        if poly.edges[k] {
+                            let mut w = wins[k].for_face(back);
+                            if let Shading::Flat { color, spec } = shading {
+                                w.color = color;
+                                w.spec = spec;
+                            }
+                            draw_point(fb, &ops, rect, &w, raster.point_size);
+                        }
+                    }
+                }
+            }
+        }
+    });
+}

@@ -1,0 +1,91 @@
+//! The thread's current context and the wrapper every GL entry point runs in.
+//!
+//! A context is current on at most one thread at a time (OSMesaMakeCurrent), so a
+//! thread-local pointer is enough: two threads with two contexts never share state.
+//! The wrapper does what every entry point must: nothing without a current context,
+//! `GL_INVALID_OPERATION` between `glBegin`/`glEnd` for commands not allowed there,
+//! recording (and with `GL_LITE_DEBUG` printing) errors, and catching panics.
+
+use super::osmesa::OsContext;
+use crate::core::{Context, GlError};
+use std::cell::Cell;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::OnceLock;
+
+thread_local! {
+    static CURRENT: Cell<*mut OsContext> = const { Cell::new(std::ptr::null_mut()) };
+}
+
+pub(crate) fn current_ptr() -> *mut OsContext {
+    CURRENT.with(|c| c.get())
+}
+
+pub(crate) fn set_current(p: *mut OsContext) {
+    CURRENT.with(|c| c.set(p));
+}
+
+fn debug_enabled() -> bool {
+    static DEBUG: OnceLock<bool> = OnceLock::new();
+    *DEBUG.get_or_init(|| std::env::var_os("GL_LITE_DEBUG").is_some_and(|v| !v.is_empty() && v != "0"))
+}
+
+/// Records `e` on `ctx`, printing it with `name` when `GL_LITE_DEBUG` is set.
+pub(crate) fn raise(ctx: &mut Context, name: &str, e: GlError) {
+    if debug_enabled() {
+        eprintln!("gl_lite: {} in {}", e.name(), name);
+    }
+    ctx.record_error(e);
+}
+
+/// Runs `f` on the current OSMesa context (binding information included).
+pub(crate) fn with_os<R: Default>(name: &str, f: impl FnOnce(&mut OsContext) -> Result<R, GlError>) -> R {
+    let p = current_ptr();
+    if p.is_null() {
+        return R::default();
+    }
+    // SAFETY: a non-null current pointer came from Box::into_raw in OSMesaCreateContext*
+    // and is cleared on this thread before the box is freed in OSMesaDestroyContext; a
+    // context is current on one thread only, so this is the only live reference.
+    let os = unsafe { &mut *p };
+    match catch_unwind(AssertUnwindSafe(|| f(os))) {
+        Ok(Ok(r)) => r,
+        Ok(Err(e)) => {
+            raise(&mut os.gl, name, e);
+            R::default()
+        }
+        Err(_) => {
+            eprintln!("gl_lite: internal error in {name}; the call was ignored");
+            R::default()
+        }
+    }
+}
+
+/// Runs `f` on the current GL context. Allowed between `glBegin` and `glEnd`.
+#[inline]
+pub(crate) fn with_ctx<R: Default>(name: &str, f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
+    with_os(name, |os| f(&mut os.gl))
+}
+
+/// Runs `f` on the current GL context; `GL_INVALID_OPERATION` between `glBegin` and `glEnd`.
+#[inline]
+pub(crate) fn outside<R: Default>(name: &str, f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
+    with_os(name, |os| {
+        if os.gl.in_begin_end() {
+            return Err(GlError::InvalidOperation);
+        }
+        f(&mut os.gl)
+    })
+}
+
+/// Reads `n` values from a C array, or `None` for a null pointer.
+///
+/// # Safety
+/// `p` must be null or point to at least `n` readable values.
+#[inline]
+pub(crate) unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller guarantees N readable values behind a non-null p.
+    Some(unsafe { std::ptr::read_unaligned(p as *const [T; N]) })
+}

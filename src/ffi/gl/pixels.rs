@@ -1,0 +1,191 @@
+//! Pixel storage modes and `glReadPixels` (OpenGL 1.5, sections 3.6.1 and 4.3.2).
+
+use super::*;
+use crate::core::context::PixelStore;
+use crate::core::GlError;
+use crate::ffi::current::outside;
+
+fn set_store(s: &mut PixelStore, pname: GLenum, v: i32) -> Result<(), GlError> {
+    match pname {
+        GL_PACK_ALIGNMENT | GL_UNPACK_ALIGNMENT => {
+            if !matches!(v, 1 | 2 | 4 | 8) {
+                return Err(GlError::InvalidValue);
+            }
+            s.alignment = v;
+        }
+        _ if v < 0 && !matches!(pname, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST) => {
+            return Err(GlError::InvalidValue)
+        }
+        GL_PACK_ROW_LENGTH | GL_UNPACK_ROW_LENGTH => s.row_length = v,
+        GL_PACK_SKIP_ROWS | GL_UNPACK_SKIP_ROWS => s.skip_rows = v,
+        GL_PACK_SKIP_PIXELS | GL_UNPACK_SKIP_PIXELS => s.skip_pixels = v,
+        GL_PACK_SWAP_BYTES | GL_UNPACK_SWAP_BYTES => s.swap_bytes = v != 0,
+        GL_PACK_LSB_FIRST | GL_UNPACK_LSB_FIRST => s.lsb_first = v != 0,
+        _ => return Err(GlError::InvalidEnum),
+    }
+    Ok(())
+}
+
+fn is_pack(pname: GLenum) -> bool {
+    (GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT).contains(&pname)
+}
+
+fn is_unpack(pname: GLenum) -> bool {
+    (GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT).contains(&pname)
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    outside("glPixelStorei", |c| {
+        if is_pack(pname) {
+            let mut s = c.pack;
+            set_store(&mut s, pname, param)?;
+            c.pack = s;
+        } else if is_unpack(pname) {
+            let mut s = c.unpack;
+            set_store(&mut s, pname, param)?;
+            c.unpack = s;
+        } else {
+            return Err(GlError::InvalidEnum);
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    glPixelStorei(pname, param.round() as GLint)
+}
+
+/// Components per pixel of a `glReadPixels` format.
+fn components(format: GLenum) -> Option<usize> {
+    Some(match format {
+        GL_RGBA | GL_BGRA => 4,
+        GL_RGB | GL_BGR => 3,
+        GL_LUMINANCE_ALPHA => 2,
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT => 1,
+        _ => return None,
+    })
+}
+
+fn type_size(ty: GLenum) -> Option<usize> {
+    Some(match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => 1,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2,
+        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
+        _ => return None,
+    })
+}
+
+/// Writes one component `f` (in [0, 1]) of type `ty` at `dst`.
+fn put(dst: &mut [u8], ty: GLenum, f: f64) {
+    let f = f.clamp(0.0, 1.0);
+    match ty {
+        GL_UNSIGNED_BYTE => dst[0] = (f * 255.0).round() as u8,
+        GL_BYTE => dst[0] = ((f * 255.0 - 1.0) / 2.0).round() as i8 as u8,
+        GL_UNSIGNED_SHORT => dst[..2].copy_from_slice(&((f * 65535.0).round() as u16).to_ne_bytes()),
+        GL_SHORT => dst[..2].copy_from_slice(&(((f * 65535.0 - 1.0) / 2.0).round() as i16).to_ne_bytes()),
+        GL_UNSIGNED_INT => dst[..4].copy_from_slice(&((f * 4294967295.0).round() as u32).to_ne_bytes()),
+        GL_INT => dst[..4].copy_from_slice(&(((f * 4294967295.0 - 1.0) / 2.0).round() as i32).to_ne_bytes()),
+        _ => dst[..4].copy_from_slice(&(f as f32).to_ne_bytes()),
+    }
+}
+
+/// `glReadPixels`.
+///
+/// # Safety
+/// `pixels` must be null or writable for the image the pack state describes.
+#[no_mangle]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut GLvoid,
+) {
+    outside("glReadPixels", |c| {
+        if width < 0 || height < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        let ncomp = components(format).ok_or(GlError::InvalidEnum)?;
+        let size = type_size(ty).ok_or(GlError::InvalidEnum)?;
+        if format == GL_DEPTH_COMPONENT && !c.fb.has_depth() {
+            return Err(GlError::InvalidOperation);
+        }
+        if pixels.is_null() {
+            return Err(GlError::InvalidValue);
+        }
+        if width == 0 || height == 0 {
+            return Ok(());
+        }
+        let p = c.pack;
+        let row_pixels = if p.row_length > 0 { p.row_length } else { width } as usize;
+        let group = ncomp * size;
+        let align = p.alignment as usize;
+        let row_bytes = if size >= align { row_pixels * group } else { (row_pixels * group).div_ceil(align) * align };
+        let start = p.skip_rows as usize * row_bytes + p.skip_pixels as usize * group;
+        let total = start + (height as usize - 1) * row_bytes + width as usize * group;
+        // SAFETY: the caller's buffer holds the image described by the pack state
+        // (GL's contract for glReadPixels); `total` is exactly that extent.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, total) };
+        let fb = &c.fb;
+        let dmax = fb.depth_max() as f64;
+        for j in 0..height as usize {
+            let fy = y + j as i32;
+            for i in 0..width as usize {
+                let fx = x + i as i32;
+                if fx < 0 || fy < 0 || fx >= fb.width || fy >= fb.height {
+                    continue;
+                }
+                let at = start + j * row_bytes + i * group;
+                let dst = &mut out[at..at + group];
+                let idx = (fy * fb.width + fx) as usize;
+                if format == GL_DEPTH_COMPONENT {
+                    let d = fb.depth[idx];
+                    if ty == GL_UNSIGNED_INT && fb.depth_bits == 32 {
+                        dst.copy_from_slice(&d.to_ne_bytes());
+                    } else {
+                        put(dst, ty, d as f64 / dmax);
+                    }
+                    continue;
+                }
+                let px = fb.color[idx];
+                if ty == GL_UNSIGNED_BYTE {
+                    match format {
+                        GL_RGBA => dst.copy_from_slice(&px),
+                        GL_BGRA => dst.copy_from_slice(&[px[2], px[1], px[0], px[3]]),
+                        GL_RGB => dst.copy_from_slice(&px[..3]),
+                        GL_BGR => dst.copy_from_slice(&[px[2], px[1], px[0]]),
+                        _ => write_generic(dst, format, ty, px),
+                    }
+                } else {
+                    write_generic(dst, format, ty, px);
+                }
+            }
+        }
+        Ok(())
+    })
+}
+
+fn write_generic(dst: &mut [u8], format: GLenum, ty: GLenum, px: [u8; 4]) {
+    let f = px.map(|v| v as f64 / 255.0);
+    let lum = (f[0] + f[1] + f[2]).min(1.0);
+    let vals: &[f64] = match format {
+        GL_RGBA => &f,
+        GL_BGRA => &[f[2], f[1], f[0], f[3]],
+        GL_RGB => &f[..3],
+        GL_BGR => &[f[2], f[1], f[0]],
+        GL_RED => &f[..1],
+        GL_GREEN => &f[1..2],
+        GL_BLUE => &f[2..3],
+        GL_ALPHA => &f[3..4],
+        GL_LUMINANCE => &[lum],
+        _ => &[lum, f[3]],
+    };
+    let size = dst.len() / vals.len();
+    for (k, v) in vals.iter().enumerate() {
+        put(&mut dst[k * size..(k + 1) * size], ty, *v);
+    }
+}

@@ -1,0 +1,92 @@
+//! Exported stand-ins for the freeglut functions a headless run cannot honour (text, game
+//! mode, overlays, devices, ...). Each prints one line naming itself, once, and returns a
+//! neutral value, so that a program calling one keeps running instead of crashing.
+//! The font handles are data symbols, as in freeglut's headers.
+
+use super::state::warn_once;
+use std::os::raw::{c_char, c_int, c_uint, c_void};
+
+macro_rules! stub {
+    ($name:ident ( $($arg:ident : $ty:ty),* ) $(-> $ret:ty = $val:expr)?) => {
+        #[no_mangle]
+        pub extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+            $(let _ = $arg;)*
+            warn_once(stringify!($name), "not supported by gl_lite's headless GLUT; ignored");
+            $($val)?
+        }
+    };
+}
+
+stub!(glutBitmapCharacter(font: *mut c_void, c: c_int));
+stub!(glutBitmapString(font: *mut c_void, s: *const u8));
+stub!(glutBitmapWidth(font: *mut c_void, c: c_int) -> c_int = 0);
+stub!(glutBitmapLength(font: *mut c_void, s: *const u8) -> c_int = 0);
+stub!(glutBitmapHeight(font: *mut c_void) -> c_int = 0);
+stub!(glutStrokeCharacter(font: *mut c_void, c: c_int));
+stub!(glutStrokeString(font: *mut c_void, s: *const u8));
+stub!(glutStrokeWidth(font: *mut c_void, c: c_int) -> c_int = 0);
+stub!(glutStrokeWidthf(font: *mut c_void, c: c_int) -> f32 = 0.0);
+stub!(glutStrokeLength(font: *mut c_void, s: *const u8) -> c_int = 0);
+stub!(glutStrokeLengthf(font: *mut c_void, s: *const u8) -> f32 = 0.0);
+stub!(glutStrokeHeight(font: *mut c_void) -> f32 = 0.0);
+stub!(glutGameModeString(s: *const c_char));
+stub!(glutEnterGameMode() -> c_int = 0);
+stub!(glutLeaveGameMode());
+stub!(glutGameModeGet(what: c_uint) -> c_int = 0);
+stub!(glutEstablishOverlay());
+stub!(glutRemoveOverlay());
+stub!(glutUseLayer(layer: c_uint));
+stub!(glutPostOverlayRedisplay());
+stub!(glutPostWindowOverlayRedisplay(w: c_int));
+stub!(glutShowOverlay());
+stub!(glutHideOverlay());
+stub!(glutOverlayDisplayFunc(f: Option<extern "C" fn()>));
+stub!(glutSetColor(i: c_int, r: f32, g: f32, b: f32));
+stub!(glutGetColor(i: c_int, c: c_int) -> f32 = 0.0);
+stub!(glutCopyColormap(w: c_int));
+stub!(glutSpaceballMotionFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>));
+stub!(glutSpaceballRotateFunc(f: Option<extern "C" fn(c_int, c_int, c_int)>));
+stub!(glutSpaceballButtonFunc(f: Option<extern "C" fn(c_int, c_int)>));
+stub!(glutButtonBoxFunc(f: Option<extern "C" fn(c_int, c_int)>));
+stub!(glutDialsFunc(f: Option<extern "C" fn(c_int, c_int)>));
+stub!(glutTabletMotionFunc(f: Option<extern "C" fn(c_int, c_int)>));
+stub!(glutTabletButtonFunc(f: Option<extern "C" fn(c_int, c_int, c_int, c_int)>));
+stub!(glutJoystickFunc(f: Option<extern "C" fn(c_uint, c_int, c_int, c_int)>, poll: c_int));
+stub!(glutForceJoystickFunc());
+stub!(glutVideoResizeGet(what: c_uint) -> c_int = 0);
+stub!(glutSetupVideoResizing());
+stub!(glutStopVideoResizing());
+stub!(glutVideoResize(x: c_int, y: c_int, w: c_int, h: c_int));
+stub!(glutVideoPan(x: c_int, y: c_int, w: c_int, h: c_int));
+stub!(glutSolidTeacup(size: f64));
+stub!(glutWireTeacup(size: f64));
+stub!(glutSolidTeaspoon(size: f64));
+stub!(glutWireTeaspoon(size: f64));
+stub!(glutGetProcAddress(name: *const c_char) -> *mut c_void = std::ptr::null_mut());
+
+/// A font handle: programs only take its address (`GLUT_BITMAP_9_BY_15` is
+/// `&glutBitmap9By15`).
+#[repr(C)]
+pub struct FontHandle(usize);
+
+macro_rules! font {
+    ($($name:ident),*) => {
+        $(
+            #[no_mangle]
+            #[allow(non_upper_case_globals)]
+            pub static $name: FontHandle = FontHandle(0);
+        )*
+    };
+}
+
+font!(
+    glutStrokeRoman,
+    glutStrokeMonoRoman,
+    glutBitmap9By15,
+    glutBitmap8By13,
+    glutBitmapTimesRoman10,
+    glutBitmapTimesRoman24,
+    glutBitmapHelvetica10,
+    glutBitmapHelvetica12,
+    glutBitmapHelvetica18
+);

@@ -1,0 +1,116 @@
+//! The context's framebuffer: an RGBA8 colour buffer and an optional depth
+//! buffer of 16, 24 or 32 bits, stored bottom row first (GL window coordinates).
+//!
+//! The client's buffer (OSMesa) is separate: [`Framebuffer::read_rgba`] copies
+//! out on `glFlush`/`glFinish`, as Mesa's OSMesa does.
+
+use super::Rect;
+
+#[derive(Clone, Debug)]
+pub struct Framebuffer {
+    pub width: i32,
+    pub height: i32,
+    /// RGBA8 pixels, row `y` (bottom = 0) at `y * width`.
+    pub color: Vec<[u8; 4]>,
+    /// Depth values in `0..=depth_max`; empty when there is no depth buffer.
+    pub depth: Vec<u32>,
+    pub depth_bits: u32,
+}
+
+impl Framebuffer {
+    pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
+        let n = (width.max(0) as usize) * (height.max(0) as usize);
+        Framebuffer {
+            width,
+            height,
+            color: vec![[0, 0, 0, 0]; n],
+            depth: if depth_bits > 0 { vec![0; n] } else { Vec::new() },
+            depth_bits,
+        }
+    }
+
+    /// Resizes (contents undefined afterwards, as after a window resize); keeps allocations.
+    pub fn resize(&mut self, width: i32, height: i32) {
+        if width == self.width && height == self.height {
+            return;
+        }
+        let n = (width.max(0) as usize) * (height.max(0) as usize);
+        self.width = width;
+        self.height = height;
+        self.color.clear();
+        self.color.resize(n, [0, 0, 0, 0]);
+        if self.depth_bits > 0 {
+            self.depth.clear();
+            self.depth.resize(n, 0);
+        }
+    }
+
+    pub fn has_depth(&self) -> bool {
+        self.depth_bits > 0
+    }
+
+    /// The largest depth value, `2^bits - 1`.
+    pub fn depth_max(&self) -> u32 {
+        match self.depth_bits {
+            0 => 0,
+            32 => u32::MAX,
+            b => (1u32 << b) - 1,
+        }
+    }
+
+    /// Depth in [0, 1] to a stored value (rounded to nearest).
+    #[inline]
+    pub fn depth_to_fixed(&self, z: f32) -> u32 {
+        let z = z.clamp(0.0, 1.0) as f64;
+        (z * self.depth_max() as f64).round() as u32
+    }
+
+    pub fn bounds(&self) -> Rect {
+        Rect { x0: 0, y0: 0, x1: self.width, y1: self.height }
+    }
+
+    /// `glClear` of colour within `rect`, honouring the colour mask.
+    pub fn clear_color(&mut self, rect: Rect, value: [u8; 4], mask: [bool; 4]) {
+        let r = rect.intersect(&self.bounds());
+        if r.is_empty() {
+            return;
+        }
+        let w = self.width as usize;
+        let all = mask == [true; 4];
+        for y in r.y0..r.y1 {
+            let row = &mut self.color[y as usize * w + r.x0 as usize..y as usize * w + r.x1 as usize];
+            if all {
+                row.fill(value);
+            } else {
+                for px in row {
+                    for c in 0..4 {
+                        if mask[c] {
+                            px[c] = value[c];
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// `glClear` of depth within `rect`.
+    pub fn clear_depth(&mut self, rect: Rect, value: f32) {
+        if !self.has_depth() {
+            return;
+        }
+        let v = self.depth_to_fixed(value);
+        let r = rect.intersect(&self.bounds());
+        if r.is_empty() {
+            return;
+        }
+        let w = self.width as usize;
+        for y in r.y0..r.y1 {
+            self.depth[y as usize * w + r.x0 as usize..y as usize * w + r.x1 as usize].fill(v);
+        }
+    }
+
+    #[inline]
+    pub fn pixel(&self, x: i32, y: i32) -> [u8; 4] {
+        self.color[(y * self.width + x) as usize]
+    }
+}

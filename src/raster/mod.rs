@@ -1,0 +1,60 @@
+//! Rasterization (OpenGL 1.5, chapter 3): triangles, lines and points in window
+//! coordinates, turned into fragments that [`fragment`] tests and writes into a
+//! [`framebuffer::Framebuffer`].
+//!
+//! Rules follow llvmpipe, the reference this project is compared with: vertex
+//! positions snap to 1/256 pixel, coverage is sampled at pixel centres with
+//! integer edge functions, and on a tie a pixel belongs to a triangle when it lies
+//! on a left edge or a bottom edge (in GL's bottom-up window coordinates), so
+//! triangles sharing an edge neither overlap nor leave a crack. Lines and points
+//! are rasterized as the parallelograms and squares llvmpipe draws, through the
+//! same triangle code. Every routine takes a clip rectangle, so the framebuffer
+//! can be split into tiles that are rasterized independently.
+
+pub mod fragment;
+pub mod framebuffer;
+pub mod line;
+pub mod point;
+pub mod triangle;
+
+use glam::Vec4;
+
+/// A vertex after the viewport transform, ready for rasterization.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WinVertex {
+    /// Window x, y (pixels, y up), depth in [0, 1], and 1/w_clip.
+    pub x: f32,
+    pub y: f32,
+    pub z: f32,
+    pub inv_w: f32,
+    /// Primary colour (RGBA) and secondary colour (RGB, separate specular).
+    pub color: Vec4,
+    pub spec: Vec4,
+}
+
+/// An inclusive-exclusive pixel rectangle `[x0, x1) x [y0, y1)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+impl Rect {
+    pub fn intersect(&self, o: &Rect) -> Rect {
+        Rect { x0: self.x0.max(o.x0), y0: self.y0.max(o.y0), x1: self.x1.min(o.x1), y1: self.y1.min(o.y1) }
+    }
+    pub fn is_empty(&self) -> bool {
+        self.x0 >= self.x1 || self.y0 >= self.y1
+    }
+}
+
+/// How the colours of a primitive are interpolated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shading {
+    /// Perspective-correct interpolation of the vertex colours.
+    Smooth,
+    /// One colour for the whole primitive (the provoking vertex's).
+    Flat { color: Vec4, spec: Vec4 },
+}
