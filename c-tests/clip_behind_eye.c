@@ -6,7 +6,7 @@
  * viewer; and lines from behind the eye to points ahead.  Only the parts
  * in front of the near plane may appear, with no wrap-around from the
  * behind-the-eye part, and colours interpolated in perspective.
- * OpenGL 1.5 section 2.11 (clipping before the divide by w).
+ * OpenGL 1.5 section 2.12 (clipping before the divide by w).
  */
 #include "common.h"
 

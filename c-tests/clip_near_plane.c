@@ -6,7 +6,7 @@
  * through the near plane; and a cube partly in front of the near plane.
  * Clipping is done in homogeneous clip space before the perspective
  * divide, so the cut edges are straight and colours stay perspective
- * correct.  OpenGL 1.5 section 2.11 (clipping).
+ * correct.  OpenGL 1.5 section 2.12 (clipping).
  */
 #include "common.h"
 

@@ -6,7 +6,7 @@
  * the inside shows green.  Right half: a torus cut by planes 2, 3 and 4
  * (x >= -0.6, z <= 0.2 in its own frame, and a diagonal), above a floor
  * grid cut by plane 5 to a half.  GL_MAX_CLIP_PLANES is checked.
- * OpenGL 1.5 section 2.11 (clipping, user clip planes in eye coordinates).
+ * OpenGL 1.5 section 2.12 (clipping, user clip planes in eye coordinates).
  */
 #include "common.h"
 
@@ -50,10 +50,10 @@ int main(int argc, char **argv)
     glViewport(0, 0, 128, 256);
     common_ortho(-1.5, 1.5, -3.0, 3.0, -10.0, 10.0);
     glRotatef(25.0f, 1.0f, 0.0f, 0.0f);
-    plane(GL_CLIP_PLANE0, 0.0, -1.0, 0.0, 0.35);
+    plane(GL_CLIP_PLANE0, 0.0, -1.0, 0.0, 1.5);
     glPushMatrix();
     glRotatef(40.0f, 0.0f, 0.0f, 1.0f);
-    plane(GL_CLIP_PLANE1, 1.0, 0.0, 0.0, 0.5);
+    plane(GL_CLIP_PLANE1, 1.0, 0.0, 0.0, -0.2);
     glPopMatrix();
     glEnable(GL_CLIP_PLANE0);
     glEnable(GL_CLIP_PLANE1);
@@ -62,8 +62,10 @@ int main(int argc, char **argv)
     draw_sphere(1.2f, 48, 24);
     glPopMatrix();
     glDisable(GL_CLIP_PLANE1);
+    /* plane 0 again, given in the lower sphere's own frame: keep y <= 0.3 */
     glPushMatrix();
     glTranslatef(0.0f, -1.6f, 0.0f);
+    plane(GL_CLIP_PLANE0, 0.0, -1.0, 0.0, 0.3);
     draw_sphere(0.9f, 48, 24);
     glPopMatrix();
     glDisable(GL_CLIP_PLANE0);

@@ -10,7 +10,8 @@
  *   - every program is `prog OUTPUT.png`, renders a 256x256 RGBA image
  *     into an OSMesa client buffer and writes it with write_png();
  *   - the background is the key colour glClearColor(0.2, 0.0, 0.3, 1.0),
- *     8-bit (51,0,77), unless the program says `// BACKGROUND r g b`;
+ *     unless the program says `// BACKGROUND r g b`.  Mesa 22.3 stores it
+ *     as 8-bit (51,0,76): 0.3 * 255 = 76.5 rounds to even;
  *   - a program prints nothing on success and returns non-zero on failure
  *     (including any GL error still pending at common_end()).
  *
@@ -267,21 +268,33 @@ static CT_UNUSED int common_gl_errors(const char *where)
 }
 
 /*
+ * glFinish, checks glGetError, writes img (w x h RGBA, bottom row first if
+ * bottom_up) as a PNG, destroys the context and frees buf (the OSMesa
+ * buffer; img may be buf or an image the program assembled itself and
+ * still owns).  Returns 0 on success, non-zero on failure.
+ */
+static CT_UNUSED int common_end_image(OSMesaContext ctx, unsigned char *buf, int w, int h, const char *path,
+                                      const unsigned char *img, int bottom_up)
+{
+    int rc = 0;
+    glFinish();
+    if (common_gl_errors(path))
+        rc = 3;
+    if (write_png(path, w, h, img, bottom_up))
+        rc = 1;
+    OSMesaDestroyContext(ctx);
+    free(buf);
+    return rc;
+}
+
+/*
  * Like common_end, with the row order of buf given: bottom_up = 1 for
  * OSMesa's default, 0 after OSMesaPixelStore(OSMESA_Y_UP, 0).
  */
 static CT_UNUSED int common_end_rows(OSMesaContext ctx, unsigned char *buf, int w, int h, const char *path,
                                      int bottom_up)
 {
-    int rc = 0;
-    glFinish();
-    if (common_gl_errors(path))
-        rc = 3;
-    if (write_png(path, w, h, buf, bottom_up))
-        rc = 1;
-    OSMesaDestroyContext(ctx);
-    free(buf);
-    return rc;
+    return common_end_image(ctx, buf, w, h, path, buf, bottom_up);
 }
 
 /*
@@ -575,6 +588,51 @@ static CT_UNUSED void draw_flat_vs_smooth(void (*fn)(void))
     }
     glViewport(0, 0, 256, 256);
     glShadeModel(GL_SMOOTH);
+}
+
+/*
+ * A standard lit, deliberately asymmetric scene for the programs that test
+ * the context and read-back paths rather than lighting: clears colour and
+ * depth, sets a perspective projection, two lights, and draws a floor, a
+ * sphere (left), a torus (right, tilted) and a cube (front).  Leaves
+ * GL_LIGHTING and GL_DEPTH_TEST enabled.
+ */
+static CT_UNUSED void draw_demo_scene(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    common_perspective(45.0, 1.0, 1.0, 30.0);
+    glTranslatef(0.0f, -0.7f, -7.0f);
+    glRotatef(25.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(-15.0f, 0.0f, 1.0f, 0.0f);
+    glEnable(GL_LIGHTING);
+    model4(GL_LIGHT_MODEL_AMBIENT, 0.15f, 0.15f, 0.15f, 1.0f);
+    light4(GL_LIGHT0, GL_POSITION, -2.0f, 4.0f, 3.0f, 1.0f);
+    light4(GL_LIGHT0, GL_DIFFUSE, 0.9f, 0.9f, 0.8f, 1.0f);
+    glEnable(GL_LIGHT0);
+    light4(GL_LIGHT1, GL_POSITION, 1.0f, 0.5f, 1.0f, 0.0f);
+    light4(GL_LIGHT1, GL_DIFFUSE, 0.2f, 0.25f, 0.5f, 1.0f);
+    light4(GL_LIGHT1, GL_SPECULAR, 0.3f, 0.3f, 0.6f, 1.0f);
+    glEnable(GL_LIGHT1);
+    mat4(GL_FRONT, GL_SPECULAR, 0.8f, 0.8f, 0.8f, 1.0f);
+    glMaterialf(GL_FRONT, GL_SHININESS, 40.0f);
+
+    mat4(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, 0.55f, 0.6f, 0.55f, 1.0f);
+    draw_floor(48, 8.0f);
+    mat4(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, 0.9f, 0.35f, 0.2f, 1.0f);
+    draw_sphere_at(-1.3f, 0.9f, -0.5f, 0.9f);
+    mat4(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, 0.3f, 0.5f, 0.95f, 1.0f);
+    glPushMatrix();
+    glTranslatef(1.4f, 0.8f, -0.8f);
+    glRotatef(35.0f, 0.0f, 1.0f, 0.0f);
+    draw_torus(0.25f, 0.6f, 24, 48);
+    glPopMatrix();
+    mat4(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, 0.9f, 0.8f, 0.2f, 1.0f);
+    glPushMatrix();
+    glTranslatef(0.3f, 0.45f, 1.5f);
+    glRotatef(25.0f, 0.0f, 1.0f, 0.0f);
+    draw_cube(0.9f);
+    glPopMatrix();
 }
 
 #endif /* GL_LITE_CTESTS_COMMON_H */

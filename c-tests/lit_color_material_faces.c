@@ -23,6 +23,7 @@ int main(int argc, char **argv)
     unsigned char *buf;
     OSMesaContext ctx;
     int r, c;
+    double k;
 
     if (!out)
         return 2;
@@ -52,8 +53,9 @@ int main(int argc, char **argv)
             glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 16.0f);
             glColorMaterial(faces[r], modes[c]);
             glEnable(GL_COLOR_MATERIAL);
-            glColor3f(0.5f + 0.45f * (GLfloat)cos(0.9 * (r * 5 + c)), 0.5f + 0.45f * (GLfloat)cos(0.9 * (r * 5 + c) + 2.1),
-                      0.5f + 0.45f * (GLfloat)cos(0.9 * (r * 5 + c) + 4.2));
+            k = 0.9 * (r * 5 + c);
+            glColor3f(0.5f + 0.45f * (GLfloat)cos(k), 0.5f + 0.45f * (GLfloat)cos(k + 2.1),
+                      0.5f + 0.45f * (GLfloat)cos(k + 4.2));
             glPushMatrix();
             glTranslatef(0.5f + (GLfloat)c, 5.0f * (5.0f - 2.0f * (GLfloat)r) / 6.0f, 0.0f);
             glRotatef(55.0f, 1.0f, 0.0f, 0.0f);

@@ -1,9 +1,10 @@
 /*
- * shade_line_loop.c - flat versus smooth shading for GL_LINE_LOOP.  Left half
- * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
- * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex i+1, and vertex 1 for the closing segment. Width 1 on top and a 3-pixel-wide copy below.
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * shade_line_loop.c - flat versus smooth shading for GL_LINE_LOOP.  Left
+ * half glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with
+ * a different colour at every vertex.  Flat shading takes the colour of the
+ * provoking vertex: vertex i+1, and vertex 1 for the closing segment.  Width
+ * 1 on top and a 3-pixel-wide copy below.  Unlit. OpenGL 1.5 section 2.14.7
+ * (flatshading).
  */
 #include "common.h"
 

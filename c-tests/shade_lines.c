@@ -2,8 +2,9 @@
  * shade_lines.c - flat versus smooth shading for GL_LINES.  Left half
  * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
  * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex 2i (the second vertex of each line). Width 1 on top and a 3-pixel-wide copy below.
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * provoking vertex: vertex 2i (the second vertex of each line).  Width 1 on
+ * top and a 3-pixel-wide copy below.  Unlit. OpenGL 1.5 section 2.14.7
+ * (flatshading).
  */
 #include "common.h"
 

@@ -2,8 +2,9 @@
  * shade_polygon.c - flat versus smooth shading for GL_POLYGON.  Left half
  * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
  * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex 1 (the first vertex). Below, the same shape again with its vertices in reverse order (clockwise) and other colours.
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * provoking vertex: vertex 1 (the first vertex).  Below, the same shape
+ * again with its vertices in reverse order (clockwise) and other colours.
+ * Unlit. OpenGL 1.5 section 2.14.7 (flatshading).
  */
 #include "common.h"
 

@@ -1,9 +1,9 @@
 /*
- * shade_quad_strip.c - flat versus smooth shading for GL_QUAD_STRIP.  Left half
- * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
- * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex 2i+2 (the last vertex of each quad).
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * shade_quad_strip.c - flat versus smooth shading for GL_QUAD_STRIP.  Left
+ * half glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with
+ * a different colour at every vertex.  Flat shading takes the colour of the
+ * provoking vertex: vertex 2i+2 (the last vertex of each quad).  Unlit.
+ * OpenGL 1.5 section 2.14.7 (flatshading).
  */
 #include "common.h"
 

@@ -2,8 +2,8 @@
  * shade_quads.c - flat versus smooth shading for GL_QUADS.  Left half
  * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
  * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex 4i (the last vertex of each quad).
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * provoking vertex: vertex 4i (the last vertex of each quad).  Unlit. OpenGL
+ * 1.5 section 2.14.7 (flatshading).
  */
 #include "common.h"
 

@@ -1,9 +1,10 @@
 /*
- * shade_triangle_fan.c - flat versus smooth shading for GL_TRIANGLE_FAN.  Left half
- * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
- * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex i+2 (the last vertex of each triangle). Below, the same shape again with its vertices in reverse order (clockwise) and other colours.
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * shade_triangle_fan.c - flat versus smooth shading for GL_TRIANGLE_FAN.
+ * Left half glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives
+ * with a different colour at every vertex.  Flat shading takes the colour of
+ * the provoking vertex: vertex i+2 (the last vertex of each triangle).
+ * Below, the same shape again with its vertices in reverse order (clockwise)
+ * and other colours.  Unlit. OpenGL 1.5 section 2.14.7 (flatshading).
  */
 #include "common.h"
 

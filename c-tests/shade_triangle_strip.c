@@ -1,9 +1,9 @@
 /*
- * shade_triangle_strip.c - flat versus smooth shading for GL_TRIANGLE_STRIP.  Left half
- * glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives with a
- * different colour at every vertex.  Flat shading takes the colour of the
- * provoking vertex: vertex i+2 (the last vertex of each triangle).
- * Unlit.  OpenGL 1.5 section 2.14.7 (flatshading, table 2.12).
+ * shade_triangle_strip.c - flat versus smooth shading for GL_TRIANGLE_STRIP.
+ * Left half glShadeModel(GL_FLAT), right half GL_SMOOTH, the same primitives
+ * with a different colour at every vertex.  Flat shading takes the colour of
+ * the provoking vertex: vertex i+2 (the last vertex of each triangle).
+ * Unlit. OpenGL 1.5 section 2.14.7 (flatshading).
  */
 #include "common.h"
 

@@ -4,7 +4,7 @@
  * viewports: top with glOrtho (parallel projection: all cubes the same
  * size, no convergence), bottom with an asymmetric glFrustum (perspective:
  * far cubes smaller, the off-axis frustum shifts the view).
- * OpenGL 1.5 section 2.11.1 (Ortho, Frustum).
+ * OpenGL 1.5 section 2.11.2 (Ortho, Frustum).
  */
 #include "common.h"
 

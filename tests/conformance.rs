@@ -5,6 +5,11 @@
 //! Run: `cargo test --release --test conformance`. Output in `target/conformance/`:
 //! `index.html` (pictures and figures), `summary.md` (table, also printed), `img/`, `bin/`, `log/`.
 //!
+//! The library tested is `target/<profile>/deps/libgl_lite.so`, the copy `cargo test` has just
+//! built (cargo copies it up to `target/<profile>/` only on `cargo build`, so that copy may be
+//! stale); `target/<profile>/libgl_lite.so` is the fallback. Programs linked against it get a
+//! DT_RPATH to that directory, which wins over cargo's `LD_LIBRARY_PATH`.
+//!
 //! Environment:
 //! - `GL_LITE_CONFORMANCE_FILTER=substring`: only programs whose name contains it.
 //! - `GL_LITE_CONFORMANCE_DIR=path`: take the programs from there instead of `c-tests/`.

@@ -3,11 +3,14 @@
 //! for flat shading and the edge flags of section 2.6.2 for `GL_LINE`/`GL_POINT`
 //! polygon modes.
 //!
-//! The triangle order of quads, quad strips and polygons follows Mesa's draw
-//! module as observed on Mesa 22.3 llvmpipe, because the diagonal a quad is split
-//! along decides how smooth colours interpolate across it: quads split along
-//! 0-2 as (0,1,2) and (0,2,3); quad strip quad `i` along i-(i+3) as (i+2,i,i+3)
-//! and (i,i+1,i+3); polygons fan from vertex 0 as (i+1,i+2,0).
+//! The triangle order of quads, quad strips and polygons follows Mesa 22.3
+//! llvmpipe as observed, because the diagonal a quad is split along decides how
+//! smooth colours interpolate across it. Mesa has two paths: a batch that needs
+//! its primitive pipeline (some vertex must be clipped, two-sided lighting, or a
+//! non-fill polygon mode) splits quads along 1-3 as (0,1,3) and (1,2,3); any
+//! other batch goes straight to the rasterizer, which splits them along 0-2 as
+//! (0,1,2) and (0,2,3). Both paths split quad strip quad `i` along i-(i+3) as
+//! (i+2,i,i+3) and (i,i+1,i+3), and fan polygons from vertex 0 as (i+1,i+2,0).
 
 use super::types::Primitive;
 
@@ -22,13 +25,30 @@ pub enum Assembled {
     Triangle([usize; 3], usize, u8),
 }
 
+/// How quads are split into triangles (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QuadSplit {
+    /// Along the 0-2 diagonal (Mesa's direct path).
+    Diagonal02,
+    /// Along the 1-3 diagonal (Mesa's primitive-pipeline path).
+    Diagonal13,
+}
+
 /// Decomposes `n` vertices of `prim`. `edge(i)` is vertex i's edge flag (used for
 /// independent triangles, quads and polygons only, as the spec says).
-pub fn assemble(prim: Primitive, n: usize, edge: impl Fn(usize) -> bool, mut emit: impl FnMut(Assembled)) {
+pub fn assemble(
+    prim: Primitive,
+    n: usize,
+    split: QuadSplit,
+    edge: impl Fn(usize) -> bool,
+    mut emit: impl FnMut(Assembled),
+) {
     let ef = |i: usize, bit: u8| if edge(i) { bit } else { 0 };
     match prim {
         Primitive::Points => (0..n).for_each(|i| emit(Assembled::Point(i))),
-        Primitive::Lines => (0..n / 2).for_each(|i| emit(Assembled::Line(2 * i, 2 * i + 1, 2 * i + 1))),
+        Primitive::Lines => {
+            (0..n / 2).for_each(|i| emit(Assembled::Line(2 * i, 2 * i + 1, 2 * i + 1)))
+        }
         Primitive::LineStrip | Primitive::LineLoop => {
             if n >= 2 {
                 (0..n - 1).for_each(|i| emit(Assembled::Line(i, i + 1, i + 1)));
@@ -44,7 +64,11 @@ pub fn assemble(prim: Primitive, n: usize, edge: impl Fn(usize) -> bool, mut emi
         }),
         Primitive::TriangleStrip => {
             for i in 0..n.saturating_sub(2) {
-                let v = if i & 1 == 1 { [i + 1, i, i + 2] } else { [i, i + 1, i + 2] };
+                let v = if i & 1 == 1 {
+                    [i + 1, i, i + 2]
+                } else {
+                    [i, i + 1, i + 2]
+                };
                 emit(Assembled::Triangle(v, i + 2, 7));
             }
         }
@@ -56,8 +80,29 @@ pub fn assemble(prim: Primitive, n: usize, edge: impl Fn(usize) -> bool, mut emi
         Primitive::Quads => {
             for q in 0..n / 4 {
                 let i = 4 * q;
-                emit(Assembled::Triangle([i, i + 1, i + 2], i + 3, ef(i, 1) | ef(i + 1, 2)));
-                emit(Assembled::Triangle([i, i + 2, i + 3], i + 3, ef(i + 2, 2) | ef(i + 3, 4)));
+                if split == QuadSplit::Diagonal02 {
+                    emit(Assembled::Triangle(
+                        [i, i + 1, i + 2],
+                        i + 3,
+                        ef(i, 1) | ef(i + 1, 2),
+                    ));
+                    emit(Assembled::Triangle(
+                        [i, i + 2, i + 3],
+                        i + 3,
+                        ef(i + 2, 2) | ef(i + 3, 4),
+                    ));
+                } else {
+                    emit(Assembled::Triangle(
+                        [i, i + 1, i + 3],
+                        i + 3,
+                        ef(i, 1) | ef(i + 3, 4),
+                    ));
+                    emit(Assembled::Triangle(
+                        [i + 1, i + 2, i + 3],
+                        i + 3,
+                        ef(i + 1, 1) | ef(i + 2, 2),
+                    ));
+                }
             }
         }
         Primitive::QuadStrip => {
@@ -89,7 +134,7 @@ mod tests {
 
     fn collect(prim: Primitive, n: usize) -> Vec<Assembled> {
         let mut v = Vec::new();
-        assemble(prim, n, |_| true, |a| v.push(a));
+        assemble(prim, n, QuadSplit::Diagonal02, |_| true, |a| v.push(a));
         v
     }
 
@@ -97,11 +142,26 @@ mod tests {
     fn provoking_vertex_follows_table_2_2() {
         assert_eq!(collect(Primitive::Lines, 4)[1], Assembled::Line(2, 3, 3));
         assert_eq!(collect(Primitive::LineLoop, 3)[2], Assembled::Line(2, 0, 0));
-        assert!(matches!(collect(Primitive::TriangleStrip, 5)[1], Assembled::Triangle([2, 1, 3], 3, _)));
-        assert!(matches!(collect(Primitive::TriangleFan, 5)[2], Assembled::Triangle([0, 3, 4], 4, _)));
-        assert!(matches!(collect(Primitive::Quads, 4)[0], Assembled::Triangle(_, 3, _)));
-        assert!(matches!(collect(Primitive::QuadStrip, 6)[2], Assembled::Triangle(_, 5, _)));
-        assert!(matches!(collect(Primitive::Polygon, 5)[1], Assembled::Triangle(_, 0, _)));
+        assert!(matches!(
+            collect(Primitive::TriangleStrip, 5)[1],
+            Assembled::Triangle([2, 1, 3], 3, _)
+        ));
+        assert!(matches!(
+            collect(Primitive::TriangleFan, 5)[2],
+            Assembled::Triangle([0, 3, 4], 4, _)
+        ));
+        assert!(matches!(
+            collect(Primitive::Quads, 4)[0],
+            Assembled::Triangle(_, 3, _)
+        ));
+        assert!(matches!(
+            collect(Primitive::QuadStrip, 6)[2],
+            Assembled::Triangle(_, 5, _)
+        ));
+        assert!(matches!(
+            collect(Primitive::Polygon, 5)[1],
+            Assembled::Triangle(_, 0, _)
+        ));
     }
 
     #[test]
@@ -124,13 +184,17 @@ mod tests {
             })
             .sum();
         assert_eq!(edges, 5);
-        let quad_edges: u32 = collect(Primitive::Quads, 4)
-            .iter()
-            .map(|t| match t {
-                Assembled::Triangle(_, _, f) => f.count_ones(),
-                _ => 0,
-            })
-            .sum();
-        assert_eq!(quad_edges, 4);
+        for split in [QuadSplit::Diagonal02, QuadSplit::Diagonal13] {
+            let mut tris = Vec::new();
+            assemble(Primitive::Quads, 4, split, |_| true, |a| tris.push(a));
+            let quad_edges: u32 = tris
+                .iter()
+                .map(|t| match t {
+                    Assembled::Triangle(_, _, f) => f.count_ones(),
+                    _ => 0,
+                })
+                .sum();
+            assert_eq!(quad_edges, 4);
+        }
     }
 }

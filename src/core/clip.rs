@@ -106,8 +106,17 @@ impl Polygon {
 /// Clips a triangle (Sutherland-Hodgman over each active plane the triangle
 /// crosses). Returns `None` when nothing is left. `edge_flags` bit k is the flag of
 /// the edge from `tri[k]`; edges created along a clip plane are not boundary edges.
-pub fn clip_triangle(planes: &ClipPlanes, tri: [&ClipVertex; 3], edge_flags: u8, out: &mut Polygon) -> bool {
-    let codes = [planes.outcode(tri[0]), planes.outcode(tri[1]), planes.outcode(tri[2])];
+pub fn clip_triangle(
+    planes: &ClipPlanes,
+    tri: [&ClipVertex; 3],
+    edge_flags: u8,
+    out: &mut Polygon,
+) -> bool {
+    let codes = [
+        planes.outcode(tri[0]),
+        planes.outcode(tri[1]),
+        planes.outcode(tri[2]),
+    ];
     if codes[0] & codes[1] & codes[2] != 0 {
         return false;
     }
@@ -140,7 +149,11 @@ pub fn clip_triangle(planes: &ClipPlanes, tri: [&ClipVertex; 3], edge_flags: u8,
             }
             if a_in != b_in {
                 // Interpolate from the inside vertex toward the outside one.
-                let v = if a_in { a.lerp(b, da / (da - db)) } else { b.lerp(a, db / (db - da)) };
+                let v = if a_in {
+                    a.lerp(b, da / (da - db))
+                } else {
+                    b.lerp(a, db / (db - da))
+                };
                 // Entering the inside: the new vertex starts the remainder of the
                 // original edge; leaving: it starts an edge along the clip plane.
                 push(out, v, if a_in { false } else { tmp.edges[i] });
@@ -162,7 +175,11 @@ fn push(p: &mut Polygon, v: ClipVertex, edge: bool) {
 }
 
 /// Clips a line segment; returns the (possibly shortened) endpoints.
-pub fn clip_line(planes: &ClipPlanes, a: &ClipVertex, b: &ClipVertex) -> Option<(ClipVertex, ClipVertex)> {
+pub fn clip_line(
+    planes: &ClipPlanes,
+    a: &ClipVertex,
+    b: &ClipVertex,
+) -> Option<(ClipVertex, ClipVertex)> {
     let (ca, cb) = (planes.outcode(a), planes.outcode(b));
     if ca & cb != 0 {
         return None;
@@ -200,24 +217,48 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex { clip: Vec4::new(x, y, z, w), attrs: [Vec4::ZERO; NUM_ATTRS], dist: [0.0; MAX_CLIP_PLANES] }
+        ClipVertex {
+            clip: Vec4::new(x, y, z, w),
+            attrs: [Vec4::ZERO; NUM_ATTRS],
+            dist: [0.0; MAX_CLIP_PLANES],
+        }
     }
 
-    const PLANES: ClipPlanes = ClipPlanes { guard_x: 1.0, guard_y: 1.0, user_mask: 0 };
+    const PLANES: ClipPlanes = ClipPlanes {
+        guard_x: 1.0,
+        guard_y: 1.0,
+        user_mask: 0,
+    };
 
     #[test]
     fn triangle_inside_is_untouched() {
-        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
-        let (a, b, c) = (v(0.0, 0.0, 0.0, 1.0), v(0.5, 0.0, 0.0, 1.0), v(0.0, 0.5, 0.0, 1.0));
+        let mut p = Polygon {
+            verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY],
+            edges: [false; MAX_POLY],
+            len: 0,
+        };
+        let (a, b, c) = (
+            v(0.0, 0.0, 0.0, 1.0),
+            v(0.5, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        );
         assert!(clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
         assert_eq!(p.len, 3);
     }
 
     #[test]
     fn triangle_crossing_near_plane_stays_in_front_of_it() {
-        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
+        let mut p = Polygon {
+            verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY],
+            edges: [false; MAX_POLY],
+            len: 0,
+        };
         // One vertex behind the eye (w < 0).
-        let (a, b, c) = (v(0.0, 0.0, 0.5, 1.0), v(0.5, 0.0, 0.5, 1.0), v(0.0, 0.5, -3.0, -1.0));
+        let (a, b, c) = (
+            v(0.0, 0.0, 0.5, 1.0),
+            v(0.5, 0.0, 0.5, 1.0),
+            v(0.0, 0.5, -3.0, -1.0),
+        );
         assert!(clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
         assert_eq!(p.len, 4);
         for cv in p.vertices() {
@@ -228,15 +269,31 @@ mod tests {
 
     #[test]
     fn triangle_behind_the_eye_is_rejected() {
-        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
-        let (a, b, c) = (v(0.0, 0.0, 2.0, -1.0), v(0.5, 0.0, 2.0, -1.0), v(0.0, 0.5, 2.0, -1.0));
+        let mut p = Polygon {
+            verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY],
+            edges: [false; MAX_POLY],
+            len: 0,
+        };
+        let (a, b, c) = (
+            v(0.0, 0.0, 2.0, -1.0),
+            v(0.5, 0.0, 2.0, -1.0),
+            v(0.0, 0.5, 2.0, -1.0),
+        );
         assert!(!clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
     }
 
     #[test]
     fn nan_vertex_is_clipped_away() {
-        let mut p = Polygon { verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
-        let (a, b, c) = (v(f32::NAN, 0.0, 0.0, 1.0), v(f32::NAN, 0.0, 0.0, 1.0), v(f32::NAN, 0.5, 0.0, 1.0));
+        let mut p = Polygon {
+            verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY],
+            edges: [false; MAX_POLY],
+            len: 0,
+        };
+        let (a, b, c) = (
+            v(f32::NAN, 0.0, 0.0, 1.0),
+            v(f32::NAN, 0.0, 0.0, 1.0),
+            v(f32::NAN, 0.5, 0.0, 1.0),
+        );
         assert!(!clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
     }
 

@@ -11,7 +11,9 @@ use super::clip::MAX_CLIP_PLANES;
 use super::error::{GlError, GlResult};
 use super::light::{LightParam, LightingState, MaterialParam, MAX_LIGHTS};
 use super::lighting::compiled::{CompiledLighting, Scratch};
-use super::matrix::{self, MatrixStack, MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH, TEXTURE_STACK_DEPTH};
+use super::matrix::{
+    self, MatrixStack, MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH, TEXTURE_STACK_DEPTH,
+};
 use super::pipeline::PipelineBuffers;
 use super::types::*;
 use crate::raster::framebuffer::Framebuffer;
@@ -109,7 +111,14 @@ pub struct PixelStore {
 
 impl Default for PixelStore {
     fn default() -> Self {
-        PixelStore { alignment: 4, row_length: 0, skip_rows: 0, skip_pixels: 0, swap_bytes: false, lsb_first: false }
+        PixelStore {
+            alignment: 4,
+            row_length: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+            swap_bytes: false,
+            lsb_first: false,
+        }
     }
 }
 
@@ -148,12 +157,24 @@ impl Context {
     /// A context with the spec's initial state and a framebuffer of the given size.
     pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
         Context {
-            current: Current { color: Vec4::ONE, normal: Vec3::Z, texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0), edge_flag: true },
+            current: Current {
+                color: Vec4::ONE,
+                normal: Vec3::Z,
+                texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+                edge_flag: true,
+            },
             matrix_mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(PROJECTION_STACK_DEPTH),
             texture: MatrixStack::new(TEXTURE_STACK_DEPTH),
-            viewport: Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 },
+            viewport: Viewport {
+                x: 0,
+                y: 0,
+                width,
+                height,
+                near: 0.0,
+                far: 1.0,
+            },
             lighting: LightingState::default(),
             compiled: None,
             lighting_path: LightingPath::Compiled,
@@ -263,7 +284,9 @@ impl Context {
     fn track_current_color(&mut self) {
         let cm = self.lighting.color_material;
         if cm.enabled {
-            self.lighting.materials.apply_color(cm.face, cm.mode, self.current.color);
+            self.lighting
+                .materials
+                .apply_color(cm.face, cm.mode, self.current.color);
         }
     }
 
@@ -347,7 +370,10 @@ impl Context {
 
     /// The hint mode of `target` (`GL_DONT_CARE` initially).
     pub fn hint(&self, target: u32) -> u32 {
-        self.hints.iter().find(|h| h.0 == target).map_or(0x1100, |h| h.1)
+        self.hints
+            .iter()
+            .find(|h| h.0 == target)
+            .map_or(0x1100, |h| h.1)
     }
 
     // ---- matrices (section 2.11) ----
@@ -441,7 +467,8 @@ impl Context {
     pub fn vertex(&mut self, p: Vec4) {
         if self.open.is_some() {
             let c = self.current;
-            self.batch.push(p, c.normal, c.color, c.texcoord, c.edge_flag);
+            self.batch
+                .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
         }
     }
 
@@ -472,7 +499,12 @@ impl Context {
     /// The viewport rectangle clipped to the framebuffer.
     pub fn viewport_rect(&self) -> Rect {
         let v = &self.viewport;
-        Rect { x0: v.x, y0: v.y, x1: v.x.saturating_add(v.width), y1: v.y.saturating_add(v.height) }
-            .intersect(&self.fb.bounds())
+        Rect {
+            x0: v.x,
+            y0: v.y,
+            x1: v.x.saturating_add(v.width),
+            y1: v.y.saturating_add(v.height),
+        }
+        .intersect(&self.fb.bounds())
     }
 }

@@ -33,7 +33,11 @@ pub struct Light {
 impl Light {
     /// Defaults of table 2.10: light 0 is white in diffuse and specular, others black.
     pub fn new(index: usize) -> Self {
-        let white = if index == 0 { Vec4::ONE } else { Vec4::new(0.0, 0.0, 0.0, 1.0) };
+        let white = if index == 0 {
+            Vec4::ONE
+        } else {
+            Vec4::new(0.0, 0.0, 0.0, 1.0)
+        };
         Light {
             enabled: false,
             ambient: Vec4::new(0.0, 0.0, 0.0, 1.0),
@@ -290,7 +294,10 @@ mod tests {
     #[test]
     fn cutoff_out_of_range_is_invalid_value_and_keeps_state() {
         let mut l = Light::new(0);
-        assert_eq!(l.set(LightParam::SpotCutoff(91.0), &Mat4::IDENTITY), Err(GlError::InvalidValue));
+        assert_eq!(
+            l.set(LightParam::SpotCutoff(91.0), &Mat4::IDENTITY),
+            Err(GlError::InvalidValue)
+        );
         assert_eq!(l.spot_cutoff, 180.0);
         assert!(l.set(LightParam::SpotCutoff(90.0), &Mat4::IDENTITY).is_ok());
     }
@@ -298,17 +305,23 @@ mod tests {
     #[test]
     fn nan_attenuation_is_rejected() {
         let mut l = Light::new(1);
-        assert!(l.set(LightParam::LinearAttenuation(f32::NAN), &Mat4::IDENTITY).is_err());
-        assert!(l.set(LightParam::LinearAttenuation(-1.0), &Mat4::IDENTITY).is_err());
+        assert!(l
+            .set(LightParam::LinearAttenuation(f32::NAN), &Mat4::IDENTITY)
+            .is_err());
+        assert!(l
+            .set(LightParam::LinearAttenuation(-1.0), &Mat4::IDENTITY)
+            .is_err());
     }
 
     #[test]
     fn position_is_transformed_by_modelview_at_call_time() {
         let mut l = Light::new(0);
         let mv = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
-        l.set(LightParam::Position(Vec4::new(0.0, 0.0, 0.0, 1.0)), &mv).unwrap();
+        l.set(LightParam::Position(Vec4::new(0.0, 0.0, 0.0, 1.0)), &mv)
+            .unwrap();
         assert_eq!(l.position, Vec4::new(1.0, 2.0, 3.0, 1.0));
-        l.set(LightParam::SpotDirection(Vec3::new(0.0, 0.0, -1.0)), &mv).unwrap();
+        l.set(LightParam::SpotDirection(Vec3::new(0.0, 0.0, -1.0)), &mv)
+            .unwrap();
         assert_eq!(l.spot_direction, Vec3::new(0.0, 0.0, -1.0));
     }
 }

@@ -8,8 +8,10 @@
 //! buffers that live in the context and are reused across batches (no
 //! per-vertex allocation).
 
-use super::assemble::{assemble, Assembled};
-use super::clip::{clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY, NUM_ATTRS};
+use super::assemble::{assemble, Assembled, QuadSplit};
+use super::clip::{
+    clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY, NUM_ATTRS,
+};
 use super::context::{Context, LightingPath};
 use super::light::Materials;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
@@ -49,7 +51,10 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         light(ctx, &mut pipe);
     } else {
         pipe.front.clear();
-        pipe.front.extend(ctx.batch.colors.iter().map(|c| LitColor { primary: clamp01(*c), secondary: Vec4::ZERO }));
+        pipe.front.extend(ctx.batch.colors.iter().map(|c| LitColor {
+            primary: clamp01(*c),
+            secondary: Vec4::ZERO,
+        }));
     }
     user_clip_distances(ctx, &mut pipe);
     rasterize(ctx, &pipe, prim);
@@ -61,8 +66,12 @@ fn transform(ctx: &Context, pipe: &mut PipelineBuffers) {
     let proj = *ctx.projection.top();
     pipe.eye.clear();
     pipe.eye.extend(ctx.batch.positions.iter().map(|p| mv * *p));
+    // Clip coordinates from the combined matrix, as Mesa's fixed-function
+    // vertex program computes them (the rounding matters to depth ties).
+    let mvp = proj * mv;
     pipe.clip.clear();
-    pipe.clip.extend(pipe.eye.iter().map(|e| proj * *e));
+    pipe.clip
+        .extend(ctx.batch.positions.iter().map(|p| mvp * *p));
 }
 
 /// Section 2.11.3: normals by the inverse transpose of the modelview's upper 3x3,
@@ -73,14 +82,21 @@ fn transform_normals(ctx: &Context, pipe: &mut PipelineBuffers) {
     let m = Mat3::from_mat4(inv).transpose();
     pipe.normals.clear();
     if ctx.normalize {
-        pipe.normals.extend(ctx.batch.normals.iter().map(|n| normalize_or_zero(m * *n)));
+        pipe.normals
+            .extend(ctx.batch.normals.iter().map(|n| normalize_or_zero(m * *n)));
     } else if ctx.rescale_normal {
         let row = inv.row(2).truncate();
         let len = row.length();
-        let f = if len > 0.0 && len.is_finite() { 1.0 / len } else { 1.0 };
-        pipe.normals.extend(ctx.batch.normals.iter().map(|n| (m * *n) * f));
+        let f = if len > 0.0 && len.is_finite() {
+            1.0 / len
+        } else {
+            1.0
+        };
+        pipe.normals
+            .extend(ctx.batch.normals.iter().map(|n| (m * *n) * f));
     } else {
-        pipe.normals.extend(ctx.batch.normals.iter().map(|n| m * *n));
+        pipe.normals
+            .extend(ctx.batch.normals.iter().map(|n| m * *n));
     }
 }
 
@@ -89,14 +105,30 @@ fn light(ctx: &mut Context, pipe: &mut PipelineBuffers) {
     let n = ctx.batch.len();
     let two_side = ctx.lighting().model.two_side;
     pipe.front.clear();
-    pipe.front.resize(n, LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO });
+    pipe.front.resize(
+        n,
+        LitColor {
+            primary: Vec4::ZERO,
+            secondary: Vec4::ZERO,
+        },
+    );
     pipe.back.clear();
     if two_side {
-        pipe.back.resize(n, LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO });
+        pipe.back.resize(
+            n,
+            LitColor {
+                primary: Vec4::ZERO,
+                secondary: Vec4::ZERO,
+            },
+        );
     }
     // Replay the batch's glMaterial events from the materials at glBegin.
     let events = std::mem::take(&mut ctx.batch.material_events);
-    let mut mats = if events.is_empty() { ctx.lighting().materials } else { ctx.batch.start_materials };
+    let mut mats = if events.is_empty() {
+        ctx.lighting().materials
+    } else {
+        ctx.batch.start_materials
+    };
     let mut start = 0;
     let mut ev = events.iter().peekable();
     while start < n {
@@ -110,7 +142,14 @@ fn light(ctx: &mut Context, pipe: &mut PipelineBuffers) {
     ctx.batch.material_events = events;
 }
 
-fn light_segment(ctx: &mut Context, pipe: &mut PipelineBuffers, mats: &Materials, s: usize, e: usize, two_side: bool) {
+fn light_segment(
+    ctx: &mut Context,
+    pipe: &mut PipelineBuffers,
+    mats: &Materials,
+    s: usize,
+    e: usize,
+    two_side: bool,
+) {
     if s >= e {
         return;
     }
@@ -122,9 +161,25 @@ fn light_segment(ctx: &mut Context, pipe: &mut PipelineBuffers, mats: &Materials
         LightingPath::Compiled => {
             let compiled = ctx.compiled.as_ref().expect("compiled above");
             let scratch = &mut ctx.scratch;
-            compiled.run(&mats.front, false, eye, normals, colors, scratch, &mut pipe.front[s..e]);
+            compiled.run(
+                &mats.front,
+                false,
+                eye,
+                normals,
+                colors,
+                scratch,
+                &mut pipe.front[s..e],
+            );
             if two_side {
-                compiled.run(&mats.back, true, eye, normals, colors, scratch, &mut pipe.back[s..e]);
+                compiled.run(
+                    &mats.back,
+                    true,
+                    eye,
+                    normals,
+                    colors,
+                    scratch,
+                    &mut pipe.back[s..e],
+                );
             }
         }
         LightingPath::General => {
@@ -135,9 +190,11 @@ fn light_segment(ctx: &mut Context, pipe: &mut PipelineBuffers, mats: &Materials
                 if cm.enabled {
                     m.apply_color(cm.face, cm.mode, colors[i]);
                 }
-                pipe.front[s + i] = general::light_vertex(&st.lights, &st.model, &m.front, eye[i], normals[i]);
+                pipe.front[s + i] =
+                    general::light_vertex(&st.lights, &st.model, &m.front, eye[i], normals[i]);
                 if two_side {
-                    pipe.back[s + i] = general::light_vertex(&st.lights, &st.model, &m.back, eye[i], -normals[i]);
+                    pipe.back[s + i] =
+                        general::light_vertex(&st.lights, &st.model, &m.back, eye[i], -normals[i]);
                 }
             }
         }
@@ -215,12 +272,19 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
         guard_y: (GUARD_BAND_PIXELS / (vp.height.max(1) as f32 * 0.5)).max(1.0),
         user_mask: ctx.clip_enabled,
     };
+    // Points and lines are clipped to the exact view volume (as Mesa's draw module does).
+    let exact = ClipPlanes {
+        guard_x: 1.0,
+        guard_y: 1.0,
+        user_mask: ctx.clip_enabled,
+    };
     let map = WindowMap::new(ctx);
     let rect = ctx.viewport_rect();
     let lit = ctx.lighting().enabled;
     let two_side = lit && ctx.lighting().model.two_side;
     let ops = FragmentOps {
-        depth_func: (ctx.fragment.depth_test && ctx.fb.has_depth()).then_some(ctx.fragment.depth_func),
+        depth_func: (ctx.fragment.depth_test && ctx.fb.has_depth())
+            .then_some(ctx.fragment.depth_func),
         depth_write: ctx.fragment.depth_mask,
         color_mask: ctx.fragment.color_mask,
         color_sum: lit && ctx.lighting().model.separate_specular,
@@ -228,13 +292,42 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
     let raster = ctx.raster;
     let flat = raster.shade_model == ShadeModel::Flat;
     let batch = &ctx.batch;
+    // Mesa's primitive pipeline (and with it its quad split) is engaged for a
+    // batch when any vertex lies outside the view volume (no guard band there),
+    // for two-sided lighting and for non-fill polygon modes.
+    let split = if prim == Primitive::Quads {
+        let needs_pipeline = two_side
+            || raster.polygon_mode_front != PolygonMode::Fill
+            || raster.polygon_mode_back != PolygonMode::Fill
+            || (0..batch.len()).any(|i| {
+                let v = ClipVertex {
+                    clip: pipe.clip[i],
+                    attrs: [Vec4::ZERO; NUM_ATTRS],
+                    dist: pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]),
+                };
+                exact.outcode(&v) != 0
+            });
+        if needs_pipeline {
+            QuadSplit::Diagonal13
+        } else {
+            QuadSplit::Diagonal02
+        }
+    } else {
+        QuadSplit::Diagonal02
+    };
     let fb = &mut ctx.fb;
     let clip_vertex = |i: usize| {
         let f = pipe.front[i];
         let b = if two_side { pipe.back[i] } else { f };
         ClipVertex {
             clip: pipe.clip[i],
-            attrs: [f.primary, f.secondary, b.primary, b.secondary, batch.texcoords[i]],
+            attrs: [
+                f.primary,
+                f.secondary,
+                b.primary,
+                b.secondary,
+                batch.texcoords[i],
+            ],
             dist: pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]),
         }
     };
@@ -243,104 +336,149 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
         edges: [false; MAX_POLY],
         len: 0,
     };
-    let mut wins = [Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: [Vec4::ZERO; NUM_ATTRS] }; MAX_POLY];
-    assemble(prim, batch.len(), |i| batch.edge_flags[i], |a| match a {
-        Assembled::Point(i) => {
-            let v = clip_vertex(i);
-            if !v.clip.is_finite() || planes.outcode(&v) != 0 {
-                return;
-            }
-            let (pos, inv_w) = map.map(v.clip);
-            let w = Win { pos, inv_w, attrs: v.attrs }.for_face(false);
-            draw_point(fb, &ops, rect, &w, raster.point_size);
-        }
-        Assembled::Line(i, j, p) => {
-            let (a, b) = (clip_vertex(i), clip_vertex(j));
-            if !a.clip.is_finite() || !b.clip.is_finite() {
-                return;
-            }
-            let Some((a, b)) = clip_line(&planes, &a, &b) else { return };
-            let to_win = |v: &ClipVertex| {
-                let (pos, inv_w) = map.map(v.clip);
-                Win { pos, inv_w, attrs: v.attrs }.for_face(false)
-            };
-            let shading = if flat {
-                Shading::Flat { color: pipe.front[p].primary, spec: pipe.front[p].secondary }
-            } else {
-                Shading::Smooth
-            };
-            draw_line(fb, &ops, rect, &to_win(&a), &to_win(&b), raster.line_width, shading);
-        }
-        Assembled::Triangle(t, p, edges) => {
-            let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
-            if v.iter().any(|v| !v.clip.is_finite()) {
-                return;
-            }
-            if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
-                return;
-            }
-            let len = poly.len;
-            for k in 0..len {
-                let (pos, inv_w) = map.map(poly.verts[k].clip);
-                wins[k] = Win { pos, inv_w, attrs: poly.verts[k].attrs };
-            }
-            // Facing in window space (section 3.5.1): the sign of the polygon's area.
-            let mut area = 0.0f32;
-            for k in 0..len {
-                let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
-                area += a.x * b.y - b.x * a.y;
-            }
-            if area == 0.0 || !area.is_finite() {
-                return;
-            }
-            let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
-            if raster.cull_enabled {
-                let culled = match raster.cull_face {
-                    Face::Front => front,
-                    Face::Back => !front,
-                    Face::FrontAndBack => true,
-                };
-                if culled {
+    let mut wins = [Win {
+        pos: Vec3::ZERO,
+        inv_w: 0.0,
+        attrs: [Vec4::ZERO; NUM_ATTRS],
+    }; MAX_POLY];
+    assemble(
+        prim,
+        batch.len(),
+        split,
+        |i| batch.edge_flags[i],
+        |a| match a {
+            Assembled::Point(i) => {
+                let v = clip_vertex(i);
+                if !v.clip.is_finite() || exact.outcode(&v) != 0 {
                     return;
                 }
+                let (pos, inv_w) = map.map(v.clip);
+                let w = Win {
+                    pos,
+                    inv_w,
+                    attrs: v.attrs,
+                }
+                .for_face(false);
+                draw_point(fb, &ops, rect, &w, raster.point_size);
             }
-            let back = two_side && !front;
-            let shading = if flat {
-                let c = if back { pipe.back[p] } else { pipe.front[p] };
-                Shading::Flat { color: c.primary, spec: c.secondary }
-            } else {
-                Shading::Smooth
-            };
-            let mode = if front { raster.polygon_mode_front } else { raster.polygon_mode_back };
-            match mode {
-                PolygonMode::Fill => {
-                    let w0 = wins[0].for_face(back);
-                    for k in 1..len - 1 {
-                        let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
-                        draw_triangle(fb, &ops, rect, [&w0, &w1, &w2], shading);
+            Assembled::Line(i, j, p) => {
+                let (a, b) = (clip_vertex(i), clip_vertex(j));
+                if !a.clip.is_finite() || !b.clip.is_finite() {
+                    return;
+                }
+                let Some((a, b)) = clip_line(&exact, &a, &b) else {
+                    return;
+                };
+                let to_win = |v: &ClipVertex| {
+                    let (pos, inv_w) = map.map(v.clip);
+                    Win {
+                        pos,
+                        inv_w,
+                        attrs: v.attrs,
+                    }
+                    .for_face(false)
+                };
+                let shading = if flat {
+                    Shading::Flat {
+                        color: pipe.front[p].primary,
+                        spec: pipe.front[p].secondary,
+                    }
+                } else {
+                    Shading::Smooth
+                };
+                draw_line(
+                    fb,
+                    &ops,
+                    rect,
+                    &to_win(&a),
+                    &to_win(&b),
+                    raster.line_width,
+                    shading,
+                );
+            }
+            Assembled::Triangle(t, p, edges) => {
+                let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
+                if v.iter().any(|v| !v.clip.is_finite()) {
+                    return;
+                }
+                if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
+                    return;
+                }
+                let len = poly.len;
+                for k in 0..len {
+                    let (pos, inv_w) = map.map(poly.verts[k].clip);
+                    wins[k] = Win {
+                        pos,
+                        inv_w,
+                        attrs: poly.verts[k].attrs,
+                    };
+                }
+                // Facing in window space (section 3.5.1): the sign of the polygon's area.
+                let mut area = 0.0f32;
+                for k in 0..len {
+                    let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
+                    area += a.x * b.y - b.x * a.y;
+                }
+                if area == 0.0 || !area.is_finite() {
+                    return;
+                }
+                let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
+                if raster.cull_enabled {
+                    let culled = match raster.cull_face {
+                        Face::Front => front,
+                        Face::Back => !front,
+                        Face::FrontAndBack => true,
+                    };
+                    if culled {
+                        return;
                     }
                 }
-                PolygonMode::Line => {
-                    for k in 0..len {
-                        if poly.edges[k] {
-                            let (a, b) = (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
-                            draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading);
+                let back = two_side && !front;
+                let shading = if flat {
+                    let c = if back { pipe.back[p] } else { pipe.front[p] };
+                    Shading::Flat {
+                        color: c.primary,
+                        spec: c.secondary,
+                    }
+                } else {
+                    Shading::Smooth
+                };
+                let mode = if front {
+                    raster.polygon_mode_front
+                } else {
+                    raster.polygon_mode_back
+                };
+                match mode {
+                    PolygonMode::Fill => {
+                        let w0 = wins[0].for_face(back);
+                        for k in 1..len - 1 {
+                            let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
+                            draw_triangle(fb, &ops, rect, [&w0, &w1, &w2], shading);
                         }
                     }
-                }
-                PolygonMode::Point => {
-                    for k in 0..len {
-                        if poly.edges[k] {
-                            let mut w = wins[k].for_face(back);
-                            if let Shading::Flat { color, spec } = shading {
-                                w.color = color;
-                                w.spec = spec;
+                    PolygonMode::Line => {
+                        for k in 0..len {
+                            if poly.edges[k] {
+                                let (a, b) =
+                                    (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
+                                draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading);
                             }
-                            draw_point(fb, &ops, rect, &w, raster.point_size);
+                        }
+                    }
+                    PolygonMode::Point => {
+                        for k in 0..len {
+                            if poly.edges[k] {
+                                let mut w = wins[k].for_face(back);
+                                if let Shading::Flat { color, spec } = shading {
+                                    w.color = color;
+                                    w.spec = spec;
+                                }
+                                draw_point(fb, &ops, rect, &w, raster.point_size);
+                            }
                         }
                     }
                 }
             }
-        }
-    });
+        },
+    );
 }

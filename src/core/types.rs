@@ -70,8 +70,18 @@ impl CompareFunc {
     /// Maps `GL_NEVER` (0x0200) .. `GL_ALWAYS` (0x0207).
     pub fn from_gl(v: u32) -> Option<Self> {
         use CompareFunc::*;
-        let all = [Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always];
-        v.checked_sub(0x0200).and_then(|i| all.get(i as usize).copied())
+        let all = [
+            Never,
+            Less,
+            Equal,
+            LessEqual,
+            Greater,
+            NotEqual,
+            GreaterEqual,
+            Always,
+        ];
+        v.checked_sub(0x0200)
+            .and_then(|i| all.get(i as usize).copied())
     }
 
     pub fn to_gl(self) -> u32 {

@@ -26,7 +26,9 @@ pub(crate) fn set_current(p: *mut OsContext) {
 
 fn debug_enabled() -> bool {
     static DEBUG: OnceLock<bool> = OnceLock::new();
-    *DEBUG.get_or_init(|| std::env::var_os("GL_LITE_DEBUG").is_some_and(|v| !v.is_empty() && v != "0"))
+    *DEBUG.get_or_init(|| {
+        std::env::var_os("GL_LITE_DEBUG").is_some_and(|v| !v.is_empty() && v != "0")
+    })
 }
 
 /// Records `e` on `ctx`, printing it with `name` when `GL_LITE_DEBUG` is set.
@@ -38,7 +40,10 @@ pub(crate) fn raise(ctx: &mut Context, name: &str, e: GlError) {
 }
 
 /// Runs `f` on the current OSMesa context (binding information included).
-pub(crate) fn with_os<R: Default>(name: &str, f: impl FnOnce(&mut OsContext) -> Result<R, GlError>) -> R {
+pub(crate) fn with_os<R: Default>(
+    name: &str,
+    f: impl FnOnce(&mut OsContext) -> Result<R, GlError>,
+) -> R {
     let p = current_ptr();
     if p.is_null() {
         return R::default();
@@ -62,13 +67,19 @@ pub(crate) fn with_os<R: Default>(name: &str, f: impl FnOnce(&mut OsContext) -> 
 
 /// Runs `f` on the current GL context. Allowed between `glBegin` and `glEnd`.
 #[inline]
-pub(crate) fn with_ctx<R: Default>(name: &str, f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
+pub(crate) fn with_ctx<R: Default>(
+    name: &str,
+    f: impl FnOnce(&mut Context) -> Result<R, GlError>,
+) -> R {
     with_os(name, |os| f(&mut os.gl))
 }
 
 /// Runs `f` on the current GL context; `GL_INVALID_OPERATION` between `glBegin` and `glEnd`.
 #[inline]
-pub(crate) fn outside<R: Default>(name: &str, f: impl FnOnce(&mut Context) -> Result<R, GlError>) -> R {
+pub(crate) fn outside<R: Default>(
+    name: &str,
+    f: impl FnOnce(&mut Context) -> Result<R, GlError>,
+) -> R {
     with_os(name, |os| {
         if os.gl.in_begin_end() {
             return Err(GlError::InvalidOperation);

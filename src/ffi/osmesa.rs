@@ -78,33 +78,66 @@ impl OsContext {
             return;
         }
         let bpp = self.bytes_per_pixel();
-        let row_len = if self.row_length > 0 { self.row_length } else { self.width } as usize;
+        let row_len = if self.row_length > 0 {
+            self.row_length
+        } else {
+            self.width
+        } as usize;
         let total = row_len * self.height as usize * bpp;
         // SAFETY: OSMesaMakeCurrent's contract: the client buffer holds at least
         // row_length (or width) * height pixels of this format and outlives the binding.
         let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer, total) };
         for y in 0..h as usize {
             let src = &fb.color[y * fb.width as usize..y * fb.width as usize + w as usize];
-            let dy = if self.y_up { y } else { self.height as usize - 1 - y };
+            let dy = if self.y_up {
+                y
+            } else {
+                self.height as usize - 1 - y
+            };
             let row = &mut dst[dy * row_len * bpp..dy * row_len * bpp + w as usize * bpp];
             match self.format {
-                OSMESA_BGRA => row.chunks_exact_mut(4).zip(src).for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0], s[3]])),
-                OSMESA_ARGB => row.chunks_exact_mut(4).zip(src).for_each(|(d, s)| d.copy_from_slice(&[s[3], s[0], s[1], s[2]])),
-                OSMESA_RGB => row.chunks_exact_mut(3).zip(src).for_each(|(d, s)| d.copy_from_slice(&s[..3])),
-                OSMESA_BGR => row.chunks_exact_mut(3).zip(src).for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0]])),
+                OSMESA_BGRA => row
+                    .chunks_exact_mut(4)
+                    .zip(src)
+                    .for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0], s[3]])),
+                OSMESA_ARGB => row
+                    .chunks_exact_mut(4)
+                    .zip(src)
+                    .for_each(|(d, s)| d.copy_from_slice(&[s[3], s[0], s[1], s[2]])),
+                OSMESA_RGB => row
+                    .chunks_exact_mut(3)
+                    .zip(src)
+                    .for_each(|(d, s)| d.copy_from_slice(&s[..3])),
+                OSMESA_BGR => row
+                    .chunks_exact_mut(3)
+                    .zip(src)
+                    .for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0]])),
                 OSMESA_RGB_565 => row.chunks_exact_mut(2).zip(src).for_each(|(d, s)| {
-                    let v = ((s[0] as u16 >> 3) << 11) | ((s[1] as u16 >> 2) << 5) | (s[2] as u16 >> 3);
+                    let v =
+                        ((s[0] as u16 >> 3) << 11) | ((s[1] as u16 >> 2) << 5) | (s[2] as u16 >> 3);
                     d.copy_from_slice(&v.to_ne_bytes())
                 }),
-                _ => row.chunks_exact_mut(4).zip(src).for_each(|(d, s)| d.copy_from_slice(s)),
+                _ => row
+                    .chunks_exact_mut(4)
+                    .zip(src)
+                    .for_each(|(d, s)| d.copy_from_slice(s)),
             }
         }
     }
 }
 
-fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSMesaContext) -> OSMesaContext {
+fn create(
+    format: GLenum,
+    depth: GLint,
+    stencil: GLint,
+    accum: GLint,
+    share: OSMesaContext,
+) -> OSMesaContext {
     let _ = share;
-    if !matches!(format, OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565) {
+    if !matches!(
+        format,
+        OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
+    ) {
         return std::ptr::null_mut();
     }
     let depth_bits = match depth {
@@ -154,7 +187,10 @@ pub extern "C" fn OSMesaCreateContextExt(
 /// # Safety
 /// `attrib_list` must be null or a zero-terminated array of pairs.
 #[no_mangle]
-pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const GLint, sharelist: OSMesaContext) -> OSMesaContext {
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attrib_list: *const GLint,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
     let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 24, 8, 0);
     if !attrib_list.is_null() {
         let mut i = 0;
@@ -227,7 +263,13 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         OSMESA_RGB_565 => type_ == GL_UNSIGNED_SHORT_5_6_5,
         _ => type_ == GL_UNSIGNED_BYTE,
     };
-    if buffer.is_null() || !type_ok || width < 1 || height < 1 || width > MAX_VIEWPORT_DIM || height > MAX_VIEWPORT_DIM {
+    if buffer.is_null()
+        || !type_ok
+        || width < 1
+        || height < 1
+        || width > MAX_VIEWPORT_DIM
+        || height > MAX_VIEWPORT_DIM
+    {
         return GL_FALSE;
     }
     os.buffer = buffer as *mut u8;
@@ -259,7 +301,11 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     match pname {
         OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value,
         OSMESA_Y_UP => os.y_up = value != 0,
-        _ => super::current::raise(&mut os.gl, "OSMesaPixelStore", crate::core::GlError::InvalidEnum),
+        _ => super::current::raise(
+            &mut os.gl,
+            "OSMesaPixelStore",
+            crate::core::GlError::InvalidEnum,
+        ),
     }
 }
 
@@ -285,7 +331,11 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
         OSMESA_STENCIL_BITS => os.stencil_bits,
         OSMESA_ACCUM_BITS => os.accum_bits,
         _ => {
-            super::current::raise(&mut os.gl, "OSMesaGetIntegerv", crate::core::GlError::InvalidEnum);
+            super::current::raise(
+                &mut os.gl,
+                "OSMesaGetIntegerv",
+                crate::core::GlError::InvalidEnum,
+            );
             return;
         }
     };
@@ -306,7 +356,12 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     bytes_per_value: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    if c.is_null() || width.is_null() || height.is_null() || bytes_per_value.is_null() || buffer.is_null() {
+    if c.is_null()
+        || width.is_null()
+        || height.is_null()
+        || bytes_per_value.is_null()
+        || buffer.is_null()
+    {
         return GL_FALSE;
     }
     // SAFETY: c is a live context per the caller's contract.
@@ -315,9 +370,19 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if os.depth_bits == 16 {
             os.depth16.clear();
             os.depth16.extend(os.gl.fb.depth.iter().map(|&d| d as u16));
-            (os.gl.fb.width, os.gl.fb.height, 2, os.depth16.as_mut_ptr() as *mut c_void)
+            (
+                os.gl.fb.width,
+                os.gl.fb.height,
+                2,
+                os.depth16.as_mut_ptr() as *mut c_void,
+            )
         } else {
-            (os.gl.fb.width, os.gl.fb.height, 4, os.gl.fb.depth.as_mut_ptr() as *mut c_void)
+            (
+                os.gl.fb.width,
+                os.gl.fb.height,
+                4,
+                os.gl.fb.depth.as_mut_ptr() as *mut c_void,
+            )
         }
     } else {
         (0, 0, 0, std::ptr::null_mut())
@@ -378,4 +443,9 @@ pub extern "C" fn OSMesaColorClamp(_enable: GLboolean) {}
 /// # Safety
 /// No pointer is dereferenced.
 #[no_mangle]
-pub unsafe extern "C" fn OSMesaPostprocess(_osmesa: OSMesaContext, _filter: *const libc::c_char, _enable_value: libc::c_uint) {}
+pub unsafe extern "C" fn OSMesaPostprocess(
+    _osmesa: OSMesaContext,
+    _filter: *const libc::c_char,
+    _enable_value: libc::c_uint,
+) {
+}

@@ -50,7 +50,12 @@ pub fn lookup(name: &[u8]) -> Option<unsafe extern "C" fn()> {
     let mut info = unsafe_zeroed_info();
     let mut me = unsafe_zeroed_info();
     // SAFETY: dladdr only reads the addresses and fills the structs.
-    let (a, b) = unsafe { (libc::dladdr(sym, &mut info), libc::dladdr(lookup as *const c_void, &mut me)) };
+    let (a, b) = unsafe {
+        (
+            libc::dladdr(sym, &mut info),
+            libc::dladdr(lookup as *const c_void, &mut me),
+        )
+    };
     if a == 0 || b == 0 || info.dli_fbase != me.dli_fbase {
         return None;
     }

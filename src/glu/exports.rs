@@ -165,7 +165,13 @@ pub unsafe extern "C" fn gluCylinder(
 /// # Safety
 /// `q` must be null or a live pointer from [`gluNewQuadric`].
 #[no_mangle]
-pub unsafe extern "C" fn gluDisk(q: *mut GLUquadric, inner: f64, outer: f64, slices: i32, loops: i32) {
+pub unsafe extern "C" fn gluDisk(
+    q: *mut GLUquadric,
+    inner: f64,
+    outer: f64,
+    slices: i32,
+    loops: i32,
+) {
     // SAFETY: see the function's contract.
     if let Some(q) = unsafe { quadric(q) } {
         let r = guard("gluDisk", Ok(()), || {
@@ -190,7 +196,16 @@ pub unsafe extern "C" fn gluPartialDisk(
     // SAFETY: see the function's contract.
     if let Some(q) = unsafe { quadric(q) } {
         let r = guard("gluPartialDisk", Ok(()), || {
-            quadric::partial_disk(&q.state, &mut GlSink, inner, outer, slices, loops, start, sweep)
+            quadric::partial_disk(
+                &q.state,
+                &mut GlSink,
+                inner,
+                outer,
+                slices,
+                loops,
+                start,
+                sweep,
+            )
         });
         q.report(r);
     }
@@ -333,6 +348,49 @@ pub unsafe extern "C" fn gluUnProject(
                 *objx = o[0];
                 *objy = o[1];
                 *objz = o[2];
+            }
+            1
+        }
+        None => 0,
+    }
+}
+
+/// `gluUnProject4` (GLU 1.3 section 4.3): also maps the clip w and the depth range.
+///
+/// # Safety
+/// As [`gluProject`], with four writable outputs.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn gluUnProject4(
+    winx: f64,
+    winy: f64,
+    winz: f64,
+    clipw: f64,
+    model: *const f64,
+    proj: *const f64,
+    viewport: *const i32,
+    near: f64,
+    far: f64,
+    objx: *mut f64,
+    objy: *mut f64,
+    objz: *mut f64,
+    objw: *mut f64,
+) -> i32 {
+    // SAFETY: see the function's contract.
+    let Some((m, p, vp)) = (unsafe { read_mvp(model, proj, viewport) }) else {
+        return 0;
+    };
+    if objx.is_null() || objy.is_null() || objz.is_null() || objw.is_null() {
+        return 0;
+    }
+    match project::unproject4([winx, winy, winz, clipw], &m, &p, vp, near, far) {
+        Some(o) => {
+            // SAFETY: the outputs are non-null and writable per the contract.
+            unsafe {
+                *objx = o[0];
+                *objy = o[1];
+                *objz = o[2];
+                *objw = o[3];
             }
             1
         }

@@ -11,6 +11,8 @@
 pub mod error;
 pub mod exports;
 pub mod gl_sink;
+#[cfg(test)]
+pub(crate) mod mesh_check;
 pub mod project;
 pub mod quadric;
 pub mod sink;

@@ -58,11 +58,7 @@ fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
 /// `gluLookAt` (GLU 1.3 section 4.2): the rotation matrix (float, for glMultMatrixf) and the
 /// translation (for glTranslated) that follows it.
 #[allow(clippy::too_many_arguments)]
-pub fn look_at(
-    eye: [f64; 3],
-    center: [f64; 3],
-    up: [f64; 3],
-) -> ([f32; 16], [f64; 3]) {
+pub fn look_at(eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> ([f32; 16], [f64; 3]) {
     let mut forward = [
         (center[0] - eye[0]) as f32,
         (center[1] - eye[1]) as f32,
@@ -247,6 +243,27 @@ pub fn unproject(
     Some([out[0] / out[3], out[1] / out[3], out[2] / out[3]])
 }
 
+/// `gluUnProject4` (GLU 1.3 section 4.3): window coordinates and clip w to object
+/// coordinates and w, with the depth range `near..far`; `None` when singular.
+pub fn unproject4(
+    win: [f64; 4],
+    model: &[f64; 16],
+    proj: &[f64; 16],
+    viewport: [i32; 4],
+    near: f64,
+    far: f64,
+) -> Option<[f64; 4]> {
+    let fin = invert(&mul_mat(model, proj))?;
+    let x = (win[0] - viewport[0] as f64) / viewport[2] as f64;
+    let y = (win[1] - viewport[1] as f64) / viewport[3] as f64;
+    let z = (win[2] - near) / (far - near);
+    let out = mul_vec(&fin, [x * 2.0 - 1.0, y * 2.0 - 1.0, z * 2.0 - 1.0, win[3]]);
+    if out[3] == 0.0 {
+        return None;
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -310,6 +327,10 @@ mod tests {
         }
         let singular = [0.0; 16];
         assert!(unproject(w, &singular, &proj, vp).is_none());
+        let b4 = unproject4([w[0], w[1], w[2], 1.0], &model, &proj, vp, 0.0, 1.0).unwrap();
+        for k in 0..3 {
+            assert!((b4[k] / b4[3] - p[k]).abs() < 1e-6, "{b4:?}");
+        }
     }
 
     #[test]

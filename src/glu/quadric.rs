@@ -281,8 +281,7 @@ pub fn partial_disk<S: Sink>(
     let mut sin_c = vec![0f32; n + 1];
     let mut cos_c = vec![0f32; n + 1];
     for i in 0..=n {
-        let angle =
-            (angle_offset as f64 + (PI * sweep / 180.0) * i as f64 / slices as f64) as f32;
+        let angle = (angle_offset as f64 + (PI * sweep / 180.0) * i as f64 / slices as f64) as f32;
         sin_c[i] = sinf64(angle);
         cos_c[i] = cosf64(angle);
     }
@@ -335,7 +334,11 @@ pub fn partial_disk<S: Sink>(
                 for i in 0..=n {
                     let low = ([r_low * sin_c[i], r_low * cos_c[i], 0.0], t_low);
                     let high = ([r_high * sin_c[i], r_high * cos_c[i], 0.0], t_high);
-                    let order = if q.outside() { [low, high] } else { [high, low] };
+                    let order = if q.outside() {
+                        [low, high]
+                    } else {
+                        [high, low]
+                    };
                     for (v, t) in order {
                         if q.texture {
                             s.texcoord(tc(t, i));
@@ -539,7 +542,11 @@ pub fn sphere<S: Sink>(
                 };
                 if smooth {
                     // The sample implementation indexes the slice cache with `stacks` here.
-                    let (sa, ca) = if m <= n { (sin2a[m], cos2a[m]) } else { (0.0, 0.0) };
+                    let (sa, ca) = if m <= n {
+                        (sin2a[m], cos2a[m])
+                    } else {
+                        (0.0, 0.0)
+                    };
                     s.normal([sa * sin2b[m], ca * sin2b[m], cos2b[m]]);
                 }
                 s.begin(mode::TRIANGLE_FAN);
@@ -585,7 +592,11 @@ pub fn sphere<S: Sink>(
                     }
                     let high = ([sintemp2 * sin1a[i], sintemp2 * cos1a[i], z_high], j + 1);
                     let low = ([sintemp1 * sin1a[i], sintemp1 * cos1a[i], z_low], j);
-                    let (first, second) = if q.outside() { (high, low) } else { (low, high) };
+                    let (first, second) = if q.outside() {
+                        (high, low)
+                    } else {
+                        (low, high)
+                    };
                     if q.texture {
                         s.texcoord([tex_s(i), tex_t(first.1)]);
                     }
@@ -662,4 +673,246 @@ pub fn sphere<S: Sink>(
         _ => {}
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::glu::mesh_check::{misoriented, normal_error, proper, unmatched_edges};
+    use crate::glu::sink::vec3::dot;
+    use crate::glu::sink::Recorder;
+
+    fn q(normals: u32, orientation: u32, style: u32) -> Quadric {
+        Quadric {
+            normals,
+            texture: false,
+            orientation,
+            draw_style: style,
+        }
+    }
+
+    fn all_vertices(r: &Recorder) -> impl Iterator<Item = crate::glu::sink::RecordedVertex> + '_ {
+        r.prims.iter().flat_map(|p| p.vertices.iter().copied())
+    }
+
+    #[test]
+    fn sphere_fill_is_closed_outward_with_unit_normals() {
+        for orientation in [GLU_OUTSIDE, GLU_INSIDE] {
+            let mut r = Recorder::new();
+            sphere(&q(GLU_SMOOTH, orientation, GLU_FILL), &mut r, 1.5, 12, 8).unwrap();
+            // Two fans of 1 + 13 vertices, six quad strips of 26.
+            assert_eq!(r.prims.len(), 8);
+            assert_eq!(r.prims[0].mode, mode::TRIANGLE_FAN);
+            assert_eq!(r.vertex_count(), 2 * 14 + 6 * 26);
+            let tris = r.triangles();
+            assert_eq!(unmatched_edges(&tris), 0);
+            assert_eq!(misoriented(&tris), 0);
+            assert!(normal_error(all_vertices(&r)) < 1e-6);
+            let sign = if orientation == GLU_OUTSIDE {
+                1.0
+            } else {
+                -1.0
+            };
+            for t in proper(&tris) {
+                let n = crate::glu::mesh_check::face_normal(&t);
+                assert!(sign * dot(n, t[0].position) > 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn sphere_flat_normals_are_unit_and_agree_with_faces() {
+        let mut r = Recorder::new();
+        sphere(&q(GLU_FLAT, GLU_OUTSIDE, GLU_FILL), &mut r, 1.0, 10, 6).unwrap();
+        let tris = proper(&r.triangles());
+        // Flat normals point outward for every face away from the caps' first vertex.
+        let bad = tris
+            .iter()
+            .filter(|t| dot(crate::glu::mesh_check::face_normal(t), t[2].normal) <= 0.0)
+            .count();
+        assert_eq!(bad, 0);
+        assert!(normal_error(all_vertices(&r).skip(1)) < 1e-6);
+    }
+
+    #[test]
+    fn sphere_texture_uses_quad_strips_only() {
+        let mut quad = q(GLU_SMOOTH, GLU_OUTSIDE, GLU_FILL);
+        quad.texture = true;
+        let mut r = Recorder::new();
+        sphere(&quad, &mut r, 1.0, 8, 5).unwrap();
+        assert_eq!(r.prims.len(), 5);
+        assert!(r.prims.iter().all(|p| p.mode == mode::QUAD_STRIP));
+        let first = r.prims[0].vertices[0];
+        assert_eq!(first.texcoord, [1.0, 1.0 - 1.0 / 5.0]);
+        assert_eq!(unmatched_edges(&r.triangles()), 0);
+    }
+
+    #[test]
+    fn sphere_line_and_point_styles() {
+        let mut r = Recorder::new();
+        sphere(&q(GLU_SMOOTH, GLU_OUTSIDE, GLU_LINE), &mut r, 1.0, 8, 5).unwrap();
+        assert_eq!(r.prims.len(), 4 + 8);
+        assert!(r.prims.iter().all(|p| p.mode == mode::LINE_STRIP));
+        let mut r = Recorder::new();
+        sphere(&q(GLU_NONE, GLU_OUTSIDE, GLU_POINT), &mut r, 1.0, 8, 5).unwrap();
+        assert_eq!(r.prims.len(), 1);
+        assert_eq!(r.vertex_count(), 6 * 8);
+    }
+
+    #[test]
+    fn cylinder_orientation_counts_and_styles() {
+        for orientation in [GLU_OUTSIDE, GLU_INSIDE] {
+            let mut r = Recorder::new();
+            cylinder(
+                &q(GLU_SMOOTH, orientation, GLU_FILL),
+                &mut r,
+                1.0,
+                0.5,
+                2.0,
+                10,
+                3,
+            )
+            .unwrap();
+            assert_eq!(r.prims.len(), 3);
+            assert_eq!(r.vertex_count(), 3 * 22);
+            let tris = r.triangles();
+            assert_eq!(misoriented(&tris), 0);
+            assert!(normal_error(all_vertices(&r)) < 1e-6);
+            // z runs from 0 at the base radius to height at the top radius.
+            let v0 = r.prims[0].vertices[0].position;
+            let v1 = r.prims[0].vertices[1].position;
+            let (low, high) = if orientation == GLU_OUTSIDE {
+                (v0, v1)
+            } else {
+                (v1, v0)
+            };
+            assert_eq!(low, [0.0, 1.0, 0.0]);
+            assert_eq!(high[2], 2.0 / 3.0);
+        }
+        let mut r = Recorder::new();
+        cylinder(
+            &q(GLU_FLAT, GLU_OUTSIDE, GLU_FILL),
+            &mut r,
+            1.0,
+            1.0,
+            1.0,
+            8,
+            1,
+        )
+        .unwrap();
+        assert_eq!(misoriented(&r.triangles()), 0);
+        let mut r = Recorder::new();
+        cylinder(
+            &q(GLU_NONE, GLU_OUTSIDE, GLU_SILHOUETTE),
+            &mut r,
+            1.0,
+            1.0,
+            1.0,
+            8,
+            3,
+        )
+        .unwrap();
+        assert_eq!(r.prims.len(), 2 + 8);
+        let mut r = Recorder::new();
+        cylinder(
+            &q(GLU_NONE, GLU_OUTSIDE, GLU_LINE),
+            &mut r,
+            1.0,
+            1.0,
+            1.0,
+            8,
+            3,
+        )
+        .unwrap();
+        assert_eq!(r.prims.len(), 2 + 2 + 8);
+    }
+
+    #[test]
+    fn disks_face_their_orientation() {
+        for (orientation, z) in [(GLU_OUTSIDE, 1.0f32), (GLU_INSIDE, -1.0)] {
+            for inner in [0.0, 0.4] {
+                let mut r = Recorder::new();
+                disk(
+                    &q(GLU_SMOOTH, orientation, GLU_FILL),
+                    &mut r,
+                    inner,
+                    1.0,
+                    12,
+                    3,
+                )
+                .unwrap();
+                let tris = proper(&r.triangles());
+                assert!(!tris.is_empty());
+                for t in &tris {
+                    let n = crate::glu::mesh_check::face_normal(t);
+                    assert!(n[2] * z > 0.0);
+                    assert_eq!(t[0].normal, [0.0, 0.0, z]);
+                }
+                let strips = if inner == 0.0 { 2 } else { 3 };
+                assert_eq!(
+                    r.prims
+                        .iter()
+                        .filter(|p| p.mode == mode::QUAD_STRIP)
+                        .count(),
+                    strips
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn partial_disk_starts_at_start_angle_clockwise_from_y() {
+        let mut r = Recorder::new();
+        partial_disk(
+            &q(GLU_NONE, GLU_OUTSIDE, GLU_SILHOUETTE),
+            &mut r,
+            0.5,
+            1.0,
+            6,
+            2,
+            90.0,
+            90.0,
+        )
+        .unwrap();
+        // Two radial edges and two arcs.
+        assert_eq!(r.prims.len(), 4);
+        let p = r.prims[0].vertices[0].position;
+        assert!((p[0] - 1.0).abs() < 1e-6 && p[1].abs() < 1e-6, "{p:?}");
+        let q_end = r.prims[1].vertices[0].position;
+        assert!(
+            q_end[0].abs() < 1e-6 && (q_end[1] + 1.0).abs() < 1e-6,
+            "{q_end:?}"
+        );
+        // A negative sweep is the same sector.
+        let mut a = Recorder::new();
+        let mut b = Recorder::new();
+        let quad = q(GLU_SMOOTH, GLU_OUTSIDE, GLU_FILL);
+        partial_disk(&quad, &mut a, 0.2, 1.0, 6, 2, 120.0, -90.0).unwrap();
+        partial_disk(&quad, &mut b, 0.2, 1.0, 6, 2, 30.0, 90.0).unwrap();
+        assert_eq!(a.prims, b.prims);
+    }
+
+    #[test]
+    fn invalid_values_are_reported_and_draw_nothing() {
+        let quad = Quadric::default();
+        let mut r = Recorder::new();
+        assert_eq!(sphere(&quad, &mut r, 1.0, 1, 4), Err(GLU_INVALID_VALUE));
+        assert_eq!(sphere(&quad, &mut r, -1.0, 8, 4), Err(GLU_INVALID_VALUE));
+        assert_eq!(
+            cylinder(&quad, &mut r, 1.0, 1.0, 0.0, 8, 0),
+            Err(GLU_INVALID_VALUE)
+        );
+        assert_eq!(
+            cylinder(&quad, &mut r, 0.0, 0.0, 0.0, 8, 1),
+            Err(GLU_INVALID_VALUE)
+        );
+        assert_eq!(disk(&quad, &mut r, 0.5, 0.2, 8, 1), Err(GLU_INVALID_VALUE));
+        assert_eq!(disk(&quad, &mut r, 0.0, 1.0, 8, 0), Err(GLU_INVALID_VALUE));
+        assert!(r.prims.is_empty());
+        let mut quad = quad;
+        assert_eq!(quad.set_normals(7), Err(GLU_INVALID_ENUM));
+        assert_eq!(quad.set_draw_style(GLU_SMOOTH), Err(GLU_INVALID_ENUM));
+        assert_eq!(quad.set_orientation(GLU_FILL), Err(GLU_INVALID_ENUM));
+        assert_eq!(quad, Quadric::default());
+    }
 }

@@ -145,7 +145,11 @@ impl Sink for Recorder {
             texcoord: self.current_texcoord,
             position: v,
         };
-        self.prims.last_mut().expect("open primitive").vertices.push(rv);
+        self.prims
+            .last_mut()
+            .expect("open primitive")
+            .vertices
+            .push(rv);
     }
     fn end(&mut self) {
         assert!(self.open, "end without begin");

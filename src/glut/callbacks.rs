@@ -64,6 +64,7 @@ pub extern "C" fn glutCreateMenu(f: Option<IntCb>) -> c_int {
         let id = g.menus.len() as c_int + 1;
         g.menus.push(Menu {
             id,
+            data: 0,
             callback: f,
             entries: Vec::new(),
         });
@@ -72,11 +73,13 @@ pub extern "C" fn glutCreateMenu(f: Option<IntCb>) -> c_int {
     })
 }
 
-fn label(s: *const c_char) -> String {
+/// # Safety
+/// `s` must be null or a NUL-terminated string.
+unsafe fn label(s: *const c_char) -> String {
     if s.is_null() {
         String::new()
     } else {
-        // SAFETY: GLUT menu labels are NUL-terminated strings (checked non-null above).
+        // SAFETY: non-null and NUL-terminated per the contract.
         unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned()
     }
 }
@@ -94,7 +97,8 @@ fn with_menu(f: impl FnOnce(&mut Menu)) {
 /// `name` must be null or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutAddMenuEntry(name: *const c_char, value: c_int) {
-    let l = label(name);
+    // SAFETY: forwarded contract of this entry point.
+    let l = unsafe { label(name) };
     with_menu(|m| m.entries.push((l, value)));
 }
 
@@ -102,7 +106,8 @@ pub unsafe extern "C" fn glutAddMenuEntry(name: *const c_char, value: c_int) {
 /// `name` must be null or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutAddSubMenu(name: *const c_char, sub: c_int) {
-    let l = label(name);
+    // SAFETY: forwarded contract of this entry point.
+    let l = unsafe { label(name) };
     with_menu(|m| m.entries.push((l, -sub)));
 }
 
@@ -110,7 +115,8 @@ pub unsafe extern "C" fn glutAddSubMenu(name: *const c_char, sub: c_int) {
 /// `name` must be null or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutChangeToMenuEntry(item: c_int, name: *const c_char, value: c_int) {
-    let l = label(name);
+    // SAFETY: forwarded contract of this entry point.
+    let l = unsafe { label(name) };
     with_menu(|m| {
         if let Some(e) = m.entries.get_mut((item - 1).max(0) as usize) {
             *e = (l, value);
@@ -122,7 +128,8 @@ pub unsafe extern "C" fn glutChangeToMenuEntry(item: c_int, name: *const c_char,
 /// `name` must be null or a NUL-terminated string.
 #[no_mangle]
 pub unsafe extern "C" fn glutChangeToSubMenu(item: c_int, name: *const c_char, sub: c_int) {
-    let l = label(name);
+    // SAFETY: forwarded contract of this entry point.
+    let l = unsafe { label(name) };
     with_menu(|m| {
         if let Some(e) = m.entries.get_mut((item - 1).max(0) as usize) {
             *e = (l, -sub);
@@ -173,3 +180,15 @@ pub extern "C" fn glutSetMenu(id: c_int) {
 pub extern "C" fn glutMenuStatusFunc(_f: Option<extern "C" fn(c_int, c_int, c_int)>) {}
 #[no_mangle]
 pub extern "C" fn glutMenuStateFunc(_f: Option<IntCb>) {}
+
+#[no_mangle]
+pub extern "C" fn glutSetMenuData(data: *mut std::os::raw::c_void) {
+    with_menu(|m| m.data = data as usize);
+}
+
+#[no_mangle]
+pub extern "C" fn glutGetMenuData() -> *mut std::os::raw::c_void {
+    let mut d = 0;
+    with_menu(|m| d = m.data);
+    d as *mut std::os::raw::c_void
+}

@@ -40,7 +40,8 @@ impl<F: Copy> Default for Clock<F> {
 impl<F: Copy> Clock<F> {
     /// `glutGet(GLUT_ELAPSED_TIME)`.
     pub fn elapsed_ms(&self) -> i32 {
-        self.now.floor() as i32
+        // The epsilon absorbs the rounding of repeated 1000/60 steps (60 frames = 1000 ms).
+        (self.now + 1e-6).floor() as i32
     }
 
     /// Registers a timer `msecs` from now.
@@ -58,7 +59,12 @@ impl<F: Copy> Clock<F> {
     /// register while these run wait for the next call.
     pub fn take_due(&mut self) -> Vec<Timer<F>> {
         let now = self.now;
-        let mut due: Vec<Timer<F>> = self.timers.iter().filter(|t| t.due <= now).copied().collect();
+        let mut due: Vec<Timer<F>> = self
+            .timers
+            .iter()
+            .filter(|t| t.due <= now)
+            .copied()
+            .collect();
         self.timers.retain(|t| t.due > now);
         due.sort_by(|a, b| a.due.total_cmp(&b.due).then(a.seq.cmp(&b.seq)));
         due
@@ -66,7 +72,10 @@ impl<F: Copy> Clock<F> {
 
     /// The due time of the earliest pending timer.
     pub fn next_due(&self) -> Option<f64> {
-        self.timers.iter().map(|t| t.due).min_by(|a, b| a.total_cmp(b))
+        self.timers
+            .iter()
+            .map(|t| t.due)
+            .min_by(|a, b| a.total_cmp(b))
     }
 
     pub fn advance_frame(&mut self) {

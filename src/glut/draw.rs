@@ -18,19 +18,27 @@ fn draw(name: &str, f: impl FnOnce(&mut GlSink)) {
 
 #[no_mangle]
 pub extern "C" fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
-    draw("glutSolidSphere", |s| shapes::sphere(s, radius, slices, stacks, false));
+    draw("glutSolidSphere", |s| {
+        shapes::sphere(s, radius, slices, stacks, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireSphere(radius: f64, slices: c_int, stacks: c_int) {
-    draw("glutWireSphere", |s| shapes::sphere(s, radius, slices, stacks, true));
+    draw("glutWireSphere", |s| {
+        shapes::sphere(s, radius, slices, stacks, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
-    draw("glutSolidCone", |s| shapes::cone(s, base, height, slices, stacks, false));
+    draw("glutSolidCone", |s| {
+        shapes::cone(s, base, height, slices, stacks, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
-    draw("glutWireCone", |s| shapes::cone(s, base, height, slices, stacks, true));
+    draw("glutWireCone", |s| {
+        shapes::cone(s, base, height, slices, stacks, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
@@ -46,31 +54,45 @@ pub extern "C" fn glutWireCylinder(radius: f64, height: f64, slices: c_int, stac
 }
 #[no_mangle]
 pub extern "C" fn glutSolidTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
-    draw("glutSolidTorus", |s| shapes::torus(s, inner, outer, sides, rings, false));
+    draw("glutSolidTorus", |s| {
+        shapes::torus(s, inner, outer, sides, rings, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
-    draw("glutWireTorus", |s| shapes::torus(s, inner, outer, sides, rings, true));
+    draw("glutWireTorus", |s| {
+        shapes::torus(s, inner, outer, sides, rings, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidCube(size: f64) {
-    draw("glutSolidCube", |s| platonic::CUBE.draw_scaled(s, size as f32, false));
+    draw("glutSolidCube", |s| {
+        platonic::CUBE.draw_scaled(s, size as f32, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireCube(size: f64) {
-    draw("glutWireCube", |s| platonic::CUBE.draw_scaled(s, size as f32, true));
+    draw("glutWireCube", |s| {
+        platonic::CUBE.draw_scaled(s, size as f32, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidTetrahedron() {
-    draw("glutSolidTetrahedron", |s| platonic::TETRAHEDRON.draw(s, false));
+    draw("glutSolidTetrahedron", |s| {
+        platonic::TETRAHEDRON.draw(s, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireTetrahedron() {
-    draw("glutWireTetrahedron", |s| platonic::TETRAHEDRON.draw(s, true));
+    draw("glutWireTetrahedron", |s| {
+        platonic::TETRAHEDRON.draw(s, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidOctahedron() {
-    draw("glutSolidOctahedron", |s| platonic::OCTAHEDRON.draw(s, false));
+    draw("glutSolidOctahedron", |s| {
+        platonic::OCTAHEDRON.draw(s, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireOctahedron() {
@@ -78,19 +100,27 @@ pub extern "C" fn glutWireOctahedron() {
 }
 #[no_mangle]
 pub extern "C" fn glutSolidDodecahedron() {
-    draw("glutSolidDodecahedron", |s| platonic::DODECAHEDRON.draw(s, false));
+    draw("glutSolidDodecahedron", |s| {
+        platonic::DODECAHEDRON.draw(s, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireDodecahedron() {
-    draw("glutWireDodecahedron", |s| platonic::DODECAHEDRON.draw(s, true));
+    draw("glutWireDodecahedron", |s| {
+        platonic::DODECAHEDRON.draw(s, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidIcosahedron() {
-    draw("glutSolidIcosahedron", |s| platonic::ICOSAHEDRON.draw(s, false));
+    draw("glutSolidIcosahedron", |s| {
+        platonic::ICOSAHEDRON.draw(s, false)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutWireIcosahedron() {
-    draw("glutWireIcosahedron", |s| platonic::ICOSAHEDRON.draw(s, true));
+    draw("glutWireIcosahedron", |s| {
+        platonic::ICOSAHEDRON.draw(s, true)
+    });
 }
 #[no_mangle]
 pub extern "C" fn glutSolidRhombicDodecahedron() {

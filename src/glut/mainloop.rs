@@ -126,7 +126,11 @@ fn deliver_keys(id: c_int, keys: &[Key]) {
 }
 
 fn any_redisplay() -> bool {
-    state::with(|g| g.windows.iter().any(|w| w.redisplay || w.pending_size.is_some()))
+    state::with(|g| {
+        g.windows
+            .iter()
+            .any(|w| w.redisplay || w.pending_size.is_some())
+    })
 }
 
 fn fire_due_timers() {
@@ -165,8 +169,14 @@ pub fn write_png(path: &str, width: i32, height: i32, rgba: &[u8]) -> Result<(),
             rgb.extend_from_slice(&px[..3]);
         }
     }
-    image::save_buffer(path, &rgb, width as u32, height as u32, image::ColorType::Rgb8)
-        .map_err(|e| e.to_string())
+    image::save_buffer(
+        path,
+        &rgb,
+        width as u32,
+        height as u32,
+        image::ColorType::Rgb8,
+    )
+    .map_err(|e| e.to_string())
 }
 
 fn save_frame(cfg: &Config, frame: u32, last: bool, id: c_int) {
@@ -225,11 +235,15 @@ fn run() {
     }
 }
 
-/// Runs the headless main loop and exits the process with status 0.
+/// Runs the headless main loop and exits the process with status 0 (1 after an internal
+/// error).
 #[no_mangle]
 pub extern "C" fn glutMainLoop() {
-    guard("glutMainLoop", (), run);
-    std::process::exit(0);
+    let ok = guard("glutMainLoop", false, || {
+        run();
+        true
+    });
+    std::process::exit(if ok { 0 } else { 1 });
 }
 
 /// `glutMainLoopEvent`: unsupported (one line, once); programs should use glutMainLoop.

@@ -19,10 +19,13 @@ impl Offscreen {
     /// A context with the requested depth/stencil/accumulation bits and a `w`x`h` buffer
     /// cleared to black, or `None` when OSMesa refuses.
     pub fn new(depth: i32, stencil: i32, accum: i32, w: i32, h: i32) -> Option<Offscreen> {
-        // SAFETY: plain values and a null share list, which OSMesaCreateContextExt accepts.
-        let ctx = unsafe {
-            osmesa::OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, std::ptr::null_mut())
-        };
+        let ctx = osmesa::OSMesaCreateContextExt(
+            OSMESA_RGBA,
+            depth,
+            stencil,
+            accum,
+            std::ptr::null_mut(),
+        );
         if ctx.is_null() {
             return None;
         }

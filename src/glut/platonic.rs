@@ -89,9 +89,9 @@ pub const DODECAHEDRON: Polyhedron = Polyhedron {
         [-D_A, -D_B, 0.0],
     ],
     faces: &[
-        0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 3, 2, 12, 13, 14, 8, 7, 15, 3, 11, 16, 17, 4, 2,
-        1, 18, 19, 12, 7, 6, 17, 16, 15, 8, 14, 19, 18, 9, 17, 6, 5, 0, 4, 16, 11, 10, 13, 15,
-        18, 1, 0, 5, 9, 19, 14, 13, 10, 12,
+        0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 3, 2, 12, 13, 14, 8, 7, 15, 3, 11, 16, 17, 4, 2, 1,
+        18, 19, 12, 7, 6, 17, 16, 15, 8, 14, 19, 18, 9, 17, 6, 5, 0, 4, 16, 11, 10, 13, 15, 18, 1,
+        0, 5, 9, 19, 14, 13, 10, 12,
     ],
     edges_per_face: 5,
 };
@@ -134,9 +134,9 @@ pub const ICOSAHEDRON: Polyhedron = Polyhedron {
         [-0.760845213037948, -0.470228201835026, -0.341640786498800],
     ],
     faces: &[
-        0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 1, 1, 8, 2, 2, 7, 3, 3, 6, 4, 4, 10, 5, 5, 9,
-        1, 1, 9, 8, 2, 8, 7, 3, 7, 6, 4, 6, 10, 5, 10, 9, 11, 9, 10, 11, 8, 9, 11, 7, 8, 11, 6,
-        7, 11, 10, 6,
+        0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 1, 1, 8, 2, 2, 7, 3, 3, 6, 4, 4, 10, 5, 5, 9, 1,
+        1, 9, 8, 2, 8, 7, 3, 7, 6, 4, 6, 10, 5, 10, 9, 11, 9, 10, 11, 8, 9, 11, 7, 8, 11, 6, 7, 11,
+        10, 6,
     ],
     edges_per_face: 3,
 };
@@ -168,7 +168,8 @@ pub const OCTAHEDRON: Polyhedron = Polyhedron {
     edges_per_face: 3,
 };
 
-const R7: f32 = 0.707106781187;
+/// freeglut's 0.707106781187, which is 1/sqrt(2) in f32.
+const R7: f32 = std::f32::consts::FRAC_1_SQRT_2;
 const R35: f32 = 0.353553390594;
 
 pub const RHOMBIC_DODECAHEDRON: Polyhedron = Polyhedron {
@@ -203,8 +204,8 @@ pub const RHOMBIC_DODECAHEDRON: Polyhedron = Polyhedron {
         [R35, -R35, -0.5],
     ],
     faces: &[
-        0, 1, 5, 2, 0, 2, 6, 3, 0, 3, 7, 4, 0, 4, 8, 1, 5, 10, 6, 2, 6, 11, 7, 3, 7, 12, 8, 4,
-        8, 9, 5, 1, 5, 9, 13, 10, 6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9,
+        0, 1, 5, 2, 0, 2, 6, 3, 0, 3, 7, 4, 0, 4, 8, 1, 5, 10, 6, 2, 6, 11, 7, 3, 7, 12, 8, 4, 8,
+        9, 5, 1, 5, 9, 13, 10, 6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9,
     ],
     edges_per_face: 4,
 };
@@ -215,8 +216,18 @@ const T3: f32 = 0.471404520791;
 const T4: f32 = 0.816496580928;
 
 pub const TETRAHEDRON: Polyhedron = Polyhedron {
-    vertices: &[[1.0, 0.0, 0.0], [-T1, T2, 0.0], [-T1, -T3, T4], [-T1, -T3, -T4]],
-    normals: &[[-1.0, 0.0, 0.0], [T1, -T2, 0.0], [T1, T3, -T4], [T1, T3, T4]],
+    vertices: &[
+        [1.0, 0.0, 0.0],
+        [-T1, T2, 0.0],
+        [-T1, -T3, T4],
+        [-T1, -T3, -T4],
+    ],
+    normals: &[
+        [-1.0, 0.0, 0.0],
+        [T1, -T2, 0.0],
+        [T1, T3, -T4],
+        [T1, T3, T4],
+    ],
     faces: &[1, 3, 2, 0, 2, 3, 0, 3, 1, 0, 1, 2],
     edges_per_face: 3,
 };
@@ -334,5 +345,93 @@ pub fn sierpinski_sponge<S: Sink>(
         a.draw_wire(s, None, faces, 3, mode::LINE_LOOP, None, 0, 0);
     } else {
         a.draw_solid(s, None, 1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::glu::mesh_check::{misoriented, normal_error, unmatched_edges};
+    use crate::glu::sink::vec3::len;
+    use crate::glu::sink::Recorder;
+
+    const ALL: [(&str, &Polyhedron, usize); 6] = [
+        ("cube", &CUBE, 12),
+        ("tetrahedron", &TETRAHEDRON, 4),
+        ("octahedron", &OCTAHEDRON, 8),
+        ("dodecahedron", &DODECAHEDRON, 36),
+        ("icosahedron", &ICOSAHEDRON, 20),
+        ("rhombic dodecahedron", &RHOMBIC_DODECAHEDRON, 24),
+    ];
+
+    #[test]
+    fn solids_are_closed_outward_with_unit_face_normals() {
+        for (name, p, tris) in ALL {
+            let mut r = Recorder::new();
+            p.draw(&mut r, false);
+            assert_eq!(r.prims.len(), 1, "{name}");
+            assert_eq!(r.prims[0].mode, mode::TRIANGLES, "{name}");
+            let t = r.triangles();
+            assert_eq!(t.len(), tris, "{name}");
+            assert_eq!(unmatched_edges(&t), 0, "{name}");
+            assert_eq!(misoriented(&t), 0, "{name}");
+            // freeglut's tabulated icosahedron and rhombic dodecahedron normals are not unit
+            // length (0.957 and 0.707); they are reproduced as published.
+            let verts = r.prims[0].vertices.iter().copied();
+            let tol = match name {
+                "icosahedron" => 0.05,
+                "rhombic dodecahedron" => 0.3,
+                _ => 1e-6,
+            };
+            assert!(normal_error(verts) < tol, "{name}");
+            // Each triangle's normal is its face's normal: all three vertices share it.
+            assert!(t
+                .iter()
+                .all(|t| t[0].normal == t[1].normal && t[1].normal == t[2].normal));
+        }
+    }
+
+    #[test]
+    fn platonic_vertices_lie_on_a_sphere() {
+        for (p, radius) in [
+            (&TETRAHEDRON, 1.0f32),
+            (&OCTAHEDRON, 1.0),
+            (&ICOSAHEDRON, 1.0),
+            (&DODECAHEDRON, 3f32.sqrt()),
+            (&CUBE, 0.75f32.sqrt()),
+        ] {
+            assert!(p.vertices.iter().all(|v| (len(*v) - radius).abs() < 1e-5));
+        }
+    }
+
+    #[test]
+    fn wire_is_a_loop_per_face_and_cube_scales() {
+        let mut r = Recorder::new();
+        DODECAHEDRON.draw(&mut r, true);
+        assert_eq!(r.prims.len(), 12);
+        assert!(r
+            .prims
+            .iter()
+            .all(|p| p.mode == mode::LINE_LOOP && p.vertices.len() == 5));
+        let mut r = Recorder::new();
+        CUBE.draw_scaled(&mut r, 2.0, false);
+        assert!(r.prims[0]
+            .vertices
+            .iter()
+            .all(|v| v.position.iter().all(|c| c.abs() == 1.0)));
+        assert_eq!(r.prims[0].vertices.len(), 36);
+    }
+
+    #[test]
+    fn sponge_has_four_to_the_level_tetrahedra() {
+        let mut r = Recorder::new();
+        sierpinski_sponge(&mut r, 2, [0.0; 3], 1.0, false);
+        assert_eq!(r.vertex_count(), 16 * 12);
+        let mut r = Recorder::new();
+        sierpinski_sponge(&mut r, 1, [0.0; 3], 1.0, true);
+        assert_eq!(r.prims.len(), 16);
+        let mut r = Recorder::new();
+        sierpinski_sponge(&mut r, -1, [0.0; 3], 1.0, false);
+        assert!(r.prims.is_empty());
     }
 }

@@ -275,7 +275,8 @@ pub fn torus<S: Sink>(s: &mut S, inner: f64, outer: f64, sides: i32, rings: i32,
                 spsi[j] * (oradius + cphi[i] * iradius),
                 sphi[i] * iradius,
             ]);
-            a.normals.push([cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]]);
+            a.normals
+                .push([cpsi[j] * cphi[i], spsi[j] * cphi[i], sphi[i]]);
         }
     }
     let (ns16, nr16) = (sides as u16, rings as u16);
@@ -309,5 +310,108 @@ pub fn torus<S: Sink>(s: &mut S, inner: f64, outer: f64, sides: i32, rings: i32,
             idx.extend([i, (i as i32 + ioff) as u16]);
         }
         a.draw_solid(s, Some(&idx), ns);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::glu::mesh_check::{misoriented, normal_error, unmatched_edges};
+    use crate::glu::sink::Recorder;
+
+    fn record(f: impl FnOnce(&mut Recorder)) -> Recorder {
+        let mut r = Recorder::new();
+        f(&mut r);
+        r
+    }
+
+    fn all(r: &Recorder) -> impl Iterator<Item = crate::glu::sink::RecordedVertex> + '_ {
+        r.prims.iter().flat_map(|p| p.vertices.iter().copied())
+    }
+
+    #[test]
+    fn circle_table_closes_the_loop() {
+        let (s, c) = circle_table(-8, false);
+        assert_eq!(s.len(), 9);
+        assert_eq!((s[8], c[8]), (s[0], c[0]));
+        assert!(s[2] < -0.99, "negative n runs clockwise");
+        let (s, c) = circle_table(4, true);
+        assert_eq!((s[4], c[4]), (0.0, -1.0));
+    }
+
+    #[test]
+    fn solid_sphere_strips() {
+        let r = record(|r| sphere(r, 2.0, 12, 7, false));
+        assert_eq!(r.prims.len(), 7);
+        assert!(r
+            .prims
+            .iter()
+            .all(|p| p.mode == mode::TRIANGLE_STRIP && p.vertices.len() == 26));
+        let t = r.triangles();
+        assert_eq!(unmatched_edges(&t), 0);
+        assert_eq!(misoriented(&t), 0);
+        assert!(normal_error(all(&r)) < 1e-6);
+        assert!(all(&r).all(|v| (crate::glu::sink::vec3::len(v.position) - 2.0).abs() < 1e-5));
+    }
+
+    #[test]
+    fn wire_sphere_lines() {
+        let r = record(|r| sphere(r, 1.0, 10, 6, true));
+        let strips = r
+            .prims
+            .iter()
+            .filter(|p| p.mode == mode::LINE_STRIP)
+            .count();
+        let loops = r.prims.iter().filter(|p| p.mode == mode::LINE_LOOP).count();
+        assert_eq!((strips, loops), (10, 5));
+        assert!(r
+            .prims
+            .iter()
+            .all(|p| p.mode != mode::LINE_STRIP || p.vertices.len() == 7));
+    }
+
+    #[test]
+    fn solid_cone_is_closed() {
+        let r = record(|r| cone(r, 1.0, 2.0, 14, 3, false));
+        assert_eq!(r.prims.len(), 4);
+        let t = r.triangles();
+        assert_eq!(misoriented(&t), 0);
+        assert_eq!(unmatched_edges(&t), 0);
+        assert!(normal_error(all(&r)) < 1e-6);
+        let r = record(|r| cone(r, 1.0, 2.0, 14, 3, true));
+        assert_eq!(r.prims[0].mode, mode::LINES);
+        assert_eq!(r.prims[0].vertices.len(), 28);
+        assert_eq!(r.prims.len(), 1 + 3);
+    }
+
+    #[test]
+    fn solid_cylinder_is_closed() {
+        let r = record(|r| cylinder(r, 0.5, 1.5, 9, 2, false));
+        assert_eq!(r.prims.len(), 4);
+        let t = r.triangles();
+        assert_eq!(misoriented(&t), 0);
+        assert_eq!(unmatched_edges(&t), 0);
+    }
+
+    #[test]
+    fn solid_torus_is_closed_and_outward() {
+        let r = record(|r| torus(r, 0.3, 1.0, 8, 12, false));
+        assert_eq!(r.prims.len(), 8);
+        assert!(r.prims.iter().all(|p| p.vertices.len() == 26));
+        let t = r.triangles();
+        assert_eq!(unmatched_edges(&t), 0);
+        assert_eq!(misoriented(&t), 0);
+        assert!(normal_error(all(&r)) < 1e-6);
+        let r = record(|r| torus(r, 0.3, 1.0, 8, 12, true));
+        assert_eq!(r.prims.len(), 12 + 8);
+        assert!(r.prims.iter().all(|p| p.mode == mode::LINE_LOOP));
+    }
+
+    #[test]
+    fn degenerate_arguments_draw_nothing() {
+        assert!(record(|r| sphere(r, 1.0, 0, 5, false)).prims.is_empty());
+        assert!(record(|r| sphere(r, 1.0, 5, 1, false)).prims.is_empty());
+        assert!(record(|r| cone(r, 1.0, 1.0, 5, 0, false)).prims.is_empty());
+        assert!(record(|r| torus(r, 1.0, 1.0, 1, 5, false)).prims.is_empty());
     }
 }

@@ -58,6 +58,8 @@ pub struct Window {
     pub frame: Option<Vec<u8>>,
     /// Whether the current display callback already ended its frame with glutSwapBuffers.
     pub swapped: bool,
+    /// glutSetWindowData's pointer (kept as an address; never dereferenced here).
+    pub data: usize,
 }
 
 /// Depth bits for a display mode: 24 with GLUT_DEPTH (what Mesa's GLX visuals offer).
@@ -106,6 +108,8 @@ impl Window {
 #[derive(Clone, Default)]
 pub struct Menu {
     pub id: i32,
+    /// glutSetMenuData's pointer (kept as an address; never dereferenced here).
+    pub data: usize,
     pub callback: Option<IntCb>,
     pub entries: Vec<(String, i32)>,
 }

@@ -20,8 +20,11 @@ const GLUT_OPTIONS: &[(&str, usize)] = &[
     ("-sync", 0),
 ];
 
+/// A width/height or x/y pair.
+type Pair = (i32, i32);
+
 /// Parses `-geometry WxH+X+Y` (any part optional).
-fn parse_geometry(g: &str) -> (Option<(i32, i32)>, Option<(i32, i32)>) {
+fn parse_geometry(g: &str) -> (Option<Pair>, Option<Pair>) {
     let (size_part, pos_part) = match g.find(['+', '-']) {
         Some(i) => (&g[..i], &g[i..]),
         None => (g, ""),
@@ -75,11 +78,16 @@ pub unsafe extern "C" fn glutInit(argc: *mut c_int, argv: *mut *mut c_char) {
             // SAFETY: non-null argv entries are NUL-terminated strings.
             Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
         };
-        match s.as_deref().and_then(|s| GLUT_OPTIONS.iter().find(|(o, _)| *o == s)) {
+        match s
+            .as_deref()
+            .and_then(|s| GLUT_OPTIONS.iter().find(|(o, _)| *o == s))
+        {
             Some((opt, nargs)) => {
                 if *opt == "-geometry" && i + 1 < n && !args[i + 1].is_null() {
                     // SAFETY: as above.
-                    let g = unsafe { CStr::from_ptr(args[i + 1]) }.to_string_lossy().into_owned();
+                    let g = unsafe { CStr::from_ptr(args[i + 1]) }
+                        .to_string_lossy()
+                        .into_owned();
                     let (size, pos) = parse_geometry(&g);
                     state::with(|st| {
                         if let Some(sz) = size {
@@ -144,7 +152,9 @@ pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
         String::new()
     } else {
         // SAFETY: NUL-terminated per the contract.
-        unsafe { CStr::from_ptr(title) }.to_string_lossy().into_owned()
+        unsafe { CStr::from_ptr(title) }
+            .to_string_lossy()
+            .into_owned()
     };
     guard("glutCreateWindow", 0, || create_window(title))
 }
@@ -181,6 +191,7 @@ fn create_window(title: String) -> c_int {
         pending_size: None,
         frame: None,
         swapped: false,
+        data: 0,
     };
     win.fb.make_current();
     state::with(|g| {
@@ -192,8 +203,17 @@ fn create_window(title: String) -> c_int {
 
 /// `glutCreateSubWindow`: unsupported (one line, once); returns 0.
 #[no_mangle]
-pub extern "C" fn glutCreateSubWindow(_w: c_int, _x: c_int, _y: c_int, _wd: c_int, _h: c_int) -> c_int {
-    warn_once("glutCreateSubWindow", "not supported by gl_lite's headless GLUT");
+pub extern "C" fn glutCreateSubWindow(
+    _w: c_int,
+    _x: c_int,
+    _y: c_int,
+    _wd: c_int,
+    _h: c_int,
+) -> c_int {
+    warn_once(
+        "glutCreateSubWindow",
+        "not supported by gl_lite's headless GLUT",
+    );
     0
 }
 
@@ -244,7 +264,9 @@ pub unsafe extern "C" fn glutSetWindowTitle(title: *const c_char) {
         return;
     }
     // SAFETY: NUL-terminated per the contract.
-    let t = unsafe { CStr::from_ptr(title) }.to_string_lossy().into_owned();
+    let t = unsafe { CStr::from_ptr(title) }
+        .to_string_lossy()
+        .into_owned();
     state::with_current(|w| w.title = t);
 }
 
@@ -286,7 +308,10 @@ pub extern "C" fn glutPushWindow() {}
 /// `glutFullScreen`: the headless window keeps its size.
 #[no_mangle]
 pub extern "C" fn glutFullScreen() {
-    warn_once("glutFullScreen", "ignored; the headless window keeps its size (see GL_LITE_SIZE)");
+    warn_once(
+        "glutFullScreen",
+        "ignored; the headless window keeps its size (see GL_LITE_SIZE)",
+    );
 }
 #[no_mangle]
 pub extern "C" fn glutLeaveFullScreen() {}
@@ -461,12 +486,25 @@ pub extern "C" fn glutInitContextProfile(_profile: c_int) {}
 #[no_mangle]
 pub extern "C" fn glutReportErrors() {}
 
+#[no_mangle]
+pub extern "C" fn glutSetWindowData(data: *mut std::os::raw::c_void) {
+    state::with_current(|w| w.data = data as usize);
+}
+
+#[no_mangle]
+pub extern "C" fn glutGetWindowData() -> *mut std::os::raw::c_void {
+    state::with_current(|w| w.data).unwrap_or(0) as *mut std::os::raw::c_void
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     #[test]
     fn geometry() {
-        assert_eq!(parse_geometry("640x480+10+20"), (Some((640, 480)), Some((10, 20))));
+        assert_eq!(
+            parse_geometry("640x480+10+20"),
+            (Some((640, 480)), Some((10, 20)))
+        );
         assert_eq!(parse_geometry("320x200"), (Some((320, 200)), None));
         assert_eq!(parse_geometry("+5-7"), (None, Some((5, -7))));
     }

@@ -26,7 +26,12 @@ pub fn to_unorm8(c: f32) -> u8 {
 
 #[inline]
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    [to_unorm8(c.x), to_unorm8(c.y), to_unorm8(c.z), to_unorm8(c.w)]
+    [
+        to_unorm8(c.x),
+        to_unorm8(c.y),
+        to_unorm8(c.z),
+        to_unorm8(c.w),
+    ]
 }
 
 impl FragmentOps {

@@ -24,7 +24,11 @@ impl Framebuffer {
             width,
             height,
             color: vec![[0, 0, 0, 0]; n],
-            depth: if depth_bits > 0 { vec![0; n] } else { Vec::new() },
+            depth: if depth_bits > 0 {
+                vec![0; n]
+            } else {
+                Vec::new()
+            },
             depth_bits,
         }
     }
@@ -58,15 +62,27 @@ impl Framebuffer {
         }
     }
 
-    /// Depth in [0, 1] to a stored value (rounded to nearest).
+    /// Depth in [0, 1] to a stored value, rounded to nearest. For 16 bits this
+    /// follows llvmpipe's float arithmetic exactly (scale by 65535/65536, add 128
+    /// so the result lands in the low mantissa bits), which decides the ties
+    /// between nearly coincident surfaces.
     #[inline]
     pub fn depth_to_fixed(&self, z: f32) -> u32 {
-        let z = z.clamp(0.0, 1.0) as f64;
-        (z * self.depth_max() as f64).round() as u32
+        let z = z.max(0.0).min(1.0);
+        if self.depth_bits == 16 {
+            let r = z * (65535.0 / 65536.0) + 128.0;
+            return r.to_bits() & 0xffff;
+        }
+        (z as f64 * self.depth_max() as f64).round() as u32
     }
 
     pub fn bounds(&self) -> Rect {
-        Rect { x0: 0, y0: 0, x1: self.width, y1: self.height }
+        Rect {
+            x0: 0,
+            y0: 0,
+            x1: self.width,
+            y1: self.height,
+        }
     }
 
     /// `glClear` of colour within `rect`, honouring the colour mask.
@@ -78,7 +94,8 @@ impl Framebuffer {
         let w = self.width as usize;
         let all = mask == [true; 4];
         for y in r.y0..r.y1 {
-            let row = &mut self.color[y as usize * w + r.x0 as usize..y as usize * w + r.x1 as usize];
+            let row =
+                &mut self.color[y as usize * w + r.x0 as usize..y as usize * w + r.x1 as usize];
             if all {
                 row.fill(value);
             } else {

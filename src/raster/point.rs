@@ -1,18 +1,48 @@
-//! Points (OpenGL 1.5, section 3.3): a `size` x `size` square centred on the
-//! point, rasterized through the triangle code, as llvmpipe draws non-smooth points.
+//! Points (OpenGL 1.5, section 3.3): the legacy non-antialiased rule, as llvmpipe
+//! implements it for GL 1.x contexts. The size rounds to a whole number of
+//! pixels `w`; an odd-sized point covers the `w x w` square centred on the pixel
+//! the point lies in, an even-sized one the square whose centre is the pixel
+//! corner nearest the point. The point's colour is constant.
+//!
+//! Positions are snapped to 1/256 pixel in the rasterizer's y-down frame, where a
+//! point exactly on a pixel boundary belongs to the pixel above it in GL terms
+//! (llvmpipe's bottom-edge adjustment).
 
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
-use super::triangle::draw_triangle;
-use super::{Rect, Shading, WinVertex};
+use super::{Rect, WinVertex};
+
+const ONE: i64 = 256;
 
 pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, p: &WinVertex, size: f32) {
-    let h = size.max(1.0) * 0.5;
-    let c = |dx: f32, dy: f32| WinVertex { x: p.x + dx, y: p.y + dy, ..*p };
-    let (v0, v1, v2, v3) = (c(-h, -h), c(h, -h), c(h, h), c(-h, h));
-    let flat = Shading::Flat { color: p.color, spec: p.spec };
-    draw_triangle(fb, ops, clip, [&v0, &v1, &v2], flat);
-    draw_triangle(fb, ops, clip, [&v0, &v2, &v3], flat);
+    if !(p.x.is_finite() && p.y.is_finite()) {
+        return;
+    }
+    let snap = |v: f32| (v * ONE as f32).round_ties_even() as i64;
+    let x0 = snap(p.x);
+    let y0 = snap(fb.height as f32 - p.y) - 1;
+    let fixed_width = ONE.max((snap(size) + ONE / 2 - 1) & !(ONE - 1));
+    let w = fixed_width >> 8;
+    let (bx, by) = if w == 1 {
+        (x0 >> 8, y0 >> 8)
+    } else if w & 1 == 1 {
+        ((x0 >> 8) - (w - 1) / 2, (y0 >> 8) - (w - 1) / 2)
+    } else {
+        (((x0 + ONE / 2) >> 8) - w / 2, ((y0 + ONE / 2) >> 8) - w / 2)
+    };
+    let fw = fb.width as usize;
+    for ry in by..by + w {
+        let gy = fb.height as i64 - 1 - ry;
+        if gy < clip.y0 as i64 || gy >= clip.y1 as i64 || gy < 0 || gy >= fb.height as i64 {
+            continue;
+        }
+        for gx in bx..bx + w {
+            if gx < clip.x0 as i64 || gx >= clip.x1 as i64 || gx < 0 || gx >= fb.width as i64 {
+                continue;
+            }
+            ops.write(fb, gy as usize * fw + gx as usize, p.z, p.color, p.spec);
+        }
+    }
 }
 
 #[cfg(test)]
@@ -20,16 +50,37 @@ mod tests {
     use super::*;
     use glam::Vec4;
 
+    const OPS: FragmentOps = FragmentOps {
+        depth_func: None,
+        depth_write: false,
+        color_mask: [true; 4],
+        color_sum: false,
+    };
+
+    fn lit(x: f32, y: f32, size: f32) -> Vec<usize> {
+        let mut fb = Framebuffer::new(8, 8, 0);
+        let p = WinVertex {
+            x,
+            y,
+            z: 0.0,
+            inv_w: 1.0,
+            color: Vec4::ONE,
+            spec: Vec4::ZERO,
+        };
+        draw_point(&mut fb, &OPS, fb.bounds(), &p, size);
+        (0..64).filter(|i| fb.color[*i][0] != 0).collect()
+    }
+
     #[test]
     fn unit_point_covers_the_pixel_it_is_in() {
-        let ops = FragmentOps { depth_func: None, depth_write: false, color_mask: [true; 4], color_sum: false };
-        let mut fb = Framebuffer::new(8, 8, 0);
-        let p = WinVertex { x: 3.3, y: 4.7, z: 0.0, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO };
-        draw_point(&mut fb, &ops, fb.bounds(), &p, 1.0);
-        let lit: Vec<_> = (0..64).filter(|i| fb.color[*i][0] != 0).collect();
-        assert_eq!(lit, vec![4 * 8 + 3]);
-        let mut fb = Framebuffer::new(8, 8, 0);
-        draw_point(&mut fb, &ops, fb.bounds(), &p, 3.0);
-        assert_eq!(fb.color.iter().filter(|c| c[0] != 0).count(), 9);
+        assert_eq!(lit(3.3, 4.7, 1.0), vec![4 * 8 + 3]);
+    }
+
+    #[test]
+    fn odd_point_is_centred_on_its_pixel_and_even_on_the_nearest_corner() {
+        assert_eq!(lit(3.3, 4.7, 3.0).len(), 9);
+        let even = lit(3.3, 4.7, 2.0);
+        // nearest corner to (3.3, 4.7) is (3, 5): pixels x 2..3, y 4..5
+        assert_eq!(even, vec![4 * 8 + 2, 4 * 8 + 3, 5 * 8 + 2, 5 * 8 + 3]);
     }
 }

@@ -32,16 +32,51 @@ struct Plane<T> {
 
 impl<T> Plane<T>
 where
-    T: Copy + std::ops::Sub<Output = T> + std::ops::Mul<f32, Output = T> + std::ops::Add<Output = T>,
+    T: Copy
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<f32, Output = T>
+        + std::ops::Add<Output = T>,
 {
     fn new(a: [T; 3], d: &Deltas) -> Self {
         let (a10, a20) = (a[1] - a[0], a[2] - a[0]);
-        Plane { a0: a[0], dx: (a10 * d.y20 - a20 * d.y10) * d.inv_det, dy: (a20 * d.x10 - a10 * d.x20) * d.inv_det }
+        Plane {
+            a0: a[0],
+            dx: (a10 * d.y20 - a20 * d.y10) * d.inv_det,
+            dy: (a20 * d.x10 - a10 * d.x20) * d.inv_det,
+        }
     }
 
     #[inline]
     fn at(&self, x: f32, y: f32) -> T {
         self.a0 + self.dx * x + self.dy * y
+    }
+}
+
+/// Window depth as a plane in the rasterizer's y-down frame (see `draw_triangle`).
+struct DepthPlane {
+    a0: f32,
+    dzdx: f32,
+    dzdy: f32,
+}
+
+impl DepthPlane {
+    fn new(v: [&WinVertex; 3], height: f32) -> Self {
+        let (x0, y0) = (v[0].x, height - v[0].y);
+        let (x1, y1) = (v[1].x, height - v[1].y);
+        let (x2, y2) = (v[2].x, height - v[2].y);
+        let (dx01, dy01, dx20, dy20) = (x0 - x1, y0 - y1, x2 - x0, y2 - y0);
+        let det = dx01 * dy20 - dx20 * dy01;
+        let inv = if det != 0.0 { 1.0 / det } else { 0.0 };
+        let (dz01, dz20) = (v[0].z - v[1].z, v[2].z - v[0].z);
+        let dzdx = (dz01 * dy20 - dz20 * dy01) * inv;
+        let dzdy = (dz20 * dx01 - dx20 * dz01) * inv;
+        let a0 = v[0].z - (dzdx * (x0 - 0.5) + dzdy * (y0 - 0.5));
+        DepthPlane { a0, dzdx, dzdy }
+    }
+
+    #[inline]
+    fn at(&self, px: i32, py_down: i32) -> f32 {
+        self.a0 + self.dzdx * px as f32 + self.dzdy * py_down as f32
     }
 }
 
@@ -79,7 +114,13 @@ impl Edge {
 
 /// Rasterizes a triangle into `fb` within `clip`. Winding does not matter here:
 /// facing and culling were decided upstream.
-pub fn draw_triangle(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, v: [&WinVertex; 3], shading: Shading) {
+pub fn draw_triangle(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    clip: Rect,
+    v: [&WinVertex; 3],
+    shading: Shading,
+) {
     let mut v = v;
     let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
     let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
@@ -118,13 +159,31 @@ pub fn draw_triangle(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, v: [&W
         y20: v[2].y - y0,
         inv_det: if det != 0.0 { 1.0 / det } else { 0.0 },
     };
-    let zp = Plane::new([v[0].z, v[1].z, v[2].z], &d);
+    // Depth as llvmpipe evaluates it: a plane in the y-down frame with its
+    // constant term at the origin, sampled at integer pixel positions. Keeping the
+    // same rounding matters where surfaces nearly coincide in a 16-bit buffer.
+    let zplane = DepthPlane::new(v, fb.height as f32);
     let qp = Plane::new([v[0].inv_w, v[1].inv_w, v[2].inv_w], &d);
     let (cp, sp) = match shading {
         Shading::Smooth => (
-            Some(Plane::new([v[0].color * v[0].inv_w, v[1].color * v[1].inv_w, v[2].color * v[2].inv_w], &d)),
-            ops.color_sum
-                .then(|| Plane::new([v[0].spec * v[0].inv_w, v[1].spec * v[1].inv_w, v[2].spec * v[2].inv_w], &d)),
+            Some(Plane::new(
+                [
+                    v[0].color * v[0].inv_w,
+                    v[1].color * v[1].inv_w,
+                    v[2].color * v[2].inv_w,
+                ],
+                &d,
+            )),
+            ops.color_sum.then(|| {
+                Plane::new(
+                    [
+                        v[0].spec * v[0].inv_w,
+                        v[1].spec * v[1].inv_w,
+                        v[2].spec * v[2].inv_w,
+                    ],
+                    &d,
+                )
+            }),
         ),
         Shading::Flat { .. } => (None, None),
     };
@@ -137,13 +196,17 @@ pub fn draw_triangle(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, v: [&W
     for py in r.y0..r.y1 {
         let cy = py as i64 * ONE + HALF;
         let cx0 = r.x0 as i64 * ONE + HALF;
-        let mut e = [edges[0].at(cx0, cy), edges[1].at(cx0, cy), edges[2].at(cx0, cy)];
+        let mut e = [
+            edges[0].at(cx0, cy),
+            edges[1].at(cx0, cy),
+            edges[2].at(cx0, cy),
+        ];
         let step = [edges[0].a * ONE, edges[1].a * ONE, edges[2].a * ONE];
         let fy = py as f32 + 0.5 - y0;
         for px in r.x0..r.x1 {
             if (e[0] | e[1] | e[2]) >= 0 {
                 let fx = px as f32 + 0.5 - x0;
-                let z = zp.at(fx, fy);
+                let z = zplane.at(px, fb.height - 1 - py);
                 let (color, spec) = match (cp, shading) {
                     (Some(cp), _) => {
                         let q = qp.at(fx, fy);
@@ -168,18 +231,35 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32) -> WinVertex {
-        WinVertex { x, y, z: 0.5, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO }
+        WinVertex {
+            x,
+            y,
+            z: 0.5,
+            inv_w: 1.0,
+            color: Vec4::ONE,
+            spec: Vec4::ZERO,
+        }
     }
 
-    const OPS: FragmentOps =
-        FragmentOps { depth_func: None, depth_write: false, color_mask: [true; 4], color_sum: false };
+    const OPS: FragmentOps = FragmentOps {
+        depth_func: None,
+        depth_write: false,
+        color_mask: [true; 4],
+        color_sum: false,
+    };
 
     /// Adds 1 to the red channel of every covered pixel by drawing with a colour of 1/255.
     fn count_coverage(tris: &[[WinVertex; 3]], size: i32) -> Vec<u32> {
         let mut counts = vec![0u32; (size * size) as usize];
         for t in tris {
             let mut fb = Framebuffer::new(size, size, 0);
-            draw_triangle(&mut fb, &OPS, fb.bounds(), [&t[0], &t[1], &t[2]], Shading::Smooth);
+            draw_triangle(
+                &mut fb,
+                &OPS,
+                fb.bounds(),
+                [&t[0], &t[1], &t[2]],
+                Shading::Smooth,
+            );
             for (i, p) in fb.color.iter().enumerate() {
                 if p[0] != 0 {
                     counts[i] += 1;
@@ -230,9 +310,18 @@ mod tests {
     #[test]
     fn fan_around_a_pixel_centre_covers_it_once() {
         let c = wv(8.5, 8.5);
-        let ring = [wv(2.0, 2.0), wv(14.0, 2.0), wv(14.0, 14.0), wv(2.0, 14.0), wv(8.5, 1.0)];
+        let ring = [
+            wv(2.0, 2.0),
+            wv(14.0, 2.0),
+            wv(14.0, 14.0),
+            wv(2.0, 14.0),
+            wv(8.5, 1.0),
+        ];
         let order = [0, 4, 1, 2, 3, 0];
-        let tris: Vec<_> = order.windows(2).map(|w| [c, ring[w[0]], ring[w[1]]]).collect();
+        let tris: Vec<_> = order
+            .windows(2)
+            .map(|w| [c, ring[w[0]], ring[w[1]]])
+            .collect();
         let counts = count_coverage(&tris, 16);
         assert_eq!(counts[8 * 16 + 8], 1);
         assert!(counts.iter().all(|&k| k <= 1));
@@ -242,10 +331,16 @@ mod tests {
     fn ties_include_left_and_bottom_edges() {
         // Axis-aligned square [2,4]x[2,4] with edges through pixel centres... of none:
         // centres at .5 are strictly inside, so exactly 4 pixels.
-        let tris = [[wv(2.0, 2.0), wv(4.0, 2.0), wv(4.0, 4.0)], [wv(2.0, 2.0), wv(4.0, 4.0), wv(2.0, 4.0)]];
+        let tris = [
+            [wv(2.0, 2.0), wv(4.0, 2.0), wv(4.0, 4.0)],
+            [wv(2.0, 2.0), wv(4.0, 4.0), wv(2.0, 4.0)],
+        ];
         assert_eq!(count_coverage(&tris, 8).iter().sum::<u32>(), 4);
         // Square [2.5,4.5]^2: left edge x=2.5 and bottom edge y=2.5 pass through centres and are included.
-        let tris = [[wv(2.5, 2.5), wv(4.5, 2.5), wv(4.5, 4.5)], [wv(2.5, 2.5), wv(4.5, 4.5), wv(2.5, 4.5)]];
+        let tris = [
+            [wv(2.5, 2.5), wv(4.5, 2.5), wv(4.5, 4.5)],
+            [wv(2.5, 2.5), wv(4.5, 4.5), wv(2.5, 4.5)],
+        ];
         let counts = count_coverage(&tris, 8);
         assert_eq!(counts[2 * 8 + 2], 1, "bottom-left corner pixel");
         assert_eq!(counts[4 * 8 + 4], 0, "top-right corner pixel");

@@ -7,8 +7,9 @@
 use image::{Rgba, RgbaImage};
 
 /// The standard background key colour of the C test programs: `glClearColor(0.2, 0.0, 0.3, 1.0)`
-/// in 8 bits. A program that clears to something else declares it with `// BACKGROUND r g b`.
-pub const DEFAULT_BACKGROUND: [u8; 3] = [51, 0, 77];
+/// in 8 bits (0.3 * 255 = 76.5 rounds to even, 76, in both Mesa and gl_lite). A program that
+/// clears to something else declares it with `// BACKGROUND r g b`.
+pub const DEFAULT_BACKGROUND: [u8; 3] = [51, 0, 76];
 
 /// A pixel is "background" when every RGB channel is within this many levels of the key colour.
 pub const BACKGROUND_SLACK: u8 = 2;
@@ -155,19 +156,34 @@ impl Tolerance {
         }
     }
 
+    /// These limits plus the figures of `s` (mean, >2 and coverage shares).
+    pub fn widened_by(self, s: &PairStats) -> Tolerance {
+        Tolerance {
+            mean: self.mean + s.mean,
+            over2_pct: self.over2_pct + s.over2_pct,
+            coverage_pct: self.coverage_pct + s.coverage_pct,
+        }
+    }
+
     /// The limits that `s` exceeds, each described with its figure; empty when within tolerance.
     pub fn exceeded_by(&self, s: &PairStats) -> Vec<String> {
         let mut out = Vec::new();
         if s.mean > self.mean {
-            out.push(format!("mean {:.3} > {}", s.mean, self.mean));
+            out.push(format!("mean {:.3} > {}", s.mean, fmt_limit(self.mean)));
         }
         if s.over2_pct > self.over2_pct {
-            out.push(format!(">2 {:.3} % > {} %", s.over2_pct, self.over2_pct));
+            out.push(format!(
+                ">2 {:.3} % > {} %",
+                s.over2_pct,
+                fmt_limit(self.over2_pct)
+            ));
         }
         if s.coverage_pct > self.coverage_pct {
             out.push(format!(
                 "coverage {} px = {:.3} % > {} %",
-                s.coverage, s.coverage_pct, self.coverage_pct
+                s.coverage,
+                s.coverage_pct,
+                fmt_limit(self.coverage_pct)
             ));
         }
         out
@@ -177,9 +193,18 @@ impl Tolerance {
     pub fn describe(&self) -> String {
         format!(
             "mean<={} >2<={}% cov<={}%",
-            self.mean, self.over2_pct, self.coverage_pct
+            fmt_limit(self.mean),
+            fmt_limit(self.over2_pct),
+            fmt_limit(self.coverage_pct)
         )
     }
+}
+
+/// A limit with at most three decimals and no trailing zeros: `0.5`, `0.05`, `10.755`, `1`.
+pub fn fmt_limit(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
 }
 
 #[cfg(test)]
@@ -348,6 +373,21 @@ mod tests {
             ..s
         };
         assert!(Tolerance::LLVMPIPE.exceeded_by(&at).is_empty());
+        assert_eq!(
+            Tolerance::LLVMPIPE.describe(),
+            "mean<=0.5 >2<=0.2% cov<=0.05%"
+        );
+        assert_eq!(
+            Tolerance::LLVMPIPE.widened_by(&s),
+            Tolerance {
+                mean: 1.1,
+                over2_pct: 0.5,
+                coverage_pct: 0.05 + 0.04
+            }
+        );
+        assert_eq!(fmt_limit(10.7554), "10.755");
+        assert_eq!(fmt_limit(1.0), "1");
+        assert_eq!(fmt_limit(0.0), "0");
         let l = Tolerance::LLVMPIPE.loosest(Tolerance {
             mean: 2.0,
             over2_pct: 0.1,

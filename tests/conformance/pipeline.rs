@@ -125,25 +125,33 @@ impl Pair {
 /// The tolerance a pair is checked against, or `None` for the informational Mesa spread.
 ///
 /// - gl_lite/preload vs llvmpipe: [`Tolerance::LLVMPIPE`], or the program's `// TOLERANCE` line.
-/// - gl_lite vs softpipe: [`Tolerance::SOFTPIPE`], loosened further by the program's override where
-///   that is looser (a program that needs slack against llvmpipe needs it against softpipe too).
+/// - gl_lite vs softpipe: [`Tolerance::SOFTPIPE`], widened where Mesa's own spread (softpipe vs
+///   llvmpipe, `spread`) is larger to that spread plus the llvmpipe-pair tolerance. A gl_lite that
+///   renders exactly like llvmpipe is as far from softpipe as llvmpipe is (for lines and quads
+///   that can be a mean of 10), and one within its llvmpipe tolerance is at most that much further
+///   (exactly so for mean and coverage, by the triangle inequality), so only a gl_lite that strays
+///   from both Mesa drivers fails this pair.
 /// - In self-check mode the "gl_lite" render is softpipe, so the llvmpipe pairs measure Mesa's own
-///   spread and get at least [`Tolerance::SOFTPIPE`].
-pub fn tolerance_for(pair: Pair, over: Option<Tolerance>, selfcheck: bool) -> Option<Tolerance> {
+///   spread and get at least [`Tolerance::SOFTPIPE`] (not the spread itself, which they would
+///   trivially meet).
+pub fn tolerance_for(
+    pair: Pair,
+    over: Option<Tolerance>,
+    spread: Option<&PairStats>,
+    selfcheck: bool,
+) -> Option<Tolerance> {
+    let llvmpipe = over.unwrap_or(Tolerance::LLVMPIPE);
     match pair {
         Pair::MesaSpread => None,
-        Pair::GlLiteVsSoftpipe => Some(match over {
-            Some(o) => Tolerance::SOFTPIPE.loosest(o),
-            None => Tolerance::SOFTPIPE,
+        Pair::GlLiteVsSoftpipe => Some(match spread {
+            Some(s) => Tolerance::SOFTPIPE.loosest(llvmpipe.widened_by(s)),
+            None => Tolerance::SOFTPIPE.loosest(llvmpipe),
         }),
-        Pair::GlLiteVsLlvmpipe | Pair::PreloadVsLlvmpipe => {
-            let t = over.unwrap_or(Tolerance::LLVMPIPE);
-            Some(if selfcheck {
-                Tolerance::SOFTPIPE.loosest(t)
-            } else {
-                t
-            })
-        }
+        Pair::GlLiteVsLlvmpipe | Pair::PreloadVsLlvmpipe => Some(if selfcheck {
+            Tolerance::SOFTPIPE.loosest(llvmpipe)
+        } else {
+            llvmpipe
+        }),
     }
 }
 
@@ -397,18 +405,25 @@ pub fn run_program(cfg: &Config, src: &Path) -> ProgramResult {
     // Compare.
     let get = |v: Variant| images.iter().find(|(w, _)| *w == v).map(|(_, i)| i);
     let over = directives.tolerance.as_ref().map(|t| t.tolerance);
+    let compare = |pair: Pair| {
+        let (a, b) = pair.variants();
+        match (get(a), get(b)) {
+            (Some(ia), Some(ib)) => match metrics::compare(ia, ib, directives.background) {
+                Ok(s) => PairOutcome::Compared(s),
+                Err(e) => PairOutcome::Incomparable(e),
+            },
+            _ => PairOutcome::NotRun,
+        }
+    };
+    let spread = match compare(Pair::MesaSpread) {
+        PairOutcome::Compared(s) => Some(s),
+        _ => None,
+    };
     let pairs = Pair::ALL
         .iter()
         .map(|&pair| {
-            let (a, b) = pair.variants();
-            let tolerance = tolerance_for(pair, over, cfg.selfcheck);
-            let outcome = match (get(a), get(b)) {
-                (Some(ia), Some(ib)) => match metrics::compare(ia, ib, directives.background) {
-                    Ok(s) => PairOutcome::Compared(s),
-                    Err(e) => PairOutcome::Incomparable(e),
-                },
-                _ => PairOutcome::NotRun,
-            };
+            let tolerance = tolerance_for(pair, over, spread.as_ref(), cfg.selfcheck);
+            let outcome = compare(pair);
             let exceeded = match (&outcome, &tolerance) {
                 (PairOutcome::Compared(s), Some(t)) => t.exceeded_by(s),
                 _ => Vec::new(),
@@ -460,5 +475,73 @@ fn compile_step(
             problems.push(format!("{what} build failed: {e}"));
             false
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spread(mean: f64, over2_pct: f64, coverage_pct: f64) -> PairStats {
+        PairStats {
+            width: 1,
+            height: 1,
+            max: 255,
+            mean,
+            over1_pct: over2_pct,
+            over2_pct,
+            psnr: 20.0,
+            coverage: 1,
+            coverage_pct,
+        }
+    }
+
+    #[test]
+    fn llvmpipe_pairs_use_the_default_or_the_override() {
+        let o = Tolerance {
+            mean: 2.0,
+            over2_pct: 0.1,
+            coverage_pct: 0.01,
+        };
+        for p in [Pair::GlLiteVsLlvmpipe, Pair::PreloadVsLlvmpipe] {
+            assert_eq!(
+                tolerance_for(p, None, None, false),
+                Some(Tolerance::LLVMPIPE)
+            );
+            assert_eq!(tolerance_for(p, Some(o), None, false), Some(o));
+            // The spread does not affect the llvmpipe pairs.
+            let s = spread(9.0, 9.0, 9.0);
+            assert_eq!(tolerance_for(p, Some(o), Some(&s), false), Some(o));
+            assert_eq!(
+                tolerance_for(p, None, None, true),
+                Some(Tolerance::SOFTPIPE)
+            );
+        }
+        assert_eq!(tolerance_for(Pair::MesaSpread, Some(o), None, false), None);
+    }
+
+    #[test]
+    fn softpipe_pair_widens_to_mesa_spread_plus_llvmpipe_tolerance() {
+        let p = Pair::GlLiteVsSoftpipe;
+        assert_eq!(
+            tolerance_for(p, None, None, false),
+            Some(Tolerance::SOFTPIPE)
+        );
+        // A small spread keeps the stated default.
+        let small = spread(0.01, 0.01, 0.0);
+        assert_eq!(
+            tolerance_for(p, None, Some(&small), false),
+            Some(Tolerance::SOFTPIPE)
+        );
+        // A large spread widens each limit to spread + llvmpipe tolerance.
+        let large = spread(10.0, 20.0, 0.1);
+        assert_eq!(
+            tolerance_for(p, None, Some(&large), false),
+            Some(Tolerance {
+                mean: 10.5,
+                over2_pct: 20.2,
+                coverage_pct: Tolerance::SOFTPIPE.coverage_pct,
+            })
+        );
     }
 }

@@ -90,8 +90,10 @@ background, i.e. within {BACKGROUND_SLACK} levels of the key colour {:?} or the 
     let _ = writeln!(
         s,
         "Tolerances: gl_lite vs llvmpipe and preload (LD_PRELOAD into the Mesa-linked binary) vs llvmpipe: {}, \
-unless the program has a `// TOLERANCE` line (listed below). gl_lite vs softpipe: {}, because {SOFTPIPE_REASON}. \
-Mesa's own spread (softpipe vs llvmpipe) is information only.",
+unless the program has a `// TOLERANCE` line (listed below). gl_lite vs softpipe: {}, because {SOFTPIPE_REASON}; \
+where Mesa's own spread (softpipe vs llvmpipe) is larger, each limit is widened to that spread plus the \
+llvmpipe-pair limit, since a gl_lite that matches llvmpipe is exactly as far from softpipe as llvmpipe is. \
+Mesa's own spread is otherwise information only.",
         Tolerance::LLVMPIPE.describe(),
         Tolerance::SOFTPIPE.describe()
     );

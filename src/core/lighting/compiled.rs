@@ -23,9 +23,17 @@ use glam::{Vec3, Vec4};
 enum Shape {
     /// Directional light: constant unit `vp`, constant spot factor, and under an
     /// infinite viewer a constant unit half vector.
-    Directional { vp: Vec3, spot: f32, half: Option<Vec3> },
+    Directional {
+        vp: Vec3,
+        spot: f32,
+        half: Option<Vec3>,
+    },
     /// Positional light at eye-space point `p`.
-    Positional { p: Vec3, atten: Option<[f32; 3]>, spot: Option<Spot> },
+    Positional {
+        p: Vec3,
+        atten: Option<[f32; 3]>,
+        spot: Option<Spot>,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,7 +86,11 @@ impl CompiledLighting {
                     exponent: l.spot_exponent,
                 });
                 let shape = if l.position.w != 0.0 {
-                    let k = [l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation];
+                    let k = [
+                        l.constant_attenuation,
+                        l.linear_attenuation,
+                        l.quadratic_attenuation,
+                    ];
                     Shape::Positional {
                         p: l.position.truncate() / l.position.w,
                         atten: (k != [1.0, 0.0, 0.0]).then_some(k),
@@ -86,22 +98,33 @@ impl CompiledLighting {
                     }
                 } else {
                     let vp = normalize_or_zero(l.position.truncate());
-                    let spot = spot_params.map_or(1.0, |s| spot_factor(vp, s.dir, s.cos_cut, s.exponent));
+                    let spot =
+                        spot_params.map_or(1.0, |s| spot_factor(vp, s.dir, s.cos_cut, s.exponent));
                     let half = (!model.local_viewer).then(|| normalize_or_zero(vp + Vec3::Z));
                     Shape::Directional { vp, spot, half }
                 };
-                CompiledLight { shape, ambient: l.ambient, diffuse: l.diffuse, specular: l.specular }
+                CompiledLight {
+                    shape,
+                    ambient: l.ambient,
+                    diffuse: l.diffuse,
+                    specular: l.specular,
+                }
             })
             .collect();
-        let needs_eye_point =
-            model.local_viewer || lights.iter().any(|l| matches!(l.shape, Shape::Positional { .. }));
+        let needs_eye_point = model.local_viewer
+            || lights
+                .iter()
+                .any(|l| matches!(l.shape, Shape::Positional { .. }));
         CompiledLighting {
             lights,
             model_ambient: model.ambient,
             local_viewer: model.local_viewer,
             separate_specular: model.separate_specular,
             two_side: model.two_side,
-            color_material: state.color_material.enabled.then_some((state.color_material.face, state.color_material.mode)),
+            color_material: state
+                .color_material
+                .enabled
+                .then_some((state.color_material.face, state.color_material.mode)),
             needs_eye_point,
         }
     }
@@ -109,7 +132,11 @@ impl CompiledLighting {
     /// The colour-material mode that applies to `face`, if any.
     fn tracked(&self, back: bool) -> Option<ColorMaterialMode> {
         self.color_material.and_then(|(face, mode)| {
-            let applies = if back { face.includes_back() } else { face.includes_front() };
+            let applies = if back {
+                face.includes_back()
+            } else {
+                face.includes_front()
+            };
             applies.then_some(mode)
         })
     }
@@ -131,7 +158,11 @@ impl CompiledLighting {
         let n = eye.len();
         debug_assert!(normals.len() >= n && colors.len() >= n && out.len() >= n);
         let tracked = self.tracked(back);
-        let Scratch { points, acc_primary, acc_secondary } = scratch;
+        let Scratch {
+            points,
+            acc_primary,
+            acc_secondary,
+        } = scratch;
         if self.needs_eye_point {
             points.clear();
             points.extend(eye.iter().map(|e| eye_point(*e)));
@@ -161,10 +192,16 @@ impl CompiledLighting {
         };
         for light in &self.lights {
             match light.shape {
-                Shape::Directional { vp, spot, half: Some(h) } => {
-                    ctx.eval_light(light, acc_primary, acc_secondary, |_| (vp, spot), |_, _| h)
-                }
-                Shape::Directional { vp, spot, half: None } => ctx.eval_light(
+                Shape::Directional {
+                    vp,
+                    spot,
+                    half: Some(h),
+                } => ctx.eval_light(light, acc_primary, acc_secondary, |_| (vp, spot), |_, _| h),
+                Shape::Directional {
+                    vp,
+                    spot,
+                    half: None,
+                } => ctx.eval_light(
                     light,
                     acc_primary,
                     acc_secondary,
@@ -199,10 +236,17 @@ impl CompiledLighting {
         }
         for i in 0..n {
             let alpha = match tracked {
-                Some(ColorMaterialMode::Diffuse | ColorMaterialMode::AmbientAndDiffuse) => colors[i].w,
+                Some(ColorMaterialMode::Diffuse | ColorMaterialMode::AmbientAndDiffuse) => {
+                    colors[i].w
+                }
                 _ => mat.diffuse.w,
             };
-            out[i] = finish(acc_primary[i], acc_secondary[i], alpha, self.separate_specular);
+            out[i] = finish(
+                acc_primary[i],
+                acc_secondary[i],
+                alpha,
+                self.separate_specular,
+            );
         }
     }
 }
@@ -229,7 +273,11 @@ impl EvalCtx<'_> {
         half: impl Fn(usize, Vec3) -> Vec3,
     ) {
         let constant = self.tracked.is_none().then(|| {
-            (self.mat.ambient * light.ambient, self.mat.diffuse * light.diffuse, self.mat.specular * light.specular)
+            (
+                self.mat.ambient * light.ambient,
+                self.mat.diffuse * light.diffuse,
+                self.mat.specular * light.specular,
+            )
         });
         for i in 0..acc_primary.len() {
             let (ambient, diffuse, specular) = match constant {
@@ -239,7 +287,11 @@ impl EvalCtx<'_> {
                     if let Some(mode) = self.tracked {
                         m.apply_color(mode, self.colors[i]);
                     }
-                    (m.ambient * light.ambient, m.diffuse * light.diffuse, m.specular * light.specular)
+                    (
+                        m.ambient * light.ambient,
+                        m.diffuse * light.diffuse,
+                        m.specular * light.specular,
+                    )
                 }
             };
             let normal = self.normals[i] * self.sign;

@@ -10,13 +10,21 @@
 //! applies to directional lights too; attenuation only to positional ones; the light's
 //! ambient term is scaled by attenuation and spot.
 
-use super::{attenuation, clamp01, cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor};
-use crate::core::light::{LightModel, Light, Material};
+use super::{
+    attenuation, clamp01, cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor,
+};
+use crate::core::light::{Light, LightModel, Material};
 use glam::{Vec3, Vec4};
 
 /// Lights one vertex for one face. `normal` is the eye-space normal already
 /// negated for a back face; `eye` the eye-space position.
-pub fn light_vertex(lights: &[Light], model: &LightModel, mat: &Material, eye: Vec4, normal: Vec3) -> LitColor {
+pub fn light_vertex(
+    lights: &[Light],
+    model: &LightModel,
+    mat: &Material,
+    eye: Vec4,
+    normal: Vec3,
+) -> LitColor {
     let v = eye_point(eye);
     let mut primary = mat.emission + mat.ambient * model.ambient;
     let mut secondary = Vec4::ZERO;
@@ -25,7 +33,11 @@ pub fn light_vertex(lights: &[Light], model: &LightModel, mat: &Material, eye: V
             let p = light.position.truncate() / light.position.w;
             let d = p - v;
             let dist = d.length();
-            let k = [light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation];
+            let k = [
+                light.constant_attenuation,
+                light.linear_attenuation,
+                light.quadratic_attenuation,
+            ];
             (normalize_or_zero(d), attenuation(k, dist))
         } else {
             (normalize_or_zero(light.position.truncate()), 1.0)
@@ -46,7 +58,11 @@ pub fn light_vertex(lights: &[Light], model: &LightModel, mat: &Material, eye: V
         let diffuse = mat.diffuse * light.diffuse;
         primary += (ambient + diffuse * ndotl) * factor;
         if ndotl > 0.0 {
-            let h = if model.local_viewer { vp + normalize_or_zero(-v) } else { vp + Vec3::Z };
+            let h = if model.local_viewer {
+                vp + normalize_or_zero(-v)
+            } else {
+                vp + Vec3::Z
+            };
             let ndoth = normal.dot(normalize_or_zero(h)).max(0.0);
             let specular = mat.specular * light.specular;
             secondary += specular * (spec_power(ndoth, mat.shininess) * factor);
@@ -67,12 +83,20 @@ pub(crate) fn eye_point(eye: Vec4) -> Vec3 {
 
 /// Alpha from the diffuse material, single or separate specular, then the clamp.
 #[inline]
-pub(crate) fn finish(mut primary: Vec4, mut secondary: Vec4, alpha: f32, separate: bool) -> LitColor {
+pub(crate) fn finish(
+    mut primary: Vec4,
+    mut secondary: Vec4,
+    alpha: f32,
+    separate: bool,
+) -> LitColor {
     if !separate {
         primary += secondary;
         secondary = Vec4::ZERO;
     }
     primary.w = alpha;
     secondary.w = 0.0;
-    LitColor { primary: clamp01(primary), secondary: clamp01(secondary) }
+    LitColor {
+        primary: clamp01(primary),
+        secondary: clamp01(secondary),
+    }
 }

@@ -60,7 +60,12 @@ pub(crate) fn cos_cutoff(cutoff_deg: f32) -> f32 {
 /// The spot factor for a unit vector `vp` from the vertex to the light (section 2.14.1):
 /// zero outside the cone (strictly: a vertex exactly on the cone gets nothing, as in Mesa).
 #[inline]
-pub(crate) fn spot_factor(vp: glam::Vec3, dir_unit: glam::Vec3, cos_cut: f32, exponent: f32) -> f32 {
+pub(crate) fn spot_factor(
+    vp: glam::Vec3,
+    dir_unit: glam::Vec3,
+    cos_cut: f32,
+    exponent: f32,
+) -> f32 {
     let c = (-vp).dot(dir_unit);
     if c > cos_cut {
         c.powf(exponent)
@@ -90,7 +95,12 @@ pub(crate) fn spec_power(ndoth: f32, shininess: f32) -> f32 {
 #[inline]
 pub(crate) fn clamp01(c: Vec4) -> Vec4 {
     // max/min order maps NaN to 0.
-    Vec4::new(c.x.max(0.0).min(1.0), c.y.max(0.0).min(1.0), c.z.max(0.0).min(1.0), c.w.max(0.0).min(1.0))
+    Vec4::new(
+        c.x.max(0.0).min(1.0),
+        c.y.max(0.0).min(1.0),
+        c.z.max(0.0).min(1.0),
+        c.w.max(0.0).min(1.0),
+    )
 }
 
 #[cfg(test)]

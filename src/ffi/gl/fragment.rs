@@ -50,11 +50,15 @@ pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, b: GLboolean, a: GLboo
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
     outside("glClear", |c| {
-        let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        let known =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
             return Err(GlError::InvalidValue);
         }
-        c.clear(mask & GL_COLOR_BUFFER_BIT != 0, mask & GL_DEPTH_BUFFER_BIT != 0);
+        c.clear(
+            mask & GL_COLOR_BUFFER_BIT != 0,
+            mask & GL_DEPTH_BUFFER_BIT != 0,
+        );
         Ok(())
     })
 }

@@ -32,7 +32,11 @@ impl Values {
     fn new(kind: Kind, vals: &[f64]) -> Self {
         let mut v = [0.0; 16];
         v[..vals.len()].copy_from_slice(vals);
-        Values { v, n: vals.len(), kind }
+        Values {
+            v,
+            n: vals.len(),
+            kind,
+        }
     }
     fn num(vals: &[f64]) -> Self {
         Self::new(Kind::Number, vals)
@@ -79,10 +83,16 @@ fn query(c: &Context, pname: GLenum) -> Result<Values, GlError> {
         GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => Values::int(1 << 20),
         GL_SUBPIXEL_BITS => Values::int(8),
         GL_CURRENT_COLOR => Values::color(c.current.color),
-        GL_CURRENT_NORMAL => Values::new(Kind::Color, &c.current.normal.to_array().map(|x| x as f64)),
+        GL_CURRENT_NORMAL => {
+            Values::new(Kind::Color, &c.current.normal.to_array().map(|x| x as f64))
+        }
         GL_CURRENT_TEXTURE_COORDS => Values::num(&c.current.texcoord.to_array().map(|x| x as f64)),
         GL_EDGE_FLAG => Values::boolean(c.current.edge_flag),
-        GL_SHADE_MODEL => Values::int(if c.raster.shade_model == ShadeModel::Flat { GL_FLAT } else { GL_SMOOTH } as i64),
+        GL_SHADE_MODEL => Values::int(if c.raster.shade_model == ShadeModel::Flat {
+            GL_FLAT
+        } else {
+            GL_SMOOTH
+        } as i64),
         GL_COLOR_MATERIAL_FACE => Values::int(face_to_gl(l.color_material.face) as i64),
         GL_COLOR_MATERIAL_PARAMETER => Values::int(l.color_material.mode.to_gl() as i64),
         GL_LIGHT_MODEL_AMBIENT => Values::color(l.model.ambient),
@@ -94,14 +104,23 @@ fn query(c: &Context, pname: GLenum) -> Result<Values, GlError> {
             GL_SINGLE_COLOR
         } as i64),
         GL_CULL_FACE_MODE => Values::int(face_to_gl(c.raster.cull_face) as i64),
-        GL_FRONT_FACE => Values::int(if c.raster.front_face == FrontFace::Ccw { GL_CCW } else { GL_CW } as i64),
-        GL_POLYGON_MODE => {
-            Values::num(&[c.raster.polygon_mode_front.to_gl() as f64, c.raster.polygon_mode_back.to_gl() as f64])
-        }
+        GL_FRONT_FACE => Values::int(if c.raster.front_face == FrontFace::Ccw {
+            GL_CCW
+        } else {
+            GL_CW
+        } as i64),
+        GL_POLYGON_MODE => Values::num(&[
+            c.raster.polygon_mode_front.to_gl() as f64,
+            c.raster.polygon_mode_back.to_gl() as f64,
+        ]),
         GL_POINT_SIZE => Values::num(&[c.raster.point_size as f64]),
         GL_LINE_WIDTH => Values::num(&[c.raster.line_width as f64]),
-        GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Values::num(&[1.0, MAX_POINT_SIZE as f64]),
-        GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Values::num(&[1.0, MAX_LINE_WIDTH as f64]),
+        GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => {
+            Values::num(&[1.0, MAX_POINT_SIZE as f64])
+        }
+        GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {
+            Values::num(&[1.0, MAX_LINE_WIDTH as f64])
+        }
         GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Values::num(&[0.125]),
         GL_DEPTH_FUNC => Values::int(c.fragment.depth_func.to_gl() as i64),
         GL_DEPTH_WRITEMASK => Values::boolean(c.fragment.depth_mask),
@@ -128,8 +147,12 @@ fn query(c: &Context, pname: GLenum) -> Result<Values, GlError> {
         GL_UNPACK_SKIP_PIXELS => Values::int(c.unpack.skip_pixels as i64),
         GL_UNPACK_SWAP_BYTES => Values::boolean(c.unpack.swap_bytes),
         GL_UNPACK_LSB_FIRST => Values::boolean(c.unpack.lsb_first),
-        GL_PERSPECTIVE_CORRECTION_HINT | GL_POINT_SMOOTH_HINT | GL_LINE_SMOOTH_HINT | GL_POLYGON_SMOOTH_HINT
-        | GL_FOG_HINT | GL_GENERATE_MIPMAP_HINT => Values::int(c.hint(pname) as i64),
+        GL_PERSPECTIVE_CORRECTION_HINT
+        | GL_POINT_SMOOTH_HINT
+        | GL_LINE_SMOOTH_HINT
+        | GL_POLYGON_SMOOTH_HINT
+        | GL_FOG_HINT
+        | GL_GENERATE_MIPMAP_HINT => Values::int(c.hint(pname) as i64),
         _ => match cap_from_gl(pname) {
             Some(cap) => Values::boolean(c.is_enabled(cap)),
             None => return Err(GlError::InvalidEnum),

@@ -13,9 +13,11 @@ fn light_param_len(pname: GLenum) -> Option<usize> {
     match pname {
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => Some(4),
         GL_SPOT_DIRECTION => Some(3),
-        GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION | GL_QUADRATIC_ATTENUATION => {
-            Some(1)
-        }
+        GL_SPOT_EXPONENT
+        | GL_SPOT_CUTOFF
+        | GL_CONSTANT_ATTENUATION
+        | GL_LINEAR_ATTENUATION
+        | GL_QUADRATIC_ATTENUATION => Some(1),
         _ => None,
     }
 }
@@ -48,7 +50,15 @@ fn light_index(light: GLenum) -> Result<usize, GlError> {
 
 /// Whether integer values of `pname` are colours (mapped by table 2.9) rather than plain numbers.
 fn is_color(pname: GLenum) -> bool {
-    matches!(pname, GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT)
+    matches!(
+        pname,
+        GL_AMBIENT
+            | GL_DIFFUSE
+            | GL_SPECULAR
+            | GL_EMISSION
+            | GL_AMBIENT_AND_DIFFUSE
+            | GL_LIGHT_MODEL_AMBIENT
+    )
 }
 
 /// Reads a parameter vector of `len(pname)` values.
@@ -98,12 +108,22 @@ fn scalar_only(pname: GLenum) -> Result<(), GlError> {
 
 #[no_mangle]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    set_light("glLightf", light, pname, scalar_only(pname).map(|_| [param, 0.0, 0.0, 1.0]))
+    set_light(
+        "glLightf",
+        light,
+        pname,
+        scalar_only(pname).map(|_| [param, 0.0, 0.0, 1.0]),
+    )
 }
 
 #[no_mangle]
 pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
-    set_light("glLighti", light, pname, scalar_only(pname).map(|_| [param as f32, 0.0, 0.0, 1.0]))
+    set_light(
+        "glLighti",
+        light,
+        pname,
+        scalar_only(pname).map(|_| [param as f32, 0.0, 0.0, 1.0]),
+    )
 }
 
 /// # Safety
@@ -125,7 +145,10 @@ pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const 
 }
 
 /// The stored value of a light parameter (eye coordinates for position and direction).
-fn get_light(light: GLenum, pname: GLenum) -> impl FnOnce(&mut crate::core::Context) -> Result<Option<([f32; 4], usize)>, GlError> {
+fn get_light(
+    light: GLenum,
+    pname: GLenum,
+) -> impl FnOnce(&mut crate::core::Context) -> Result<Option<([f32; 4], usize)>, GlError> {
     move |c| {
         let i = light_index(light)?;
         let n = light_param_len(pname).ok_or(GlError::InvalidEnum)?;
@@ -148,7 +171,9 @@ fn get_light(light: GLenum, pname: GLenum) -> impl FnOnce(&mut crate::core::Cont
 
 /// Float colour to integer by table 2.9's inverse: `((2^32 - 1) c - 1) / 2`.
 pub(crate) fn color_to_int(c: f32) -> GLint {
-    (((4294967295.0 * c as f64) - 1.0) / 2.0).round().clamp(i32::MIN as f64, i32::MAX as f64) as GLint
+    (((4294967295.0 * c as f64) - 1.0) / 2.0)
+        .round()
+        .clamp(i32::MIN as f64, i32::MAX as f64) as GLint
 }
 
 /// Writes `n` values to `out`.
@@ -192,8 +217,16 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
         get_light(light, pname)(c)
     });
     if let Some((v, n)) = r {
-        let ints: Vec<GLint> =
-            v[..n].iter().map(|&x| if is_color(pname) { color_to_int(x) } else { x.round() as GLint }).collect();
+        let ints: Vec<GLint> = v[..n]
+            .iter()
+            .map(|&x| {
+                if is_color(pname) {
+                    color_to_int(x)
+                } else {
+                    x.round() as GLint
+                }
+            })
+            .collect();
         // SAFETY: forwarded caller contract.
         unsafe { write_out(params, &ints) };
     }
@@ -229,7 +262,11 @@ fn set_material(name: &str, face: GLenum, pname: GLenum, v: Result<[f32; 4], GlE
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    let v = if pname == GL_SHININESS { Ok([param, 0.0, 0.0, 1.0]) } else { Err(GlError::InvalidEnum) };
+    let v = if pname == GL_SHININESS {
+        Ok([param, 0.0, 0.0, 1.0])
+    } else {
+        Err(GlError::InvalidEnum)
+    };
     set_material("glMaterialf", face, pname, v)
 }
 
@@ -256,7 +293,10 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
     set_material("glMaterialiv", face, pname, v)
 }
 
-fn get_material(face: GLenum, pname: GLenum) -> impl FnOnce(&mut crate::core::Context) -> Result<Option<([f32; 4], usize)>, GlError> {
+fn get_material(
+    face: GLenum,
+    pname: GLenum,
+) -> impl FnOnce(&mut crate::core::Context) -> Result<Option<([f32; 4], usize)>, GlError> {
     move |c| {
         let m = match face {
             GL_FRONT => &c.lighting().materials.front,
@@ -302,8 +342,16 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
         get_material(face, pname)(c)
     });
     if let Some((v, n)) = r {
-        let ints: Vec<GLint> =
-            v[..n].iter().map(|&x| if is_color(pname) { color_to_int(x) } else { x.round() as GLint }).collect();
+        let ints: Vec<GLint> = v[..n]
+            .iter()
+            .map(|&x| {
+                if is_color(pname) {
+                    color_to_int(x)
+                } else {
+                    x.round() as GLint
+                }
+            })
+            .collect();
         // SAFETY: forwarded caller contract.
         unsafe { write_out(params, &ints) };
     }
@@ -312,7 +360,9 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
 fn model_param_len(pname: GLenum) -> Option<usize> {
     match pname {
         GL_LIGHT_MODEL_AMBIENT => Some(4),
-        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => Some(1),
+        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => {
+            Some(1)
+        }
         _ => None,
     }
 }

@@ -82,7 +82,9 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
 
 fn translate(name: &str, x: f64, y: f64, z: f64) {
     outside(name, |c| {
-        c.mult_matrix(Mat4::from_translation(Vec3::new(x as f32, y as f32, z as f32)));
+        c.mult_matrix(Mat4::from_translation(Vec3::new(
+            x as f32, y as f32, z as f32,
+        )));
         Ok(())
     })
 }
@@ -127,12 +129,26 @@ pub extern "C" fn glRotated(a: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) 
 }
 
 #[no_mangle]
-pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+pub extern "C" fn glFrustum(
+    l: GLdouble,
+    r: GLdouble,
+    b: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
     outside("glFrustum", |c| c.frustum(l, r, b, t, n, f))
 }
 
 #[no_mangle]
-pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+pub extern "C" fn glOrtho(
+    l: GLdouble,
+    r: GLdouble,
+    b: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
     outside("glOrtho", |c| c.ortho(l, r, b, t, n, f))
 }
 
@@ -171,7 +187,10 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, eq: *const GLdouble) {
             return Err(GlError::InvalidEnum);
         }
         let e = eq.ok_or(GlError::InvalidValue)?;
-        c.clip_plane(i, Vec4::new(e[0] as f32, e[1] as f32, e[2] as f32, e[3] as f32))
+        c.clip_plane(
+            i,
+            Vec4::new(e[0] as f32, e[1] as f32, e[2] as f32, e[3] as f32),
+        )
     })
 }
 

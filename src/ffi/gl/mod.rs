@@ -34,11 +34,30 @@ pub(crate) fn cap_from_gl(cap: GLenum) -> Option<Cap> {
         GL_COLOR_MATERIAL => Cap::ColorMaterial,
         GL_DEPTH_TEST => Cap::DepthTest,
         GL_CULL_FACE => Cap::CullFace,
-        c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&c) => Cap::ClipPlane((c - GL_CLIP_PLANE0) as usize),
-        GL_POINT_SMOOTH | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POLYGON_SMOOTH | GL_POLYGON_STIPPLE | GL_FOG
-        | GL_STENCIL_TEST | GL_ALPHA_TEST | GL_DITHER | GL_BLEND | GL_INDEX_LOGIC_OP | GL_COLOR_LOGIC_OP
-        | GL_SCISSOR_TEST | GL_AUTO_NORMAL | GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_POLYGON_OFFSET_POINT
-        | GL_POLYGON_OFFSET_LINE | GL_POLYGON_OFFSET_FILL | GL_MULTISAMPLE => Cap::Other(cap),
+        c if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + 6).contains(&c) => {
+            Cap::ClipPlane((c - GL_CLIP_PLANE0) as usize)
+        }
+        GL_POINT_SMOOTH
+        | GL_LINE_SMOOTH
+        | GL_LINE_STIPPLE
+        | GL_POLYGON_SMOOTH
+        | GL_POLYGON_STIPPLE
+        | GL_FOG
+        | GL_STENCIL_TEST
+        | GL_ALPHA_TEST
+        | GL_DITHER
+        | GL_BLEND
+        | GL_INDEX_LOGIC_OP
+        | GL_COLOR_LOGIC_OP
+        | GL_SCISSOR_TEST
+        | GL_AUTO_NORMAL
+        | GL_TEXTURE_1D
+        | GL_TEXTURE_2D
+        | GL_TEXTURE_3D
+        | GL_POLYGON_OFFSET_POINT
+        | GL_POLYGON_OFFSET_LINE
+        | GL_POLYGON_OFFSET_FILL
+        | GL_MULTISAMPLE => Cap::Other(cap),
         c if (GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q).contains(&c) => Cap::Other(c),
         c if (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&c) => Cap::Other(c),
         c if (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&c) => Cap::Other(c),

@@ -13,7 +13,12 @@ fn set_store(s: &mut PixelStore, pname: GLenum, v: i32) -> Result<(), GlError> {
             }
             s.alignment = v;
         }
-        _ if v < 0 && !matches!(pname, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST) => {
+        _ if v < 0
+            && !matches!(
+                pname,
+                GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST
+            ) =>
+        {
             return Err(GlError::InvalidValue)
         }
         GL_PACK_ROW_LENGTH | GL_UNPACK_ROW_LENGTH => s.row_length = v,
@@ -83,10 +88,17 @@ fn put(dst: &mut [u8], ty: GLenum, f: f64) {
     match ty {
         GL_UNSIGNED_BYTE => dst[0] = (f * 255.0).round() as u8,
         GL_BYTE => dst[0] = ((f * 255.0 - 1.0) / 2.0).round() as i8 as u8,
-        GL_UNSIGNED_SHORT => dst[..2].copy_from_slice(&((f * 65535.0).round() as u16).to_ne_bytes()),
-        GL_SHORT => dst[..2].copy_from_slice(&(((f * 65535.0 - 1.0) / 2.0).round() as i16).to_ne_bytes()),
-        GL_UNSIGNED_INT => dst[..4].copy_from_slice(&((f * 4294967295.0).round() as u32).to_ne_bytes()),
-        GL_INT => dst[..4].copy_from_slice(&(((f * 4294967295.0 - 1.0) / 2.0).round() as i32).to_ne_bytes()),
+        GL_UNSIGNED_SHORT => {
+            dst[..2].copy_from_slice(&((f * 65535.0).round() as u16).to_ne_bytes())
+        }
+        GL_SHORT => {
+            dst[..2].copy_from_slice(&(((f * 65535.0 - 1.0) / 2.0).round() as i16).to_ne_bytes())
+        }
+        GL_UNSIGNED_INT => {
+            dst[..4].copy_from_slice(&((f * 4294967295.0).round() as u32).to_ne_bytes())
+        }
+        GL_INT => dst[..4]
+            .copy_from_slice(&(((f * 4294967295.0 - 1.0) / 2.0).round() as i32).to_ne_bytes()),
         _ => dst[..4].copy_from_slice(&(f as f32).to_ne_bytes()),
     }
 }
@@ -121,10 +133,18 @@ pub unsafe extern "C" fn glReadPixels(
             return Ok(());
         }
         let p = c.pack;
-        let row_pixels = if p.row_length > 0 { p.row_length } else { width } as usize;
+        let row_pixels = if p.row_length > 0 {
+            p.row_length
+        } else {
+            width
+        } as usize;
         let group = ncomp * size;
         let align = p.alignment as usize;
-        let row_bytes = if size >= align { row_pixels * group } else { (row_pixels * group).div_ceil(align) * align };
+        let row_bytes = if size >= align {
+            row_pixels * group
+        } else {
+            (row_pixels * group).div_ceil(align) * align
+        };
         let start = p.skip_rows as usize * row_bytes + p.skip_pixels as usize * group;
         let total = start + (height as usize - 1) * row_bytes + width as usize * group;
         // SAFETY: the caller's buffer holds the image described by the pack state

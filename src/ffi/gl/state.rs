@@ -6,17 +6,23 @@ use crate::ffi::current::{outside, with_os};
 
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    outside("glEnable", |c| c.set_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?, true))
+    outside("glEnable", |c| {
+        c.set_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?, true)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    outside("glDisable", |c| c.set_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?, false))
+    outside("glDisable", |c| {
+        c.set_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?, false)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
-    outside("glIsEnabled", |c| Ok(c.is_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?) as GLboolean))
+    outside("glIsEnabled", |c| {
+        Ok(c.is_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?) as GLboolean)
+    })
 }
 
 /// `glGetError`: `GL_INVALID_OPERATION` itself between Begin/End, as the spec says.
@@ -34,7 +40,8 @@ pub extern "C" fn glGetError() -> GLenum {
 pub(crate) const VENDOR: &[u8] = b"gl_lite\0";
 pub(crate) const RENDERER: &[u8] = b"gl_lite software rasterizer\0";
 pub(crate) const VERSION: &[u8] = b"1.2 gl_lite 0.1.0\0";
-pub(crate) const EXTENSIONS: &[u8] = b"GL_EXT_bgra GL_EXT_rescale_normal GL_EXT_separate_specular_color\0";
+pub(crate) const EXTENSIONS: &[u8] =
+    b"GL_EXT_bgra GL_EXT_rescale_normal GL_EXT_separate_specular_color\0";
 
 #[no_mangle]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {

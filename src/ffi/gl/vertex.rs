@@ -12,7 +12,9 @@ use glam::{Vec3, Vec4};
 
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
-    outside("glBegin", |c| c.begin(Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?))
+    outside("glBegin", |c| {
+        c.begin(Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?)
+    })
 }
 
 #[no_mangle]
