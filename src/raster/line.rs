@@ -244,7 +244,8 @@ mod tests {
 
     fn column_counts(a: WinVertex, b: WinVertex, width: f32) -> Vec<usize> {
         let mut fb = Framebuffer::new(16, 16, 0);
-        draw_line(&mut fb, &OPS, fb.bounds(), &a, &b, width, Shading::Smooth);
+        let r = fb.bounds();
+        draw_line(&mut fb, &OPS, r, &a, &b, width, Shading::Smooth);
         (0..16)
             .map(|x| (0..16).filter(|&y| fb.pixel(x, y)[0] != 0).count())
             .collect()

@@ -67,7 +67,8 @@ mod tests {
             color: Vec4::ONE,
             spec: Vec4::ZERO,
         };
-        draw_point(&mut fb, &OPS, fb.bounds(), &p, size);
+        let r = fb.bounds();
+        draw_point(&mut fb, &OPS, r, &p, size);
         (0..64).filter(|i| fb.color[*i][0] != 0).collect()
     }
 

@@ -253,10 +253,11 @@ mod tests {
         let mut counts = vec![0u32; (size * size) as usize];
         for t in tris {
             let mut fb = Framebuffer::new(size, size, 0);
+            let r = fb.bounds();
             draw_triangle(
                 &mut fb,
                 &OPS,
-                fb.bounds(),
+                r,
                 [&t[0], &t[1], &t[2]],
                 Shading::Smooth,
             );
@@ -356,7 +357,8 @@ mod tests {
         b.color = Vec4::new(1.0, 0.0, 0.0, 1.0);
         c.color = Vec4::new(0.0, 0.0, 0.0, 1.0);
         let mut fb = Framebuffer::new(64, 64, 0);
-        draw_triangle(&mut fb, &OPS, fb.bounds(), [&a, &b, &c], Shading::Smooth);
+        let r = fb.bounds();
+        draw_triangle(&mut fb, &OPS, r, [&a, &b, &c], Shading::Smooth);
         // pixel (31, 0) centre x = 31.5 -> red = 31.5/64 * 255 = 125.5 -> 126 (ties to even)
         assert_eq!(fb.pixel(31, 0)[0], 126);
         let _ = (&mut a, &mut b, &mut c);
