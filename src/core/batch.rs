@@ -2,7 +2,7 @@
 //! in structure-of-arrays form, so that transform and lighting run once over the
 //! whole batch when it is flushed instead of once per API call.
 
-use super::light::{MaterialParam, Materials};
+use super::light::MaterialParam;
 use super::types::{Face, Primitive};
 use glam::{Vec3, Vec4};
 
@@ -16,8 +16,6 @@ pub struct Batch {
     pub edge_flags: Vec<bool>,
     /// `glMaterial` calls between `glBegin` and `glEnd`: they apply from vertex `.0` on.
     pub material_events: Vec<(usize, Face, MaterialParam)>,
-    /// Materials at `glBegin`, the state the events replay from.
-    pub start_materials: Materials,
 }
 
 impl Batch {

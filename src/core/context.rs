@@ -8,6 +8,7 @@
 
 use super::batch::{Batch, Open};
 use super::clip::MAX_CLIP_PLANES;
+use super::dlist::{Compiling, DisplayLists, ListItem, ListMode, RecordedBatch};
 use super::error::{GlError, GlResult};
 use super::light::{LightParam, LightingState, MaterialParam, MAX_LIGHTS};
 use super::lighting::compiled::{CompiledLighting, Scratch};
@@ -146,6 +147,8 @@ pub struct Context {
     pub pack: PixelStore,
     pub unpack: PixelStore,
     pub(crate) open: Option<Open>,
+    pub lists: DisplayLists,
+    pub(crate) compiling: Option<Compiling>,
     pub(crate) batch: Batch,
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
@@ -205,6 +208,8 @@ impl Context {
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             open: None,
+            lists: DisplayLists::default(),
+            compiling: None,
             batch: Batch::default(),
             pipe: PipelineBuffers::default(),
             scratch: Scratch::default(),
@@ -260,16 +265,27 @@ impl Context {
         self.lighting_mut().lights[index].set(param, &mv)
     }
 
-    /// `glMaterial*`: inside `glBegin`/`glEnd` it applies from the next vertex on.
+    /// `glMaterial*` as executed: inside `glBegin`/`glEnd` it applies from the
+    /// next vertex on (the pipeline replays it; the state changes at `glEnd`).
     pub fn material(&mut self, face: Face, param: MaterialParam) -> GlResult {
         param.validate()?;
         if self.open.is_some() {
             let at = self.batch.len();
             self.batch.material_events.push((at, face, param));
+            return Ok(());
         }
-        // Materials are not part of the compiled state: no invalidation needed.
+        // Materials are not part of the compiled lighting: no invalidation needed.
         self.lighting.materials.apply(face, param);
         Ok(())
+    }
+
+    /// `glMaterial*` as called: compiled into an open display list outside `glBegin`/`glEnd`.
+    pub fn material_command(&mut self, face: Face, param: MaterialParam) -> GlResult {
+        if self.open.is_some() {
+            return self.material(face, param);
+        }
+        param.validate()?;
+        self.submit(move |c| c.material(face, param))
     }
 
     /// `glColorMaterial`.
@@ -291,6 +307,10 @@ impl Context {
     }
 
     // ---- current attributes ----
+    //
+    // The `*_command` forms are what the API calls: while a display list is being
+    // compiled they update the list's view of the current attributes (used for the
+    // vertices it records) and record the change outside glBegin/glEnd.
 
     pub fn set_color(&mut self, c: Vec4) {
         self.current.color = c;
@@ -309,6 +329,87 @@ impl Context {
 
     pub fn set_edge_flag(&mut self, e: bool) {
         self.current.edge_flag = e;
+    }
+
+    pub fn color_command(&mut self, v: Vec4) {
+        if self.compiling.is_none() {
+            return self.set_color(v);
+        }
+        self.compile_attr(|c| {
+            c.current.color = v;
+            c.known.color = Some(v);
+            &mut c.batch_known.color
+        });
+        if self.open.is_none() {
+            let _ = self.submit(move |c| {
+                c.set_color(v);
+                Ok(())
+            });
+        }
+    }
+
+    pub fn normal_command(&mut self, v: Vec3) {
+        if self.compiling.is_none() {
+            return self.set_normal(v);
+        }
+        self.compile_attr(|c| {
+            c.current.normal = v;
+            c.known.normal = Some(v);
+            &mut c.batch_known.normal
+        });
+        if self.open.is_none() {
+            let _ = self.submit(move |c| {
+                c.set_normal(v);
+                Ok(())
+            });
+        }
+    }
+
+    pub fn texcoord_command(&mut self, v: Vec4) {
+        if self.compiling.is_none() {
+            return self.set_texcoord(v);
+        }
+        self.compile_attr(|c| {
+            c.current.texcoord = v;
+            c.known.texcoord = Some(v);
+            &mut c.batch_known.texcoord
+        });
+        if self.open.is_none() {
+            let _ = self.submit(move |c| {
+                c.set_texcoord(v);
+                Ok(())
+            });
+        }
+    }
+
+    pub fn edge_flag_command(&mut self, v: bool) {
+        if self.compiling.is_none() {
+            return self.set_edge_flag(v);
+        }
+        self.compile_attr(|c| {
+            c.current.edge_flag = v;
+            c.known.edge_flag = Some(v);
+            &mut c.batch_known.edge_flag
+        });
+        if self.open.is_none() {
+            let _ = self.submit(move |c| {
+                c.set_edge_flag(v);
+                Ok(())
+            });
+        }
+    }
+
+    /// Updates the compiling list's attribute through `f`, which returns the batch's
+    /// "known from" index for it: the next vertex of an open batch is the first known.
+    fn compile_attr(&mut self, f: impl FnOnce(&mut Compiling) -> &mut usize) {
+        let next = self.batch.len();
+        let open = self.open.is_some();
+        if let Some(c) = &mut self.compiling {
+            let k = f(c);
+            if open && *k == usize::MAX {
+                *k = next;
+            }
+        }
     }
 
     // ---- enables ----
@@ -457,7 +558,15 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         self.batch.clear();
-        self.batch.start_materials = self.lighting.materials;
+        if let Some(c) = &mut self.compiling {
+            let k = |known: bool| if known { 0 } else { usize::MAX };
+            c.batch_known = super::dlist::KnownFrom {
+                color: k(c.known.color.is_some()),
+                normal: k(c.known.normal.is_some()),
+                texcoord: k(c.known.texcoord.is_some()),
+                edge_flag: k(c.known.edge_flag.is_some()),
+            };
+        }
         self.open = Some(Open { prim });
         Ok(())
     }
@@ -466,9 +575,11 @@ impl Context {
     #[inline]
     pub fn vertex(&mut self, p: Vec4) {
         if self.open.is_some() {
-            let c = self.current;
-            self.batch
-                .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
+            let c = match &self.compiling {
+                Some(comp) => comp.current,
+                None => self.current,
+            };
+            self.batch.push(p, c.normal, c.color, c.texcoord, c.edge_flag);
         }
     }
 
@@ -476,9 +587,33 @@ impl Context {
         let Some(open) = self.open.take() else {
             return Err(GlError::InvalidOperation);
         };
-        super::pipeline::draw_batch(self, open.prim);
-        self.track_current_color();
+        if let Some(c) = &mut self.compiling {
+            let mut rb = Box::new(RecordedBatch {
+                prim: open.prim,
+                batch: std::mem::take(&mut self.batch),
+                known_from: c.batch_known,
+                final_current: c.known,
+            });
+            if c.mode == ListMode::CompileAndExecute {
+                self.run_recorded(&mut rb);
+            }
+            if let Some(c) = &mut self.compiling {
+                c.items.push(ListItem::Batch(rb));
+            }
+            return Ok(());
+        }
+        self.draw_current_batch(open.prim);
         Ok(())
+    }
+
+    /// Draws `self.batch` as `prim`, then applies its `glMaterial` events and
+    /// colour-material tracking to the current state.
+    pub(crate) fn draw_current_batch(&mut self, prim: Primitive) {
+        super::pipeline::draw_batch(self, prim);
+        for (_, face, param) in std::mem::take(&mut self.batch.material_events) {
+            self.lighting.materials.apply(face, param);
+        }
+        self.track_current_color();
     }
 
     // ---- framebuffer ----

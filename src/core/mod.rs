@@ -8,6 +8,7 @@ pub mod assemble;
 pub mod batch;
 pub mod clip;
 pub mod context;
+pub mod dlist;
 pub mod error;
 pub mod light;
 pub mod lighting;

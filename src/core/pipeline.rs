@@ -122,13 +122,10 @@ fn light(ctx: &mut Context, pipe: &mut PipelineBuffers) {
             },
         );
     }
-    // Replay the batch's glMaterial events from the materials at glBegin.
+    // Replay the batch's glMaterial events from the current materials (the
+    // context applies them to its state after the batch is drawn).
     let events = std::mem::take(&mut ctx.batch.material_events);
-    let mut mats = if events.is_empty() {
-        ctx.lighting().materials
-    } else {
-        ctx.batch.start_materials
-    };
+    let mut mats = ctx.lighting().materials;
     let mut start = 0;
     let mut ev = events.iter().peekable();
     while start < n {

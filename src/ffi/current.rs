@@ -88,6 +88,19 @@ pub(crate) fn outside<R: Default>(
     })
 }
 
+/// Runs a state-changing command on the current context, or compiles it into the
+/// display list being defined (section 5.4); `GL_INVALID_OPERATION` between
+/// `glBegin` and `glEnd`. Its arguments are decoded already, so `f` owns them.
+#[inline]
+pub(crate) fn command(name: &str, f: impl Fn(&mut Context) -> Result<(), GlError> + Send + 'static) {
+    with_os(name, |os| {
+        if os.gl.in_begin_end() {
+            return Err(GlError::InvalidOperation);
+        }
+        os.gl.submit(f)
+    })
+}
+
 /// Reads `n` values from a C array, or `None` for a null pointer.
 ///
 /// # Safety

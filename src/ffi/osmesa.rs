@@ -53,6 +53,9 @@ pub struct OsContext {
     bound_once: bool,
     /// 16-bit copy of the depth buffer handed out by `OSMesaGetDepthBuffer`.
     depth16: Vec<u16>,
+    /// Client vertex arrays (raw client pointers: C-layer state).
+    pub arrays: super::gl::arrays::ClientArrays,
+    pub client_stack: Vec<super::gl::arrays::ClientAttribs>,
 }
 
 pub type OSMesaContext = *mut OsContext;
@@ -160,6 +163,8 @@ fn create(
         y_up: true,
         bound_once: false,
         depth16: Vec::new(),
+        arrays: Default::default(),
+        client_stack: Vec::new(),
     };
     Box::into_raw(Box::new(ctx))
 }
@@ -167,7 +172,7 @@ fn create(
 /// `OSMesaCreateContext(format, sharelist)`: 24 bits of depth and 8 of stencil, as Mesa.
 #[no_mangle]
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
-    std::panic::catch_unwind(|| create(format, 24, 8, 0, sharelist)).unwrap_or(std::ptr::null_mut())
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| create(format, 24, 8, 0, sharelist))).unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
@@ -178,7 +183,9 @@ pub extern "C" fn OSMesaCreateContextExt(
     accum_bits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    std::panic::catch_unwind(|| create(format, depth_bits, stencil_bits, accum_bits, sharelist))
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        create(format, depth_bits, stencil_bits, accum_bits, sharelist)
+    }))
         .unwrap_or(std::ptr::null_mut())
 }
 

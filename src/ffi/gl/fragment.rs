@@ -3,12 +3,12 @@
 use super::*;
 use crate::core::types::CompareFunc;
 use crate::core::GlError;
-use crate::ffi::current::outside;
+use crate::ffi::current::command;
 use glam::Vec4;
 
 #[no_mangle]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    outside("glDepthFunc", |c| {
+    command("glDepthFunc", move |c| {
         c.fragment.depth_func = CompareFunc::from_gl(func).ok_or(GlError::InvalidEnum)?;
         Ok(())
     })
@@ -16,7 +16,7 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    outside("glDepthMask", |c| {
+    command("glDepthMask", move |c| {
         c.fragment.depth_mask = flag != 0;
         Ok(())
     })
@@ -24,7 +24,7 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    outside("glClearDepth", |c| {
+    command("glClearDepth", move |c| {
         c.fragment.clear_depth = depth.clamp(0.0, 1.0) as f32;
         Ok(())
     })
@@ -32,7 +32,7 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 
 #[no_mangle]
 pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
-    outside("glClearColor", |c| {
+    command("glClearColor", move |c| {
         c.fragment.clear_color = Vec4::new(r, g, b, a).clamp(Vec4::ZERO, Vec4::ONE);
         Ok(())
     })
@@ -40,7 +40,7 @@ pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclamp
 
 #[no_mangle]
 pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
-    outside("glColorMask", |c| {
+    command("glColorMask", move |c| {
         c.fragment.color_mask = [r != 0, g != 0, b != 0, a != 0];
         Ok(())
     })
@@ -49,7 +49,7 @@ pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, b: GLboolean, a: GLboo
 /// `glClear`: colour and depth; stencil and accumulation bits are accepted (no such buffers are drawn).
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    outside("glClear", |c| {
+    command("glClear", move |c| {
         let known =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {

@@ -82,6 +82,10 @@ fn query(c: &Context, pname: GLenum) -> Result<Values, GlError> {
         GL_MAX_TEXTURE_SIZE => Values::int(2048),
         GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => Values::int(1 << 20),
         GL_SUBPIXEL_BITS => Values::int(8),
+        0x0B30 /* GL_LIST_MODE */ => Values::int(c.list_mode_gl() as i64),
+        0x0B31 /* GL_MAX_LIST_NESTING */ => Values::int(crate::core::dlist::MAX_LIST_NESTING as i64),
+        0x0B32 /* GL_LIST_BASE */ => Values::int(c.lists.base as i64),
+        0x0B33 /* GL_LIST_INDEX */ => Values::int(c.list_index() as i64),
         GL_CURRENT_COLOR => Values::color(c.current.color),
         GL_CURRENT_NORMAL => {
             Values::new(Kind::Color, &c.current.normal.to_array().map(|x| x as f64))
@@ -165,6 +169,23 @@ fn query_os(name: &str, pname: GLenum) -> Option<Values> {
     crate::ffi::current::with_os(name, |os| {
         Ok(match pname {
             GL_STENCIL_BITS => Some(Values::int(os.stencil_bits as i64)),
+            c if super::arrays::ClientArrays::default().get(c).is_some() => {
+                Some(Values::boolean(os.arrays.get(c).is_some_and(|a| a.enabled)))
+            }
+            0x807A => Some(Values::int(os.arrays.vertex.size as i64)),
+            0x807B => Some(Values::int(os.arrays.vertex.ty as i64)),
+            0x807C => Some(Values::int(os.arrays.vertex.stride as i64)),
+            0x807E => Some(Values::int(os.arrays.normal.ty as i64)),
+            0x807F => Some(Values::int(os.arrays.normal.stride as i64)),
+            0x8081 => Some(Values::int(os.arrays.color.size as i64)),
+            0x8082 => Some(Values::int(os.arrays.color.ty as i64)),
+            0x8083 => Some(Values::int(os.arrays.color.stride as i64)),
+            0x8088 => Some(Values::int(os.arrays.texcoord.size as i64)),
+            0x8089 => Some(Values::int(os.arrays.texcoord.ty as i64)),
+            0x808A => Some(Values::int(os.arrays.texcoord.stride as i64)),
+            0x808C => Some(Values::int(os.arrays.edge_flag.stride as i64)),
+            0x0BB1 => Some(Values::int(os.client_stack.len() as i64)),
+            0x0D3B => Some(Values::int(super::arrays::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64)),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
                 Some(Values::int(os.accum_bits as i64))
             }

@@ -5,7 +5,7 @@ use super::*;
 use crate::core::light::{LightParam, MaterialParam};
 use crate::core::types::ColorMaterialMode;
 use crate::core::GlError;
-use crate::ffi::current::{outside, with_ctx};
+use crate::ffi::current::{command, outside, with_ctx};
 use glam::{Vec3, Vec4};
 
 /// Number of values a lighting parameter takes, or `None` for an unknown name.
@@ -92,7 +92,7 @@ fn int_param(v: GLint, color: bool) -> f32 {
 }
 
 fn set_light(name: &str, light: GLenum, pname: GLenum, v: Result<[f32; 4], GlError>) {
-    outside(name, |c| {
+    command(name, move |c| {
         let i = light_index(light)?;
         let param = light_param(pname, v?)?;
         c.light(i, param)
@@ -256,7 +256,7 @@ fn set_material(name: &str, face: GLenum, pname: GLenum, v: Result<[f32; 4], GlE
             GL_COLOR_INDEXES => return Ok(()), // colour-index lighting: accepted, no effect in RGBA mode
             _ => return Err(GlError::InvalidEnum),
         };
-        c.material(face, param)
+        c.material_command(face, param)
     })
 }
 
@@ -368,7 +368,7 @@ fn model_param_len(pname: GLenum) -> Option<usize> {
 }
 
 fn set_model(name: &str, pname: GLenum, v: Result<[f32; 4], GlError>) {
-    outside(name, |c| {
+    command(name, move |c| {
         let v = v?;
         match pname {
             GL_LIGHT_MODEL_AMBIENT => c.lighting_mut().model.ambient = Vec4::from_array(v),
@@ -425,7 +425,7 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    outside("glColorMaterial", |c| {
+    command("glColorMaterial", move |c| {
         let face = face_from_gl(face).ok_or(GlError::InvalidEnum)?;
         let mode = ColorMaterialMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         c.color_material(face, mode);

@@ -4,12 +4,12 @@ use super::*;
 use crate::core::context::MatrixMode;
 use crate::core::matrix;
 use crate::core::GlError;
-use crate::ffi::current::{outside, read_array};
+use crate::ffi::current::{command, outside, read_array};
 use glam::{Mat4, Vec3, Vec4};
 
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    outside("glMatrixMode", |c| {
+    command("glMatrixMode", move |c| {
         c.matrix_mode = match mode {
             GL_MODELVIEW => MatrixMode::Modelview,
             GL_PROJECTION => MatrixMode::Projection,
@@ -22,7 +22,7 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    outside("glLoadIdentity", |c| {
+    command("glLoadIdentity", move |c| {
         c.load_matrix(Mat4::IDENTITY);
         Ok(())
     })
@@ -38,7 +38,7 @@ fn mat_from<T: Copy + Into<f64>>(m: [T; 16]) -> Mat4 {
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     // SAFETY: the caller passes 16 floats or null (null is GL_INVALID_VALUE).
     let m = unsafe { read_array::<_, 16>(m) };
-    outside("glLoadMatrixf", |c| {
+    command("glLoadMatrixf", move |c| {
         c.load_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
         Ok(())
     })
@@ -50,7 +50,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: the caller passes 16 doubles or null.
     let m = unsafe { read_array::<_, 16>(m) };
-    outside("glLoadMatrixd", |c| {
+    command("glLoadMatrixd", move |c| {
         c.load_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
         Ok(())
     })
@@ -62,7 +62,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     // SAFETY: the caller passes 16 floats or null.
     let m = unsafe { read_array::<_, 16>(m) };
-    outside("glMultMatrixf", |c| {
+    command("glMultMatrixf", move |c| {
         c.mult_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
         Ok(())
     })
@@ -74,14 +74,14 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     // SAFETY: the caller passes 16 doubles or null.
     let m = unsafe { read_array::<_, 16>(m) };
-    outside("glMultMatrixd", |c| {
+    command("glMultMatrixd", move |c| {
         c.mult_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
         Ok(())
     })
 }
 
 fn translate(name: &str, x: f64, y: f64, z: f64) {
-    outside(name, |c| {
+    command(name, move |c| {
         c.mult_matrix(Mat4::from_translation(Vec3::new(
             x as f32, y as f32, z as f32,
         )));
@@ -90,14 +90,14 @@ fn translate(name: &str, x: f64, y: f64, z: f64) {
 }
 
 fn scale(name: &str, x: f64, y: f64, z: f64) {
-    outside(name, |c| {
+    command(name, move |c| {
         c.mult_matrix(Mat4::from_scale(Vec3::new(x as f32, y as f32, z as f32)));
         Ok(())
     })
 }
 
 fn rotate(name: &str, a: f64, x: f64, y: f64, z: f64) {
-    outside(name, |c| {
+    command(name, move |c| {
         c.mult_matrix(matrix::rotate(a, x, y, z));
         Ok(())
     })
@@ -137,7 +137,7 @@ pub extern "C" fn glFrustum(
     n: GLdouble,
     f: GLdouble,
 ) {
-    outside("glFrustum", |c| c.frustum(l, r, b, t, n, f))
+    command("glFrustum", move |c| c.frustum(l, r, b, t, n, f))
 }
 
 #[no_mangle]
@@ -149,27 +149,27 @@ pub extern "C" fn glOrtho(
     n: GLdouble,
     f: GLdouble,
 ) {
-    outside("glOrtho", |c| c.ortho(l, r, b, t, n, f))
+    command("glOrtho", move |c| c.ortho(l, r, b, t, n, f))
 }
 
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    outside("glPushMatrix", |c| c.push_matrix())
+    command("glPushMatrix", move |c| c.push_matrix())
 }
 
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    outside("glPopMatrix", |c| c.pop_matrix())
+    command("glPopMatrix", move |c| c.pop_matrix())
 }
 
 #[no_mangle]
 pub extern "C" fn glViewport(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
-    outside("glViewport", |c| c.set_viewport(x, y, w, h))
+    command("glViewport", move |c| c.set_viewport(x, y, w, h))
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
-    outside("glDepthRange", |c| {
+    command("glDepthRange", move |c| {
         c.depth_range(n, f);
         Ok(())
     })
@@ -181,7 +181,7 @@ pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
 pub unsafe extern "C" fn glClipPlane(plane: GLenum, eq: *const GLdouble) {
     // SAFETY: the caller passes 4 doubles or null.
     let eq = unsafe { read_array::<_, 4>(eq) };
-    outside("glClipPlane", |c| {
+    command("glClipPlane", move |c| {
         let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
         if i >= 6 {
             return Err(GlError::InvalidEnum);

@@ -1,17 +1,21 @@
 //! The OpenGL entry points, one file per area of the spec.
 
+pub mod arrays;
 pub mod fragment;
 pub mod get;
 pub mod light;
+pub mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod raster;
 pub mod state;
 pub mod vertex;
 
+pub use arrays::*;
 pub use fragment::*;
 pub use get::*;
 pub use light::*;
+pub use lists::*;
 pub use matrix::*;
 pub use pixels::*;
 pub use raster::*;

@@ -3,11 +3,11 @@
 use super::*;
 use crate::core::types::{FrontFace, PolygonMode, ShadeModel};
 use crate::core::GlError;
-use crate::ffi::current::outside;
+use crate::ffi::current::command;
 
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    outside("glShadeModel", |c| {
+    command("glShadeModel", move |c| {
         c.raster.shade_model = match mode {
             GL_FLAT => ShadeModel::Flat,
             GL_SMOOTH => ShadeModel::Smooth,
@@ -19,7 +19,7 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    outside("glPolygonMode", |c| {
+    command("glPolygonMode", move |c| {
         let face = face_from_gl(face).ok_or(GlError::InvalidEnum)?;
         let mode = PolygonMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         if face.includes_front() {
@@ -34,7 +34,7 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    outside("glCullFace", |c| {
+    command("glCullFace", move |c| {
         c.raster.cull_face = face_from_gl(mode).ok_or(GlError::InvalidEnum)?;
         Ok(())
     })
@@ -42,7 +42,7 @@ pub extern "C" fn glCullFace(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    outside("glFrontFace", |c| {
+    command("glFrontFace", move |c| {
         c.raster.front_face = match mode {
             GL_CCW => FrontFace::Ccw,
             GL_CW => FrontFace::Cw,
@@ -58,7 +58,7 @@ pub(crate) const MAX_LINE_WIDTH: f32 = 255.0;
 
 #[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    outside("glPointSize", |c| {
+    command("glPointSize", move |c| {
         if !(size > 0.0) {
             return Err(GlError::InvalidValue);
         }
@@ -69,7 +69,7 @@ pub extern "C" fn glPointSize(size: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    outside("glLineWidth", |c| {
+    command("glLineWidth", move |c| {
         if !(width > 0.0) {
             return Err(GlError::InvalidValue);
         }

@@ -2,24 +2,28 @@
 
 use super::*;
 use crate::core::GlError;
-use crate::ffi::current::{outside, with_os};
+use crate::ffi::current::{command, outside, with_os};
 
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    outside("glEnable", |c| {
+    command("glEnable", move |c| {
         c.set_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?, true)
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    outside("glDisable", |c| {
+    command("glDisable", move |c| {
         c.set_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?, false)
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    let client = with_os("glIsEnabled", |os| Ok(os.arrays.get(cap).map(|a| a.enabled as GLboolean)));
+    if let Some(v) = client {
+        return v;
+    }
     outside("glIsEnabled", |c| {
         Ok(c.is_enabled(cap_from_gl(cap).ok_or(GlError::InvalidEnum)?) as GLboolean)
     })
@@ -59,7 +63,7 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
 
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    outside("glHint", |c| {
+    command("glHint", move |c| {
         let known = matches!(
             target,
             GL_PERSPECTIVE_CORRECTION_HINT

@@ -33,7 +33,7 @@ fn vertex(x: f32, y: f32, z: f32, w: f32) {
 #[inline]
 fn normal(x: f32, y: f32, z: f32) {
     with_ctx("glNormal", |c| {
-        c.set_normal(Vec3::new(x, y, z));
+        c.normal_command(Vec3::new(x, y, z));
         Ok(())
     })
 }
@@ -41,7 +41,7 @@ fn normal(x: f32, y: f32, z: f32) {
 #[inline]
 fn color(r: f32, g: f32, b: f32, a: f32) {
     with_ctx("glColor", |c| {
-        c.set_color(Vec4::new(r, g, b, a));
+        c.color_command(Vec4::new(r, g, b, a));
         Ok(())
     })
 }
@@ -49,7 +49,7 @@ fn color(r: f32, g: f32, b: f32, a: f32) {
 #[inline]
 fn texcoord(s: f32, t: f32, r: f32, q: f32) {
     with_ctx("glTexCoord", |c| {
-        c.set_texcoord(Vec4::new(s, t, r, q));
+        c.texcoord_command(Vec4::new(s, t, r, q));
         Ok(())
     })
 }
@@ -217,7 +217,7 @@ pub use scalar_texcoord::*;
 #[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
     with_ctx("glEdgeFlag", |c| {
-        c.set_edge_flag(flag != 0);
+        c.edge_flag_command(flag != 0);
         Ok(())
     })
 }

@@ -1,0 +1,338 @@
+//! Display lists (OpenGL 1.5, section 5.4).
+//!
+//! A list is a sequence of [`ListItem`]s. State-changing commands are stored as
+//! closures over their already-decoded arguments (the C layer has read every
+//! pointer by then), so executing one costs a call. Geometry is stored
+//! pre-decoded: the batch a `glBegin`/`glEnd` (or a vertex-array draw) produced
+//! at compile time, in the same structure-of-arrays form the pipeline consumes,
+//! so calling a list costs no more than drawing its batches.
+//!
+//! Vertex attributes not specified inside the list before a vertex take the
+//! current value at execution time, as the spec requires; a recorded batch
+//! keeps, per attribute, the index of the first vertex whose value is known at
+//! compile time and fills the earlier ones when it runs.
+
+use super::batch::Batch;
+use super::context::{Context, Current};
+use super::error::{GlError, GlResult};
+use super::types::Primitive;
+use glam::{Vec3, Vec4};
+use std::collections::HashMap;
+
+/// `GL_MAX_LIST_NESTING`.
+pub const MAX_LIST_NESTING: usize = 64;
+
+/// A recorded state command.
+pub type ListCommand = Box<dyn Fn(&mut Context) -> GlResult + Send>;
+
+/// One element of a display list.
+pub enum ListItem {
+    Command(ListCommand),
+    Batch(Box<RecordedBatch>),
+    CallList(u32),
+    /// `glCallLists`: the ids before adding the list base (added at execution).
+    CallLists(Vec<u32>),
+}
+
+/// For each current attribute, the first vertex of a batch whose value was known
+/// when the list was compiled (`usize::MAX` when it was never specified).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KnownFrom {
+    pub color: usize,
+    pub normal: usize,
+    pub texcoord: usize,
+    pub edge_flag: usize,
+}
+
+impl KnownFrom {
+    pub const NONE: KnownFrom =
+        KnownFrom { color: usize::MAX, normal: usize::MAX, texcoord: usize::MAX, edge_flag: usize::MAX };
+}
+
+/// A batch compiled into a list.
+pub struct RecordedBatch {
+    pub prim: Primitive,
+    pub batch: Batch,
+    pub known_from: KnownFrom,
+    /// Current attributes the list specified by the end of the batch, to become current after it.
+    pub final_current: FinalCurrent,
+}
+
+/// Attributes a list leaves current, each `None` when the list never set it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FinalCurrent {
+    pub color: Option<Vec4>,
+    pub normal: Option<Vec3>,
+    pub texcoord: Option<Vec4>,
+    pub edge_flag: Option<bool>,
+}
+
+/// `glNewList` mode.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ListMode {
+    Compile,
+    CompileAndExecute,
+}
+
+/// A list being compiled.
+pub struct Compiling {
+    pub id: u32,
+    pub mode: ListMode,
+    pub items: Vec<ListItem>,
+    /// Current attributes as the list has specified them so far.
+    pub current: Current,
+    /// Which of `current` the list has specified (the rest are unknown until execution).
+    pub known: FinalCurrent,
+    /// `known_from` of the batch being compiled.
+    pub batch_known: KnownFrom,
+}
+
+/// The display-list name space and storage of a context.
+#[derive(Default)]
+pub struct DisplayLists {
+    lists: HashMap<u32, Vec<ListItem>>,
+    /// Names handed out by `glGenLists` (and defined lists), so they are not reused.
+    reserved: std::collections::BTreeSet<u32>,
+    pub base: u32,
+    pub depth: usize,
+}
+
+impl DisplayLists {
+    /// `glGenLists(range)`: the first of `range` consecutive unused names, 0 if none.
+    pub fn gen(&mut self, range: i32) -> GlResult<u32> {
+        if range < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        if range == 0 {
+            return Ok(0);
+        }
+        let range = range as u64;
+        let mut start: u64 = 1;
+        for &used in self.reserved.iter() {
+            if (used as u64) >= start + range {
+                break;
+            }
+            if used as u64 >= start {
+                start = used as u64 + 1;
+            }
+        }
+        if start + range - 1 > u32::MAX as u64 {
+            return Ok(0);
+        }
+        for id in start..start + range {
+            self.reserved.insert(id as u32);
+        }
+        Ok(start as u32)
+    }
+
+    pub fn is_list(&self, id: u32) -> bool {
+        self.lists.contains_key(&id)
+    }
+
+    pub fn delete(&mut self, first: u32, range: i32) -> GlResult {
+        if range < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        for k in 0..range as u64 {
+            let id = first as u64 + k;
+            if id > u32::MAX as u64 {
+                break;
+            }
+            self.lists.remove(&(id as u32));
+            self.reserved.remove(&(id as u32));
+        }
+        Ok(())
+    }
+
+    pub fn define(&mut self, id: u32, items: Vec<ListItem>) {
+        self.reserved.insert(id);
+        self.lists.insert(id, items);
+    }
+
+    /// Takes a list out for execution (put back with [`DisplayLists::restore`]).
+    pub fn take(&mut self, id: u32) -> Option<Vec<ListItem>> {
+        self.lists.remove(&id)
+    }
+
+    pub fn restore(&mut self, id: u32, items: Vec<ListItem>) {
+        // A list may have been redefined or deleted while it ran (not allowed by the
+        // spec during its own execution); keep the newer definition then.
+        self.lists.entry(id).or_insert(items);
+    }
+}
+
+impl Context {
+    /// `glNewList`.
+    pub fn new_list(&mut self, id: u32, mode: ListMode) -> GlResult {
+        if id == 0 {
+            return Err(GlError::InvalidValue);
+        }
+        if self.compiling.is_some() || self.in_begin_end() {
+            return Err(GlError::InvalidOperation);
+        }
+        self.compiling = Some(Compiling {
+            id,
+            mode,
+            items: Vec::new(),
+            current: self.current,
+            known: FinalCurrent::default(),
+            batch_known: KnownFrom::NONE,
+        });
+        Ok(())
+    }
+
+    /// `glEndList`.
+    pub fn end_list(&mut self) -> GlResult {
+        if self.in_begin_end() {
+            return Err(GlError::InvalidOperation);
+        }
+        let Some(c) = self.compiling.take() else {
+            return Err(GlError::InvalidOperation);
+        };
+        self.lists.define(c.id, c.items);
+        Ok(())
+    }
+
+    /// `GL_LIST_INDEX`: the list being compiled, or 0.
+    pub fn list_index(&self) -> u32 {
+        self.compiling.as_ref().map_or(0, |c| c.id)
+    }
+
+    /// `GL_LIST_MODE`: `GL_COMPILE` or `GL_COMPILE_AND_EXECUTE` while compiling, else 0.
+    pub fn list_mode_gl(&self) -> u32 {
+        match self.compiling.as_ref().map(|c| c.mode) {
+            Some(ListMode::Compile) => 0x1300,
+            Some(ListMode::CompileAndExecute) => 0x1301,
+            None => 0,
+        }
+    }
+
+    /// True while `glNewList` is open.
+    pub fn is_compiling(&self) -> bool {
+        self.compiling.is_some()
+    }
+
+    /// True when commands must be executed now (not compiling, or compile-and-execute).
+    pub fn executes(&self) -> bool {
+        self.compiling.as_ref().is_none_or(|c| c.mode == ListMode::CompileAndExecute)
+    }
+
+    /// Records `cmd` if a list is being compiled, and runs it unless the mode is `GL_COMPILE`.
+    pub fn submit(&mut self, cmd: impl Fn(&mut Context) -> GlResult + Send + 'static) -> GlResult {
+        match &mut self.compiling {
+            None => cmd(self),
+            Some(c) => {
+                let run = c.mode == ListMode::CompileAndExecute;
+                if run {
+                    // Errors of compile-and-execute surface now, as for immediate execution.
+                    cmd(self)?;
+                }
+                if let Some(c) = &mut self.compiling {
+                    c.items.push(ListItem::Command(Box::new(cmd)));
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// `glCallList`: runs list `id` (nothing if it does not exist), at most 64 deep.
+    pub fn call_list(&mut self, id: u32) -> GlResult {
+        if let Some(c) = &mut self.compiling {
+            c.items.push(ListItem::CallList(id));
+            if c.mode == ListMode::Compile {
+                return Ok(());
+            }
+        }
+        self.execute_list(id)
+    }
+
+    /// `glCallLists` with already-decoded ids (the list base is added here).
+    pub fn call_lists(&mut self, ids: Vec<u32>) -> GlResult {
+        if let Some(c) = &mut self.compiling {
+            let run = c.mode == ListMode::CompileAndExecute;
+            if run {
+                for &id in &ids {
+                    self.execute_list(self.lists.base.wrapping_add(id))?;
+                }
+            }
+            if let Some(c) = &mut self.compiling {
+                c.items.push(ListItem::CallLists(ids));
+            }
+            return Ok(());
+        }
+        for id in ids {
+            self.execute_list(self.lists.base.wrapping_add(id))?;
+        }
+        Ok(())
+    }
+
+    fn execute_list(&mut self, id: u32) -> GlResult {
+        if self.lists.depth >= MAX_LIST_NESTING {
+            return Ok(());
+        }
+        let Some(mut items) = self.lists.take(id) else { return Ok(()) };
+        self.lists.depth += 1;
+        for item in items.iter_mut() {
+            let r = match item {
+                ListItem::Command(f) => f(self),
+                ListItem::Batch(b) => {
+                    self.run_recorded(b);
+                    Ok(())
+                }
+                ListItem::CallList(id) => self.execute_list(*id),
+                ListItem::CallLists(ids) => {
+                    let base = self.lists.base;
+                    let mut r = Ok(());
+                    for &i in ids.iter() {
+                        r = r.and(self.execute_list(base.wrapping_add(i)));
+                    }
+                    r
+                }
+            };
+            // An error inside a list is recorded and the list goes on, as each
+            // command would have on its own.
+            if let Err(e) = r {
+                self.record_error(e);
+            }
+        }
+        self.lists.depth -= 1;
+        self.lists.restore(id, items);
+        Ok(())
+    }
+
+    /// Draws a recorded batch: attributes unknown at compile time take the current values now.
+    pub(crate) fn run_recorded(&mut self, rb: &mut RecordedBatch) {
+        let n = rb.batch.len();
+        let cur = self.current;
+        let k = rb.known_from;
+        fill_prefix(&mut rb.batch.colors, k.color.min(n), cur.color);
+        fill_prefix(&mut rb.batch.normals, k.normal.min(n), cur.normal);
+        fill_prefix(&mut rb.batch.texcoords, k.texcoord.min(n), cur.texcoord);
+        fill_prefix(&mut rb.batch.edge_flags, k.edge_flag.min(n), cur.edge_flag);
+        // Material events are consumed by drawing; keep the recorded ones.
+        let events = rb.batch.material_events.clone();
+        std::mem::swap(&mut self.batch, &mut rb.batch);
+        self.draw_current_batch(rb.prim);
+        std::mem::swap(&mut self.batch, &mut rb.batch);
+        rb.batch.material_events = events;
+        let f = rb.final_current;
+        if let Some(c) = f.color {
+            self.set_color(c);
+        }
+        if let Some(nrm) = f.normal {
+            self.current.normal = nrm;
+        }
+        if let Some(t) = f.texcoord {
+            self.current.texcoord = t;
+        }
+        if let Some(e) = f.edge_flag {
+            self.current.edge_flag = e;
+        }
+    }
+}
+
+fn fill_prefix<T: Copy + PartialEq>(v: &mut [T], upto: usize, value: T) {
+    for x in &mut v[..upto] {
+        *x = value;
+    }
+}
