@@ -153,6 +153,8 @@ pub struct Context {
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
     pub fb: Framebuffer,
+    /// Texture objects, bindings and environment (section 3.8).
+    pub textures: super::texture::TextureState,
     error: Option<GlError>,
 }
 
@@ -214,6 +216,7 @@ impl Context {
             pipe: PipelineBuffers::default(),
             scratch: Scratch::default(),
             fb: Framebuffer::new(width, height, depth_bits),
+            textures: Default::default(),
             error: None,
         }
     }

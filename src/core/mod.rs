@@ -14,6 +14,7 @@ pub mod light;
 pub mod lighting;
 pub mod matrix;
 pub mod pipeline;
+pub mod texture;
 pub mod types;
 
 pub use context::Context;
