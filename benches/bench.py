@@ -71,7 +71,7 @@ class Scene:
 SCENES = [
     Scene("a_immediate", "a_immediate.c",
           "(a) vertex-bound, immediate mode: 64 spheres 64x48 (393k tris), 8 positional lights, "
-          "local viewer, separate specular, 512x512", 10, callgrind_args=["3", "4"]),
+          "local viewer, separate specular, 512x512", 10, callgrind_args=["3", "8"]),
     Scene("b_display_list", "b_display_list.c",
           "(b) as (a), sphere in a display list (glNewList/glCallList)", 10),
     Scene("c_draw_elements", "c_draw_elements.c",
@@ -88,7 +88,7 @@ SCENES = [
           1, metric="process", env_mesa={"MESA_SHADER_CACHE_DISABLE": "true"}, image=False),
     Scene("f_one_light", "f_one_light.c",
           "(f) as (a) with 1 directional light, infinite viewer, no separate specular", 10,
-          callgrind_args=["3", "4"]),
+          callgrind_args=["3", "8"]),
 ]
 
 
@@ -214,10 +214,12 @@ class Result:
 def run_env(cfg, scene):
     env = dict(os.environ)
     for k in ("LD_PRELOAD", "GALLIUM_DRIVER", "LP_NUM_THREADS", "LIBGL_ALWAYS_SOFTWARE",
-              "MESA_SHADER_CACHE_DISABLE"):
+              "MESA_SHADER_CACHE_DISABLE", "MESA_SHADER_CACHE_DIR"):
         env.pop(k, None)
     env.update(cfg.env)
     if cfg.lib == "mesa":
+        # A private shader cache, filled by the image pass, so "warm" means the same on every run.
+        env["MESA_SHADER_CACHE_DIR"] = str(OUT / "mesa-shader-cache")
         env.update(scene.env_mesa)
     return env
 
@@ -229,7 +231,7 @@ def signal_name(n):
         return f"signal {n}"
 
 
-def run_once(scene, cfg, args, tag, timeout, wrapper=None):
+def run_once(scene, cfg, args, tag, timeout, wrapper=None, extra_env=None):
     """Runs scene's binary for cfg with args (through runproc, or through wrapper, a command
     prefix such as valgrind). Logs go to target/bench/log/<scene>.<cfg>.<tag>.*"""
     res = Result()
@@ -243,8 +245,10 @@ def run_once(scene, cfg, args, tag, timeout, wrapper=None):
         cmd = wrapper + [str(exe)] + args
     with open(str(base) + ".stdout", "w") as out, open(str(base) + ".stderr", "w") as err:
         t0 = time.perf_counter()
+        env = run_env(cfg, scene)
+        env.update(extra_env or {})
         p = subprocess.Popen(cmd, stdout=out, stderr=err, stdin=subprocess.DEVNULL,
-                             env=run_env(cfg, scene), cwd=str(ROOT), start_new_session=True)
+                             env=env, cwd=str(ROOT), start_new_session=True)
         try:
             code = p.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
@@ -567,7 +571,7 @@ def benchmark():
     md.append(f"gl_lite: {info.get('gl_lite', '?')}; GL_LITE_THREADS="
               f"{os.environ.get('GL_LITE_THREADS', '(unset)')}. Mesa: {info.get('mesa', '?')}.")
     md.append(f"Median of {runs} runs, round-robin; frame = median frame time (glFinish-terminated, "
-              f"CLOCK_MONOTONIC) within a run of {frames_override or 'the default'} frames; "
+              f"CLOCK_MONOTONIC) within a run (frames per run below); "
               "process wall = spawn to exit; MiB = peak RSS (ru_maxrss) of the process.")
     md.append("")
     md.append("| " + " | ".join(header) + " |")
@@ -584,13 +588,14 @@ def benchmark():
     md.append("")
     md.append("Scenes:")
     for s in scenes:
-        md.append(f"- {s.name}: {s.desc}.")
+        md.append(f"- {s.name} ({frames_of(s)} frame{'s' if frames_of(s) != '1' else ''} per run): "
+                  f"{s.desc}.")
     notes = [(k, v) for k, v in status.items()]
     if notes:
         md.append("")
-        md.append("Failures (first one per scene and configuration; logs in target/bench/log/):")
+        md.append(f"Failures (first one per scene and configuration; logs in {LOG}):")
         for (sn, cn), r in sorted(notes):
-            md.append(f"- {sn} / {cn}: {r.cell()} - {r.detail}")
+            md.append(f"- {sn} / {cn}: {r.cell()}: {r.detail}")
     text = "\n".join(md) + "\n"
     (OUT / "results.md").write_text(text)
     with open(OUT / "results.csv", "w", newline="") as fh:
@@ -634,72 +639,91 @@ def callgrind():
     build_err = compile_all(scenes)
     cgdir = OUT / "callgrind"
     cgdir.mkdir(parents=True, exist_ok=True)
+    # llvmpipe's shader cache key includes the CPU features, which differ under valgrind, so the
+    # callgrind runs get their own cache: emptied before each scene's cold run, warm for the next.
+    cache = OUT / "mesa-shader-cache-callgrind"
+    # (scene, config, cache state) -> (total Ir, [frame Ir]) or a failure text
     results = {}
-    n, total = 0, len(scenes) * len(CALLGRIND_CONFIGS)
+    plan = []
     for s in scenes:
         for c in CALLGRIND_CONFIGS:
-            n += 1
-            head = f"[{n}/{total}] callgrind {s.name:16s} {c.name:12s} args {' '.join(s.callgrind_args)}"
-            if build_err[(s.binary_stem, c.lib)] is not None:
-                results[(s.name, c.name)] = "n/a (not implemented)"
-                log(f"{head} skipped: does not build")
-                continue
-            prefix = cgdir / f"{s.name}.{c.name}.out"
-            for old in cgdir.glob(prefix.name + "*"):
-                old.unlink()
-            log(f"{head} ...")
-            t0 = time.perf_counter()
-            wrapper = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + str(prefix),
-                       "--dump-before=bench_frame", "--dump-after=bench_frame"]
-            r = run_once(s, c, ["-"] + s.callgrind_args, "callgrind", timeout, wrapper=wrapper)
-            secs = time.perf_counter() - t0
-            if not r.ok:
-                results[(s.name, c.name)] = r.cell()
-                log(f"{head} {r.cell()} ({secs:.0f} s)")
-                continue
-            tot, frames = callgrind_parts(prefix)
-            results[(s.name, c.name)] = (tot, frames)
-            log(f"{head} total {tot:,} Ir, frames {', '.join(f'{x:,}' for x in frames)} ({secs:.0f} s)")
+            for state in (["cold", "warm"] if c.lib == "mesa" else ["-"]):
+                plan.append((s, c, state))
+    for n, (s, c, state) in enumerate(plan, 1):
+        key = (s.name, c.name, state)
+        label = c.name + ("" if state == "-" else f" ({state} shader cache)")
+        head = f"[{n}/{len(plan)}] callgrind {s.name:14s} {label:34s} args {' '.join(s.callgrind_args)}"
+        if build_err[(s.binary_stem, c.lib)] is not None:
+            results[key] = "n/a (not implemented)"
+            log(f"{head} skipped: does not build")
+            continue
+        if state == "cold":
+            shutil.rmtree(cache, ignore_errors=True)
+        prefix = cgdir / f"{s.name}.{c.name}{'' if state == '-' else '.' + state}.out"
+        for old in cgdir.glob(prefix.name + "*"):
+            old.unlink()
+        log(f"{head} ...")
+        t0 = time.perf_counter()
+        wrapper = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + str(prefix),
+                   "--dump-before=bench_frame", "--dump-after=bench_frame"]
+        r = run_once(s, c, ["-"] + s.callgrind_args, "callgrind" + ("" if state == "-" else "-" + state),
+                     timeout, wrapper=wrapper,
+                     extra_env={"MESA_SHADER_CACHE_DIR": str(cache)} if c.lib == "mesa" else None)
+        secs = time.perf_counter() - t0
+        if not r.ok:
+            results[key] = r.cell()
+            log(f"{head} {r.cell()} ({secs:.0f} s)")
+            continue
+        tot, frames = callgrind_parts(prefix)
+        results[key] = (tot, frames)
+        log(f"{head} total {tot:,} Ir, frames {', '.join(f'{x:,}' for x in frames)} ({secs:.0f} s)")
 
-    header = ["scene (args: frames detail)", "gl_lite total Ir", "llvmpipe-0t total Ir",
-              "total ratio", "gl_lite frame Ir", "llvmpipe-0t frame Ir", "frame ratio",
-              "llvmpipe-0t first frame Ir"]
-    md = [f"Callgrind instruction counts (Ir), single-threaded, {date_line()}, {cpu_line()}.",
+    def tot(x):
+        return x[0] if isinstance(x, tuple) else None
+
+    def frame(x):
+        return min(x[1]) if isinstance(x, tuple) and x[1] else None
+
+    def cell(x, v):
+        return x if isinstance(x, str) else ("{:,}".format(v) if v is not None else "")
+
+    header = ["scene (frames, detail)", "gl_lite total Ir", "llvmpipe total Ir (warm cache)",
+              "total ratio (warm)", "llvmpipe total Ir (cold cache)", "total ratio (cold)",
+              "gl_lite frame Ir", "llvmpipe frame Ir", "frame ratio", "llvmpipe first frame Ir (warm)"]
+    md = [f"Callgrind instruction counts (Ir), single-threaded, {date_line()}, {cpu_line()}.", "",
           "gl_lite with GL_LITE_THREADS=1; llvmpipe with LP_NUM_THREADS=0 (rasterizes in the "
-          "calling thread; its JIT-compiled code is counted). Total = whole process; frame = the "
-          "cheapest bench_frame() call (steady state; the first llvmpipe frame includes shader "
-          "compilation).", "",
+          "calling thread; its JIT-compiled code is counted). Total = whole process (start-up, all "
+          "frames, tear-down); frame = the cheapest bench_frame() call (steady state); cold cache = "
+          "llvmpipe with an empty shader cache (compiles its shaders with LLVM), warm = run again "
+          "with the cache the cold run filled. Ratios are gl_lite / llvmpipe.", "",
           "| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     csv_rows = []
+    mname = CALLGRIND_CONFIGS[1].name
     for s in scenes:
-        g, m = results.get((s.name, "gl_lite")), results.get((s.name, "llvmpipe-0t"))
-
-        def tot(x):
-            return x[0] if isinstance(x, tuple) else None
-
-        def frame(x):
-            return min(x[1]) if isinstance(x, tuple) and x[1] else None
-
-        def cell(x, v):
-            return x if isinstance(x, str) else ("{:,}".format(v) if v is not None else "")
-
-        first = m[1][0] if isinstance(m, tuple) and m[1] else None
-        row = [f"{s.name} ({' '.join(s.callgrind_args)})", cell(g, tot(g)), cell(m, tot(m)),
-               fmt_ratio(ratio(tot(g), tot(m))), cell(g, frame(g)), cell(m, frame(m)),
-               fmt_ratio(ratio(frame(g), frame(m))), cell(m, first)]
+        g = results.get((s.name, "gl_lite", "-"))
+        w = results.get((s.name, mname, "warm"))
+        k = results.get((s.name, mname, "cold"))
+        first = w[1][0] if isinstance(w, tuple) and w[1] else None
+        row = [f"{s.name} ({', '.join(s.callgrind_args)})", cell(g, tot(g)), cell(w, tot(w)),
+               fmt_ratio(ratio(tot(g), tot(w))), cell(k, tot(k)), fmt_ratio(ratio(tot(g), tot(k))),
+               cell(g, frame(g)), cell(w, frame(w)), fmt_ratio(ratio(frame(g), frame(w))),
+               cell(w, first)]
         md.append("| " + " | ".join(row) + " |")
-        csv_rows.append([s.name, " ".join(s.callgrind_args), tot(g) or "", tot(m) or "",
-                         fmt_ratio(ratio(tot(g), tot(m))), frame(g) or "", frame(m) or "",
-                         fmt_ratio(ratio(frame(g), frame(m))), first or "",
-                         g if isinstance(g, str) else "ok", m if isinstance(m, str) else "ok"])
+        csv_rows.append([s.name, " ".join(s.callgrind_args), tot(g) or "", tot(w) or "",
+                         fmt_ratio(ratio(tot(g), tot(w))), tot(k) or "",
+                         fmt_ratio(ratio(tot(g), tot(k))), frame(g) or "", frame(w) or "",
+                         fmt_ratio(ratio(frame(g), frame(w))), first or "",
+                         g if isinstance(g, str) else "ok", w if isinstance(w, str) else "ok",
+                         date_line(), cpu_line()])
     text = "\n".join(md) + "\n"
     (OUT / "callgrind.md").write_text(text)
     with open(OUT / "callgrind.csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["scene", "args", "gl_lite_total_ir", "llvmpipe_0t_total_ir", "total_ratio",
-                    "gl_lite_frame_ir", "llvmpipe_0t_frame_ir", "frame_ratio",
-                    "llvmpipe_0t_first_frame_ir", "gl_lite_status", "llvmpipe_status"])
-        w.writerows(csv_rows)
+        wr = csv.writer(fh)
+        wr.writerow(["scene", "args", "gl_lite_total_ir", "llvmpipe_total_ir_warm", "total_ratio_warm",
+                     "llvmpipe_total_ir_cold", "total_ratio_cold", "gl_lite_frame_ir",
+                     "llvmpipe_frame_ir", "frame_ratio", "llvmpipe_first_frame_ir_warm",
+                     "gl_lite_status", "llvmpipe_status", "date", "cpu"])
+        wr.writerows(csv_rows)
     print(text, end="")
     log(f"bench: wrote {OUT / 'callgrind.md'} and {OUT / 'callgrind.csv'}")
 

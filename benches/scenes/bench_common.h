@@ -36,7 +36,9 @@
 #define BENCH_EXIT_USAGE 2
 #define BENCH_EXIT_GL_ERROR 3
 
-#if defined(__GNUC__)
+#if defined(__clang__)
+#define BENCH_NOINLINE __attribute__((noinline, used))
+#elif defined(__GNUC__)
 #define BENCH_NOINLINE __attribute__((noinline, noclone, used))
 #else
 #define BENCH_NOINLINE

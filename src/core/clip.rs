@@ -14,8 +14,8 @@ use glam::Vec4;
 /// User clip planes (`GL_MAX_CLIP_PLANES`).
 pub const MAX_CLIP_PLANES: usize = 6;
 /// Per-vertex interpolated attributes: front primary, front secondary, back
-/// primary, back secondary, texture coordinate.
-pub const NUM_ATTRS: usize = 5;
+/// primary, back secondary, texture coordinate, fog coordinate (in x).
+pub const NUM_ATTRS: usize = 6;
 
 /// A vertex as clipping sees it.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -86,6 +86,13 @@ pub struct RasterState {
     pub polygon_mode_back: PolygonMode,
     pub point_size: f32,
     pub line_width: f32,
+    /// `glLineStipple` factor and pattern.
+    pub line_stipple: (i32, u16),
+    /// `glPolygonStipple`: 32 rows of 32 bits, row 0 at the bottom, bit 31 at the left... see raster.
+    pub polygon_stipple: [u32; 32],
+    /// `glPolygonOffset` factor and units.
+    pub offset_factor: f32,
+    pub offset_units: f32,
 }
 
 /// Per-fragment and framebuffer state (chapter 4).
@@ -97,6 +104,26 @@ pub struct FragmentState {
     pub color_mask: [bool; 4],
     pub clear_color: Vec4,
     pub clear_depth: f32,
+    pub alpha_func: CompareFunc,
+    pub alpha_ref: f32,
+    pub blend_src: BlendFactor,
+    pub blend_dst: BlendFactor,
+    pub blend_equation: BlendEquation,
+    pub blend_color: Vec4,
+    /// `glScissor` box: x, y, width, height.
+    pub scissor: [i32; 4],
+    pub fog: FogState,
+}
+
+/// Fog parameters (`glFog`, section 3.10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogState {
+    pub mode: FogMode,
+    pub density: f32,
+    pub start: f32,
+    pub end: f32,
+    pub color: Vec4,
+    pub index: f32,
 }
 
 /// Pixel pack or unpack storage modes (`glPixelStore`, section 3.6.1).
@@ -153,6 +180,10 @@ pub struct Context {
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
     pub fb: Framebuffer,
+    /// The attribute stack (`glPushAttrib`).
+    pub(crate) attrib_stack: Vec<super::attrib::SavedAttribs>,
+    /// The current raster position (section 2.13).
+    pub raster_pos: super::rasterpos::RasterPos,
     /// Texture objects, bindings and environment (section 3.8).
     pub textures: super::texture::TextureState,
     error: Option<GlError>,
@@ -194,6 +225,10 @@ impl Context {
                 polygon_mode_back: PolygonMode::Fill,
                 point_size: 1.0,
                 line_width: 1.0,
+                line_stipple: (1, 0xFFFF),
+                polygon_stipple: [u32::MAX; 32],
+                offset_factor: 0.0,
+                offset_units: 0.0,
             },
             fragment: FragmentState {
                 depth_test: false,
@@ -202,6 +237,14 @@ impl Context {
                 color_mask: [true; 4],
                 clear_color: Vec4::ZERO,
                 clear_depth: 1.0,
+                alpha_func: CompareFunc::Always,
+                alpha_ref: 0.0,
+                blend_src: BlendFactor::One,
+                blend_dst: BlendFactor::Zero,
+                blend_equation: BlendEquation::Add,
+                blend_color: Vec4::ZERO,
+                scissor: [0, 0, width, height],
+                fog: FogState { mode: FogMode::Exp, density: 1.0, start: 0.0, end: 1.0, color: Vec4::ZERO, index: 0.0 },
             },
             clip_planes: [Vec4::ZERO; MAX_CLIP_PLANES],
             clip_enabled: 0,
@@ -217,6 +260,8 @@ impl Context {
             scratch: Scratch::default(),
             fb: Framebuffer::new(width, height, depth_bits),
             textures: Default::default(),
+            raster_pos: Default::default(),
+            attrib_stack: Vec::new(),
             error: None,
         }
     }
@@ -472,6 +517,22 @@ impl Context {
         self.hints.push((target, mode));
     }
 
+    pub(crate) fn hints(&self) -> &[(u32, u32)] {
+        &self.hints
+    }
+
+    pub(crate) fn set_hints(&mut self, h: Vec<(u32, u32)>) {
+        self.hints = h;
+    }
+
+    pub(crate) fn other_caps(&self) -> &[u32] {
+        &self.other_caps
+    }
+
+    pub(crate) fn set_other_caps(&mut self, c: Vec<u32>) {
+        self.other_caps = c;
+    }
+
     /// The hint mode of `target` (`GL_DONT_CARE` initially).
     pub fn hint(&self, target: u32) -> u32 {
         self.hints
@@ -621,10 +682,15 @@ impl Context {
 
     // ---- framebuffer ----
 
-    /// `glClear` of the colour and/or depth buffer within the viewport-independent
-    /// window (scissor is not implemented yet, so the whole buffer).
+    /// `glClear` of the colour and/or depth buffer: the whole window, or the
+    /// scissor box when the scissor test is enabled.
     pub fn clear(&mut self, color: bool, depth: bool) {
-        let rect = self.fb.bounds();
+        let mut rect = self.fb.bounds();
+        if self.is_enabled(Cap::Other(0x0C11)) {
+            // GL_SCISSOR_TEST limits glClear too (section 4.2.3).
+            let s = self.fragment.scissor;
+            rect = rect.intersect(&Rect { x0: s[0], y0: s[1], x1: s[0].saturating_add(s[2]), y1: s[1].saturating_add(s[3]) });
+        }
         if color {
             let c = crate::raster::fragment::to_rgba8(self.fragment.clear_color);
             self.fb.clear_color(rect, c, self.fragment.color_mask);

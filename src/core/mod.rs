@@ -5,6 +5,7 @@
 //! returns a [`GlError`] and leaves state untouched when it does.
 
 pub mod assemble;
+pub mod attrib;
 pub mod batch;
 pub mod clip;
 pub mod context;
@@ -14,6 +15,7 @@ pub mod light;
 pub mod lighting;
 pub mod matrix;
 pub mod pipeline;
+pub mod rasterpos;
 pub mod texture;
 pub mod types;
 

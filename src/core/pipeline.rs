@@ -12,16 +12,16 @@ use super::assemble::{assemble, Assembled, QuadSplit};
 use super::clip::{
     clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY, NUM_ATTRS,
 };
-use super::context::{Context, LightingPath};
+use super::context::{Cap, Context, LightingPath};
 use super::light::Materials;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
 use super::matrix::inverse_or_identity;
 use super::types::{Face, FrontFace, PolygonMode, Primitive, ShadeModel};
-use crate::raster::fragment::FragmentOps;
+use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::triangle::draw_triangle;
-use crate::raster::{Shading, WinVertex};
+use crate::raster::{Rect, Shading, WinVertex};
 use glam::{Mat3, Vec3, Vec4};
 
 /// Per-batch working arrays, reused across batches.
@@ -258,7 +258,44 @@ impl Win {
             inv_w: self.inv_w,
             color: self.attrs[k],
             spec: self.attrs[k + 1],
+            fog: self.attrs[5].x,
+            tex: self.attrs[4],
         }
+    }
+}
+
+const GL_FOG: u32 = 0x0B60;
+const GL_ALPHA_TEST: u32 = 0x0BC0;
+const GL_BLEND: u32 = 0x0BE2;
+const GL_SCISSOR_TEST: u32 = 0x0C11;
+const GL_LINE_STIPPLE: u32 = 0x0B24;
+const GL_POLYGON_STIPPLE: u32 = 0x0B42;
+const GL_POLYGON_OFFSET_FILL: u32 = 0x8037;
+
+/// The per-fragment state primitives of this batch are drawn with (chapter 4).
+fn fragment_ops(ctx: &Context, lit: bool) -> FragmentOps {
+    let f = &ctx.fragment;
+    FragmentOps {
+        depth_func: (f.depth_test && ctx.fb.has_depth()).then_some(f.depth_func),
+        depth_write: f.depth_mask,
+        color_mask: f.color_mask,
+        color_sum: lit && ctx.lighting().model.separate_specular,
+        fog: ctx.is_enabled(Cap::Other(GL_FOG)).then_some(Fog {
+            mode: f.fog.mode,
+            density: f.fog.density,
+            start: f.fog.start,
+            end: f.fog.end,
+            color: f.fog.color,
+        }),
+        alpha_test: ctx.is_enabled(Cap::Other(GL_ALPHA_TEST)).then_some((f.alpha_func, f.alpha_ref)),
+        blend: ctx.is_enabled(Cap::Other(GL_BLEND)).then_some(Blend {
+            src: f.blend_src,
+            dst: f.blend_dst,
+            equation: f.blend_equation,
+            constant: f.blend_color,
+        }),
+        stipple: None,
+        offset: None,
     }
 }
 
@@ -270,25 +307,29 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
         user_mask: ctx.clip_enabled,
     };
     // Points and lines are clipped to the exact view volume (as Mesa's draw module does).
-    let exact = ClipPlanes {
-        guard_x: 1.0,
-        guard_y: 1.0,
-        user_mask: ctx.clip_enabled,
-    };
+    let exact = ClipPlanes { guard_x: 1.0, guard_y: 1.0, user_mask: ctx.clip_enabled };
     let map = WindowMap::new(ctx);
-    let rect = ctx.viewport_rect();
     let lit = ctx.lighting().enabled;
     let two_side = lit && ctx.lighting().model.two_side;
-    let ops = FragmentOps {
-        depth_func: (ctx.fragment.depth_test && ctx.fb.has_depth())
-            .then_some(ctx.fragment.depth_func),
-        depth_write: ctx.fragment.depth_mask,
-        color_mask: ctx.fragment.color_mask,
-        color_sum: lit && ctx.lighting().model.separate_specular,
-    };
+    let ops = fragment_ops(ctx, lit);
+    let mut rect = ctx.viewport_rect();
+    if ctx.is_enabled(Cap::Other(GL_SCISSOR_TEST)) {
+        let sc = ctx.fragment.scissor;
+        let r = Rect { x0: sc[0], y0: sc[1], x1: sc[0].saturating_add(sc[2]), y1: sc[1].saturating_add(sc[3]) };
+        rect = rect.intersect(&r);
+    }
+    let fog_on = ops.fog.is_some();
+    let stipple_lines = ctx.is_enabled(Cap::Other(GL_LINE_STIPPLE));
+    let mut line_stipple = LineStipple::new(ctx.raster.line_stipple.0, ctx.raster.line_stipple.1);
+    let mut tri_ops = ops;
+    tri_ops.stipple = ctx.is_enabled(Cap::Other(GL_POLYGON_STIPPLE)).then_some(ctx.raster.polygon_stipple);
+    if ctx.is_enabled(Cap::Other(GL_POLYGON_OFFSET_FILL)) {
+        tri_ops.offset = Some((ctx.raster.offset_factor, ctx.raster.offset_units));
+    }
     let raster = ctx.raster;
     let flat = raster.shade_model == ShadeModel::Flat;
     let batch = &ctx.batch;
+    let dist = |i: usize| pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]);
     // Mesa's primitive pipeline (and with it its quad split) is engaged for a
     // batch when any vertex lies outside the view volume (no guard band there),
     // for two-sided lighting and for non-fill polygon modes.
@@ -297,11 +338,7 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
             || raster.polygon_mode_front != PolygonMode::Fill
             || raster.polygon_mode_back != PolygonMode::Fill
             || (0..batch.len()).any(|i| {
-                let v = ClipVertex {
-                    clip: pipe.clip[i],
-                    attrs: [Vec4::ZERO; NUM_ATTRS],
-                    dist: pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]),
-                };
+                let v = ClipVertex { clip: pipe.clip[i], attrs: [Vec4::ZERO; NUM_ATTRS], dist: dist(i) };
                 exact.outcode(&v) != 0
             });
         if needs_pipeline {
@@ -316,166 +353,118 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
     let clip_vertex = |i: usize| {
         let f = pipe.front[i];
         let b = if two_side { pipe.back[i] } else { f };
+        let fog = if fog_on { pipe.eye[i].z.abs() } else { 0.0 };
         ClipVertex {
             clip: pipe.clip[i],
-            attrs: [
-                f.primary,
-                f.secondary,
-                b.primary,
-                b.secondary,
-                batch.texcoords[i],
-            ],
-            dist: pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]),
+            attrs: [f.primary, f.secondary, b.primary, b.secondary, batch.texcoords[i], Vec4::new(fog, 0.0, 0.0, 0.0)],
+            dist: dist(i),
         }
     };
-    let mut poly = Polygon {
-        verts: [clip_vertex(0); MAX_POLY],
-        edges: [false; MAX_POLY],
-        len: 0,
+    let to_win = |v: &ClipVertex| {
+        let (pos, inv_w) = map.map(v.clip);
+        Win { pos, inv_w, attrs: v.attrs }
     };
-    let mut wins = [Win {
-        pos: Vec3::ZERO,
-        inv_w: 0.0,
-        attrs: [Vec4::ZERO; NUM_ATTRS],
-    }; MAX_POLY];
-    assemble(
-        prim,
-        batch.len(),
-        split,
-        |i| batch.edge_flags[i],
-        |a| match a {
-            Assembled::Point(i) => {
-                let v = clip_vertex(i);
-                if !v.clip.is_finite() || exact.outcode(&v) != 0 {
-                    return;
-                }
-                let (pos, inv_w) = map.map(v.clip);
-                let w = Win {
-                    pos,
-                    inv_w,
-                    attrs: v.attrs,
-                }
-                .for_face(false);
-                draw_point(fb, &ops, rect, &w, raster.point_size);
+    let mut poly = Polygon { verts: [clip_vertex(0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
+    let mut wins = [Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: [Vec4::ZERO; NUM_ATTRS] }; MAX_POLY];
+    assemble(prim, batch.len(), split, |i| batch.edge_flags[i], |a| match a {
+        Assembled::Point(i) => {
+            let v = clip_vertex(i);
+            if !v.clip.is_finite() || exact.outcode(&v) != 0 {
+                return;
             }
-            Assembled::Line(i, j, p) => {
-                let (a, b) = (clip_vertex(i), clip_vertex(j));
-                if !a.clip.is_finite() || !b.clip.is_finite() {
-                    return;
-                }
-                let Some((a, b)) = clip_line(&exact, &a, &b) else {
-                    return;
-                };
-                let to_win = |v: &ClipVertex| {
-                    let (pos, inv_w) = map.map(v.clip);
-                    Win {
-                        pos,
-                        inv_w,
-                        attrs: v.attrs,
-                    }
-                    .for_face(false)
-                };
-                let shading = if flat {
-                    Shading::Flat {
-                        color: pipe.front[p].primary,
-                        spec: pipe.front[p].secondary,
-                    }
-                } else {
-                    Shading::Smooth
-                };
-                draw_line(
-                    fb,
-                    &ops,
-                    rect,
-                    &to_win(&a),
-                    &to_win(&b),
-                    raster.line_width,
-                    shading,
-                );
+            draw_point(fb, &ops, rect, &to_win(&v).for_face(false), raster.point_size);
+        }
+        Assembled::Line(i, j, p) => {
+            // GL_LINES restarts the stipple pattern at every segment; strips and loops continue it.
+            let restart = prim == Primitive::Lines || (i == 0 && j == 1);
+            if restart {
+                line_stipple.counter = 0;
             }
-            Assembled::Triangle(t, p, edges) => {
-                let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
-                if v.iter().any(|v| !v.clip.is_finite()) {
+            let (a, b) = (clip_vertex(i), clip_vertex(j));
+            if !a.clip.is_finite() || !b.clip.is_finite() {
+                return;
+            }
+            let Some((a, b)) = clip_line(&exact, &a, &b) else { return };
+            let shading = if flat {
+                Shading::Flat { color: pipe.front[p].primary, spec: pipe.front[p].secondary }
+            } else {
+                Shading::Smooth
+            };
+            let (wa, wb) = (to_win(&a).for_face(false), to_win(&b).for_face(false));
+            let st = stipple_lines.then_some(&mut line_stipple);
+            draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
+        }
+        Assembled::Triangle(t, p, edges) => {
+            let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
+            if v.iter().any(|v| !v.clip.is_finite()) {
+                return;
+            }
+            if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
+                return;
+            }
+            let len = poly.len;
+            for k in 0..len {
+                wins[k] = to_win(&poly.verts[k]);
+            }
+            // Facing in window space (section 3.5.1): the sign of the polygon's area.
+            let mut area = 0.0f32;
+            for k in 0..len {
+                let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
+                area += a.x * b.y - b.x * a.y;
+            }
+            if area == 0.0 || !area.is_finite() {
+                return;
+            }
+            let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
+            if raster.cull_enabled {
+                let culled = match raster.cull_face {
+                    Face::Front => front,
+                    Face::Back => !front,
+                    Face::FrontAndBack => true,
+                };
+                if culled {
                     return;
                 }
-                if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
-                    return;
-                }
-                let len = poly.len;
-                for k in 0..len {
-                    let (pos, inv_w) = map.map(poly.verts[k].clip);
-                    wins[k] = Win {
-                        pos,
-                        inv_w,
-                        attrs: poly.verts[k].attrs,
-                    };
-                }
-                // Facing in window space (section 3.5.1): the sign of the polygon's area.
-                let mut area = 0.0f32;
-                for k in 0..len {
-                    let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
-                    area += a.x * b.y - b.x * a.y;
-                }
-                if area == 0.0 || !area.is_finite() {
-                    return;
-                }
-                let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
-                if raster.cull_enabled {
-                    let culled = match raster.cull_face {
-                        Face::Front => front,
-                        Face::Back => !front,
-                        Face::FrontAndBack => true,
-                    };
-                    if culled {
-                        return;
+            }
+            let back = two_side && !front;
+            let shading = if flat {
+                let c = if back { pipe.back[p] } else { pipe.front[p] };
+                Shading::Flat { color: c.primary, spec: c.secondary }
+            } else {
+                Shading::Smooth
+            };
+            let mode = if front { raster.polygon_mode_front } else { raster.polygon_mode_back };
+            match mode {
+                PolygonMode::Fill => {
+                    let w0 = wins[0].for_face(back);
+                    for k in 1..len - 1 {
+                        let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
+                        draw_triangle(fb, &tri_ops, rect, [&w0, &w1, &w2], shading);
                     }
                 }
-                let back = two_side && !front;
-                let shading = if flat {
-                    let c = if back { pipe.back[p] } else { pipe.front[p] };
-                    Shading::Flat {
-                        color: c.primary,
-                        spec: c.secondary,
-                    }
-                } else {
-                    Shading::Smooth
-                };
-                let mode = if front {
-                    raster.polygon_mode_front
-                } else {
-                    raster.polygon_mode_back
-                };
-                match mode {
-                    PolygonMode::Fill => {
-                        let w0 = wins[0].for_face(back);
-                        for k in 1..len - 1 {
-                            let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
-                            draw_triangle(fb, &ops, rect, [&w0, &w1, &w2], shading);
+                PolygonMode::Line => {
+                    for k in 0..len {
+                        if poly.edges[k] {
+                            let (a, b) = (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
+                            line_stipple.counter = 0;
+                            let st = stipple_lines.then_some(&mut line_stipple);
+                            draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading, st);
                         }
                     }
-                    PolygonMode::Line => {
-                        for k in 0..len {
-                            if poly.edges[k] {
-                                let (a, b) =
-                                    (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
-                                draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading);
+                }
+                PolygonMode::Point => {
+                    for k in 0..len {
+                        if poly.edges[k] {
+                            let mut w = wins[k].for_face(back);
+                            if let Shading::Flat { color, spec } = shading {
+                                w.color = color;
+                                w.spec = spec;
                             }
-                        }
-                    }
-                    PolygonMode::Point => {
-                        for k in 0..len {
-                            if poly.edges[k] {
-                                let mut w = wins[k].for_face(back);
-                                if let Shading::Flat { color, spec } = shading {
-                                    w.color = color;
-                                    w.spec = spec;
-                                }
-                                draw_point(fb, &ops, rect, &w, raster.point_size);
-                            }
+                            draw_point(fb, &ops, rect, &w, raster.point_size);
                         }
                     }
                 }
             }
-        },
-    );
+        }
+    });
 }

@@ -174,3 +174,111 @@ impl ColorMaterialMode {
         }
     }
 }
+
+/// Blend factors of `glBlendFunc` (OpenGL 1.5, section 4.1.8, table 4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendFactor {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+    ConstantColor,
+    OneMinusConstantColor,
+    ConstantAlpha,
+    OneMinusConstantAlpha,
+}
+
+impl BlendFactor {
+    const TABLE: [(u32, BlendFactor); 15] = [
+        (0, BlendFactor::Zero),
+        (1, BlendFactor::One),
+        (0x0300, BlendFactor::SrcColor),
+        (0x0301, BlendFactor::OneMinusSrcColor),
+        (0x0302, BlendFactor::SrcAlpha),
+        (0x0303, BlendFactor::OneMinusSrcAlpha),
+        (0x0304, BlendFactor::DstAlpha),
+        (0x0305, BlendFactor::OneMinusDstAlpha),
+        (0x0306, BlendFactor::DstColor),
+        (0x0307, BlendFactor::OneMinusDstColor),
+        (0x0308, BlendFactor::SrcAlphaSaturate),
+        (0x8001, BlendFactor::ConstantColor),
+        (0x8002, BlendFactor::OneMinusConstantColor),
+        (0x8003, BlendFactor::ConstantAlpha),
+        (0x8004, BlendFactor::OneMinusConstantAlpha),
+    ];
+
+    pub fn from_gl(v: u32) -> Option<Self> {
+        Self::TABLE.iter().find(|e| e.0 == v).map(|e| e.1)
+    }
+
+    pub fn to_gl(self) -> u32 {
+        Self::TABLE.iter().find(|e| e.1 == self).map_or(0, |e| e.0)
+    }
+}
+
+/// `glBlendEquation` modes (section 4.1.8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendEquation {
+    Add,
+    Subtract,
+    ReverseSubtract,
+    Min,
+    Max,
+}
+
+impl BlendEquation {
+    pub fn from_gl(v: u32) -> Option<Self> {
+        Some(match v {
+            0x8006 => BlendEquation::Add,
+            0x800A => BlendEquation::Subtract,
+            0x800B => BlendEquation::ReverseSubtract,
+            0x8007 => BlendEquation::Min,
+            0x8008 => BlendEquation::Max,
+            _ => return None,
+        })
+    }
+
+    pub fn to_gl(self) -> u32 {
+        match self {
+            BlendEquation::Add => 0x8006,
+            BlendEquation::Subtract => 0x800A,
+            BlendEquation::ReverseSubtract => 0x800B,
+            BlendEquation::Min => 0x8007,
+            BlendEquation::Max => 0x8008,
+        }
+    }
+}
+
+/// `GL_FOG_MODE` (section 3.10).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FogMode {
+    Linear,
+    Exp,
+    Exp2,
+}
+
+impl FogMode {
+    pub fn from_gl(v: u32) -> Option<Self> {
+        Some(match v {
+            0x2601 => FogMode::Linear,
+            0x0800 => FogMode::Exp,
+            0x0801 => FogMode::Exp2,
+            _ => return None,
+        })
+    }
+
+    pub fn to_gl(self) -> u32 {
+        match self {
+            FogMode::Linear => 0x2601,
+            FogMode::Exp => 0x0800,
+            FogMode::Exp2 => 0x0801,
+        }
+    }
+}

@@ -287,6 +287,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     if !os.bound_once {
         os.bound_once = true;
         let _ = os.gl.set_viewport(0, 0, width, height);
+        os.gl.fragment.scissor = [0, 0, width, height];
     }
     set_current(ctx);
     GL_TRUE

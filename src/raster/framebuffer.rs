@@ -76,6 +76,14 @@ impl Framebuffer {
         (z as f64 * self.depth_max() as f64).round() as u32
     }
 
+    /// The minimum resolvable depth difference r of section 3.5.5.
+    pub fn depth_resolution(&self) -> f32 {
+        match self.depth_bits {
+            0 => 0.0,
+            b => (0.5f64).powi(b as i32) as f32,
+        }
+    }
+
     pub fn bounds(&self) -> Rect {
         Rect {
             x0: 0,

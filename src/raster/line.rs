@@ -15,7 +15,7 @@
 //! Attributes interpolate along the major axis only, perspective-correctly, and
 //! are constant across the line's width.
 
-use super::fragment::FragmentOps;
+use super::fragment::{Fragment, FragmentOps, LineStipple};
 use super::framebuffer::Framebuffer;
 use super::{Rect, Shading, WinVertex};
 use glam::Vec4;
@@ -66,6 +66,9 @@ fn exits(
 }
 
 /// Rasterizes the segment `a`-`b`. `width` is rounded to whole pixels (at least 1).
+/// With `stipple`, the counter continues from the previous segment and is
+/// advanced past this one.
+#[allow(clippy::too_many_arguments)]
 pub fn draw_line(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
@@ -74,8 +77,18 @@ pub fn draw_line(
     b: &WinVertex,
     width: f32,
     shading: Shading,
+    stipple: Option<&mut LineStipple>,
 ) {
     let h = fb.height as f32;
+    let x_major_axis = (b.x - a.x).abs() >= (b.y - a.y).abs();
+    let stipple = stipple.map(|st| {
+        let (ma, mb) = if x_major_axis { (a.x, b.x) } else { (a.y, b.y) };
+        st.origin = ma.floor() as i32;
+        st.dir = if mb >= ma { 1 } else { -1 };
+        let seg = *st;
+        st.counter += (mb.floor() - ma.floor()).abs() as i64;
+        seg
+    });
     // Into the rasterizer's frame: y down, samples at integer positions.
     let (x1, y1, x2, y2) = (a.x, h - a.y, b.x, h - b.y);
     let (dx, dy) = (x1 - x2, y1 - y2);
@@ -206,16 +219,20 @@ pub fn draw_line(
             };
             let t = (m - ma) * inv_len;
             let z = a.z + (b.z - a.z) * t;
+            let q = a.inv_w + (b.inv_w - a.inv_w) * t;
+            let lerp = |u: Vec4, v: Vec4| (u * a.inv_w + (v * b.inv_w - u * a.inv_w) * t) / q;
             let (color, spec) = match shading {
                 Shading::Flat { color, spec } => (color, spec),
-                Shading::Smooth => {
-                    let q = a.inv_w + (b.inv_w - a.inv_w) * t;
-                    let lerp =
-                        |u: Vec4, v: Vec4| (u * a.inv_w + (v * b.inv_w - u * a.inv_w) * t) / q;
-                    (lerp(a.color, b.color), lerp(a.spec, b.spec))
-                }
+                Shading::Smooth => (lerp(a.color, b.color), lerp(a.spec, b.spec)),
             };
-            ops.write(fb, gy as usize * w + gx as usize, z, color, spec);
+            let fog = (a.fog * a.inv_w + (b.fog * b.inv_w - a.fog * a.inv_w) * t) / q;
+            if let Some(st) = &stipple {
+                if !st.passes(if x_major { gx } else { gy }) {
+                    continue;
+                }
+            }
+            let frag = Fragment { x: gx, y: gy, z, color, spec, fog };
+            ops.write(fb, gy as usize * w + gx as usize, &frag);
         }
     }
 }
@@ -225,27 +242,15 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32) -> WinVertex {
-        WinVertex {
-            x,
-            y,
-            z: 0.0,
-            inv_w: 1.0,
-            color: Vec4::ONE,
-            spec: Vec4::ZERO,
-        }
+        WinVertex { x, y, z: 0.0, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO, fog: 0.0, tex: Vec4::ZERO }
     }
 
-    const OPS: FragmentOps = FragmentOps {
-        depth_func: None,
-        depth_write: false,
-        color_mask: [true; 4],
-        color_sum: false,
-    };
+    const OPS: FragmentOps = FragmentOps::simple(None);
 
     fn column_counts(a: WinVertex, b: WinVertex, width: f32) -> Vec<usize> {
         let mut fb = Framebuffer::new(16, 16, 0);
         let r = fb.bounds();
-        draw_line(&mut fb, &OPS, r, &a, &b, width, Shading::Smooth);
+        draw_line(&mut fb, &OPS, r, &a, &b, width, Shading::Smooth, None);
         (0..16)
             .map(|x| (0..16).filter(|&y| fb.pixel(x, y)[0] != 0).count())
             .collect()

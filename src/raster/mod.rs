@@ -30,6 +30,10 @@ pub struct WinVertex {
     /// Primary colour (RGBA) and secondary colour (RGB, separate specular).
     pub color: Vec4,
     pub spec: Vec4,
+    /// Fog coordinate (eye-space distance).
+    pub fog: f32,
+    /// Texture coordinate (s, t, r, q).
+    pub tex: Vec4,
 }
 
 /// An inclusive-exclusive pixel rectangle `[x0, x1) x [y0, y1)`.

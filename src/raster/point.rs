@@ -8,7 +8,7 @@
 //! point exactly on a pixel boundary belongs to the pixel above it in GL terms
 //! (llvmpipe's bottom-edge adjustment).
 
-use super::fragment::FragmentOps;
+use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::Framebuffer;
 use super::{Rect, WinVertex};
 
@@ -40,7 +40,8 @@ pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, p: &WinVe
             if gx < clip.x0 as i64 || gx >= clip.x1 as i64 || gx < 0 || gx >= fb.width as i64 {
                 continue;
             }
-            ops.write(fb, gy as usize * fw + gx as usize, p.z, p.color, p.spec);
+            let frag = Fragment { x: gx as i32, y: gy as i32, z: p.z, color: p.color, spec: p.spec, fog: p.fog };
+            ops.write(fb, gy as usize * fw + gx as usize, &frag);
         }
     }
 }
@@ -50,23 +51,11 @@ mod tests {
     use super::*;
     use glam::Vec4;
 
-    const OPS: FragmentOps = FragmentOps {
-        depth_func: None,
-        depth_write: false,
-        color_mask: [true; 4],
-        color_sum: false,
-    };
+    const OPS: FragmentOps = FragmentOps::simple(None);
 
     fn lit(x: f32, y: f32, size: f32) -> Vec<usize> {
         let mut fb = Framebuffer::new(8, 8, 0);
-        let p = WinVertex {
-            x,
-            y,
-            z: 0.0,
-            inv_w: 1.0,
-            color: Vec4::ONE,
-            spec: Vec4::ZERO,
-        };
+        let p = WinVertex { x, y, z: 0.0, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO, fog: 0.0, tex: Vec4::ZERO };
         let r = fb.bounds();
         draw_point(&mut fb, &OPS, r, &p, size);
         (0..64).filter(|i| fb.color[*i][0] != 0).collect()

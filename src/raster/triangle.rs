@@ -7,7 +7,7 @@
 //! are interpolated perspective-correctly (section 3.5.1, equation 3.9) from plane
 //! equations of `c/w` and `1/w`; depth is interpolated linearly in window space.
 
-use super::fragment::FragmentOps;
+use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::Framebuffer;
 use super::{Rect, Shading, WinVertex};
 use glam::Vec4;
@@ -162,7 +162,15 @@ pub fn draw_triangle(
     // Depth as llvmpipe evaluates it: a plane in the y-down frame with its
     // constant term at the origin, sampled at integer pixel positions. Keeping the
     // same rounding matters where surfaces nearly coincide in a 16-bit buffer.
-    let zplane = DepthPlane::new(v, fb.height as f32);
+    let mut zplane = DepthPlane::new(v, fb.height as f32);
+    if let Some((factor, units)) = ops.offset {
+        // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
+        let m = zplane.dzdx.abs().max(zplane.dzdy.abs());
+        zplane.a0 += m * factor + units * fb.depth_resolution();
+    }
+    let fogp = ops.fog.is_some().then(|| {
+        Plane::new([v[0].fog * v[0].inv_w, v[1].fog * v[1].inv_w, v[2].fog * v[2].inv_w], &d)
+    });
     let qp = Plane::new([v[0].inv_w, v[1].inv_w, v[2].inv_w], &d);
     let (cp, sp) = match shading {
         Shading::Smooth => (
@@ -207,17 +215,19 @@ pub fn draw_triangle(
             if (e[0] | e[1] | e[2]) >= 0 {
                 let fx = px as f32 + 0.5 - x0;
                 let z = zplane.at(px, fb.height - 1 - py);
-                let (color, spec) = match (cp, shading) {
-                    (Some(cp), _) => {
-                        let q = qp.at(fx, fy);
-                        let inv_q = 1.0 / q;
+                let needs_q = cp.is_some() || fogp.is_some();
+                let inv_q = if needs_q { 1.0 / qp.at(fx, fy) } else { 1.0 };
+                let (color, spec) = match cp {
+                    Some(cp) => {
                         let c = cp.at(fx, fy) * inv_q;
                         let s = sp.map_or(Vec4::ZERO, |sp| sp.at(fx, fy) * inv_q);
                         (c, s)
                     }
-                    _ => (flat_c, flat_s),
+                    None => (flat_c, flat_s),
                 };
-                ops.write(fb, py as usize * w + px as usize, z, color, spec);
+                let fog = fogp.map_or(0.0, |p| p.at(fx, fy) * inv_q);
+                let frag = Fragment { x: px, y: py, z, color, spec, fog };
+                ops.write(fb, py as usize * w + px as usize, &frag);
             }
             e[0] += step[0];
             e[1] += step[1];
@@ -231,22 +241,10 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32) -> WinVertex {
-        WinVertex {
-            x,
-            y,
-            z: 0.5,
-            inv_w: 1.0,
-            color: Vec4::ONE,
-            spec: Vec4::ZERO,
-        }
+        WinVertex { x, y, z: 0.5, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO, fog: 0.0, tex: Vec4::ZERO }
     }
 
-    const OPS: FragmentOps = FragmentOps {
-        depth_func: None,
-        depth_write: false,
-        color_mask: [true; 4],
-        color_sum: false,
-    };
+    const OPS: FragmentOps = FragmentOps::simple(None);
 
     /// Adds 1 to the red channel of every covered pixel by drawing with a colour of 1/255.
     fn count_coverage(tris: &[[WinVertex; 3]], size: i32) -> Vec<u32> {

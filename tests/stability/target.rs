@@ -223,8 +223,11 @@ pub fn rgb8(c: [f32; 3]) -> [u8; 3] {
     [unorm8(c[0]), unorm8(c[1]), unorm8(c[2])]
 }
 
+/// What the query helpers preset their answer buffers to (not NaN, so that answers compare).
+pub const SENTINEL: f32 = -7777.0;
+
 pub fn get_floats(pname: GLenum) -> [f32; 16] {
-    let mut v = [f32::NAN; 16];
+    let mut v = [SENTINEL; 16];
     // SAFETY: 16 floats is the largest answer of any glGetFloatv query.
     unsafe { glGetFloatv(pname, v.as_mut_ptr()) };
     v
@@ -238,14 +241,14 @@ pub fn get_ints(pname: GLenum) -> [i32; 4] {
 }
 
 pub fn get_light(light: GLenum, pname: GLenum) -> [f32; 4] {
-    let mut v = [f32::NAN; 4];
+    let mut v = [SENTINEL; 4];
     // SAFETY: light parameters have at most 4 values.
     unsafe { glGetLightfv(light, pname, v.as_mut_ptr()) };
     v
 }
 
 pub fn get_material(face: GLenum, pname: GLenum) -> [f32; 4] {
-    let mut v = [f32::NAN; 4];
+    let mut v = [SENTINEL; 4];
     // SAFETY: material parameters have at most 4 values.
     unsafe { glGetMaterialfv(face, pname, v.as_mut_ptr()) };
     v

@@ -1,6 +1,7 @@
 //! The OpenGL entry points, one file per area of the spec.
 
 pub mod arrays;
+pub mod fog_blend;
 pub mod fragment;
 pub mod get;
 pub mod light;
@@ -8,10 +9,12 @@ pub mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod raster;
+pub mod rasterpos;
 pub mod state;
 pub mod vertex;
 
 pub use arrays::*;
+pub use fog_blend::*;
 pub use fragment::*;
 pub use get::*;
 pub use light::*;
@@ -19,6 +22,7 @@ pub use lists::*;
 pub use matrix::*;
 pub use pixels::*;
 pub use raster::*;
+pub use rasterpos::*;
 pub use state::*;
 pub use vertex::*;
 

@@ -1,0 +1,71 @@
+//! Stability where lighting and rasterization methods fail (issue 7): each case
+//! drives the library through its C entry points, renders into a guarded client
+//! buffer (guard bytes before and after, checked after every frame) and asserts
+//! something that fails if the behaviour breaks: exact or bounded pixel values,
+//! GL error codes, state queried back after an invalid call, memory growth.
+//!
+//! Run: `cargo test --release --test stability`. Cases where Mesa defines the
+//! behaviour also have a C program `c-tests/edge_*.c` that the conformance test
+//! compares with Mesa (`GL_LITE_CONFORMANCE_FILTER=edge_`).
+//!
+//! Behaviour chosen, and why (Mesa 22.3 where it defines it; else the spec; else documented):
+//!
+//! | case | behaviour | source | test |
+//! |---|---|---|---|
+//! | zero-length normal, no GL_NORMALIZE | N.L = 0: emission + ambient terms only | Mesa, spec arithmetic | `zero_normal_without_normalize_*` |
+//! | zero-length normal, GL_NORMALIZE / GL_RESCALE_NORMAL | stays zero (no NaN): emission + ambient only | Mesa | `zero_normal_with_*`, `sphere_with_some_zero_normals_*` |
+//! | positional light exactly at a vertex | VP = 0: no diffuse/specular, ambient scaled by attenuation 1/k0 | Mesa | `light_exactly_at_a_vertex_*` |
+//! | spotlight exactly at a vertex | VP = 0 is outside every cone: nothing, not even its ambient | Mesa | `spotlight_exactly_at_a_vertex_*` |
+//! | all attenuation constants zero | 1/0 kept finite (f32::MAX): lit terms saturate, terms whose colour is 0 stay 0 | documented: Mesa computes 0 * inf = NaN and stores 255 (white) there, which is garbage | `all_attenuation_constants_zero_*`, `zero_constant_attenuation_*` |
+//! | shininess 0 with N.H = 0 | 0^0 = 1: full specular | Mesa, IEEE pow | `shininess_zero_with_n_dot_h_zero_*` |
+//! | shininess 128 | 0^128 = 0; finite highlight peaking where N = H | spec | `shininess_128_*` |
+//! | spot cutoff 0 | the cone test is strict (cos > cos cutoff): nothing, even on the axis | Mesa | `spot_cutoff_0_*` |
+//! | spot cutoff 90 | whole half space; vertices exactly on the 90 degree cone get nothing | Mesa | `spot_cutoff_90_*` |
+//! | spot cutoff 180 | not a spotlight: direction and exponent unused | spec | `spot_cutoff_180_*` |
+//! | spot exponent 128 | cos^128, finite, between unlit and unspotted | spec | `spot_exponent_128_*` |
+//! | zero spot direction | normalizes to zero: cos = 0, outside any cone <= 90; unused at 180 | Mesa | `zero_spot_direction_*` |
+//! | out-of-range cutoff/exponent/shininess/attenuation, NaN | GL_INVALID_VALUE, value kept | spec 2.14.2 | `out_of_range_spot_*` |
+//! | directional light of zero direction | VP = 0: ambient only (a spot then excludes everything) | Mesa | `directional_*_zero_direction_*` |
+//! | grazing light, light turned by 1e-6 degrees | no pixel changes by more than 1 level (the spec's specular switch at N.L = 0 adds at most (N.H)^s; shininess 20 keeps that under half a level) | spec | `grazing_light_does_not_flicker_*` |
+//! | modelview scale(0, 0, 0) | geometry collapses: no pixels, no error | spec | `zero_scale_modelview_*` |
+//! | singular modelview (scale(1, 1, 0)) | normal matrix = identity | Mesa | `flattening_modelview_*` |
+//! | singular modelview with rotation | should be identity as well: FAILS today (ignored; core bug, see the test) | Mesa | `rotated_flattening_modelview_*` |
+//! | vertex with w near 0 (+-1e-30, denormal) | a point at infinity: clipped homogeneously, exact region | spec 2.12, Mesa | `vertex_with_w_near_zero_*` |
+//! | vertex (0, 0, 0, 0) | no point: its primitives draw nothing | Mesa | `vertex_with_all_coordinates_zero_*` |
+//! | all w < 0 | outside the view volume | spec 2.12, Mesa | `triangle_with_all_w_negative_*` |
+//! | behind the eye | cut at the near plane, as the same quad cut by hand | spec, Mesa | `geometry_behind_the_eye_*` |
+//! | one vertex at 1e30 | clipped to the viewport, exact region | Mesa | `vertex_at_1e30_*` |
+//! | every vertex near 1e30 / f32::MAX | valid colours only, deterministic (f32 clipping cannot place such edges exactly; Mesa's coverage is off too) | documented | `triangle_with_every_vertex_near_1e30_*` |
+//! | NaN / Inf in any vertex component | the primitives using that vertex are dropped, nothing else changes | Mesa | `nan_and_inf_vertices_*`, `nan_vertex_in_a_strip_*` |
+//! | NaN colour / NaN or Inf normal | colour component 0; N.L not > 0: ambient only | Mesa | `nan_colour_and_normal_*` |
+//! | slivers | a fan of 2000 slivers covers its rectangle exactly (no holes, no spill); slivers below the 1/256 subpixel grid cover at most one row | llvmpipe rules | `fan_of_slivers_*`, `sliver_thinner_*` |
+//! | zero-area triangles, quads, polygons | no pixels | spec 3.5.1, Mesa | `zero_area_triangles_*` |
+//! | ten million vertices in one glBegin/glEnd | no crash, correct image; memory should stay bounded: FAILS today (ignored; core bug) | issue 7 | `ten_million_vertices_*` |
+//! | 1x1 buffer, 1x1 viewport | only that pixel | spec | `one_by_one_*` |
+//! | maximum viewport (16384 = GL_MAX_VIEWPORT_DIMS) | exact colour ramp over a 16384-pixel row; larger sizes clamp; a buffer over 16384 is refused | spec, OSMesa | `maximum_viewport_*`, `oversized_viewport_*` |
+//! | viewport origin at +-2^31 | nothing drawn, no overflow | documented | `viewport_far_outside_*` |
+//! | matrix stack overflow / underflow | GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW, depth and top unchanged (32/32/10) | spec, Mesa | `matrix_stack_*`, `drawing_after_an_overflow_*` |
+//! | NULL pointer arguments | GL_INVALID_VALUE, nothing read or written; OSMesa calls return GL_FALSE | project rule | `null_pointers_*` |
+//! | invalid enums | GL_INVALID_ENUM, state unchanged, nothing written (also glLightf/glMaterialf with a vector pname, where Mesa raises nothing, and glReadPixels with a bad format, where Mesa raises GL_INVALID_OPERATION) | spec 2.5 | `invalid_enums_*`, `only_the_first_error_*` |
+//! | commands between glBegin and glEnd | GL_INVALID_OPERATION, state unchanged, the primitive still drawn; attributes and glMaterial allowed | spec 2.6.3, Mesa | `commands_not_allowed_*`, `attributes_and_material_*`, `end_without_begin_*` |
+//! | gl* with no current context | nothing happens, nothing written, glGetError 0 | Mesa, documented | `calls_without_a_current_context_*`, `destroying_the_current_context_*` |
+//! | two contexts in two threads | each image identical to the scene rendered alone | thread-local current context | `two_contexts_in_two_threads_*` |
+//! | same scene twice | identical bytes (same and fresh context) | determinism | `the_same_scene_rendered_twice_*` |
+//!
+//! Not covered yet: display lists and vertex arrays with bad pointers, counts and
+//! types (the library has neither feature so far).
+
+#[path = "stability/api.rs"]
+mod api;
+#[path = "stability/geometry.rs"]
+mod geometry;
+#[path = "stability/lighting.rs"]
+mod lighting;
+#[path = "stability/memory.rs"]
+mod memory;
+#[path = "stability/scene.rs"]
+mod scene;
+#[path = "stability/target.rs"]
+mod target;
+#[path = "stability/threads.rs"]
+mod threads;

@@ -1,0 +1,471 @@
+//! The API where callers get it wrong: matrix stack overflow and underflow, NULL
+//! pointers, invalid enums, commands between glBegin and glEnd that are not
+//! allowed there, and calls with no current context. Each raises the error the
+//! spec names (section 2.5; NULL is GL_INVALID_VALUE by the project's rule) and
+//! leaves the state as it was, which is queried back to check.
+
+use super::scene::*;
+use super::target::*;
+use gl_lite::ffi::enums::*;
+use gl_lite::ffi::gl::*;
+use gl_lite::ffi::osmesa::*;
+use std::ptr::{null, null_mut};
+
+// ---- matrix stacks (section 2.11.2) ----
+
+/// Pushes `mode`'s stack until it overflows; checks depth and top are unchanged,
+/// then pops down to one matrix and once more (underflow).
+fn overflow_and_underflow(mode: GLenum, depth_q: GLenum, matrix_q: GLenum, max: i32) {
+    glMatrixMode(mode);
+    glLoadIdentity();
+    glTranslatef(1.0, 2.0, 3.0);
+    for _ in 1..max {
+        glPushMatrix();
+    }
+    assert_eq!(errors(), vec![]);
+    assert_eq!(get_ints(depth_q)[0], max);
+    glScalef(2.0, 2.0, 2.0);
+    let top = get_floats(matrix_q);
+    glPushMatrix();
+    assert_eq!(errors(), vec![GL_STACK_OVERFLOW], "push on a full stack");
+    assert_eq!(get_ints(depth_q)[0], max, "depth after overflow");
+    assert_eq!(get_floats(matrix_q), top, "top after overflow");
+    for _ in 1..max {
+        glPopMatrix();
+    }
+    assert_eq!(errors(), vec![]);
+    let bottom = get_floats(matrix_q);
+    assert_eq!(bottom[12..15], [1.0, 2.0, 3.0], "the bottom matrix survived");
+    glPopMatrix();
+    assert_eq!(errors(), vec![GL_STACK_UNDERFLOW], "pop of the last matrix");
+    assert_eq!(get_ints(depth_q)[0], 1);
+    assert_eq!(get_floats(matrix_q), bottom);
+}
+
+#[test]
+fn matrix_stack_overflow_and_underflow_raise_errors_and_keep_the_stack() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    assert_eq!(get_ints(GL_MAX_MODELVIEW_STACK_DEPTH)[0], 32);
+    assert_eq!(get_ints(GL_MAX_PROJECTION_STACK_DEPTH)[0], 32);
+    assert_eq!(get_ints(GL_MAX_TEXTURE_STACK_DEPTH)[0], 10);
+    overflow_and_underflow(GL_MODELVIEW, GL_MODELVIEW_STACK_DEPTH, GL_MODELVIEW_MATRIX, 32);
+    overflow_and_underflow(GL_PROJECTION, GL_PROJECTION_STACK_DEPTH, GL_PROJECTION_MATRIX, 32);
+    overflow_and_underflow(GL_TEXTURE, GL_TEXTURE_STACK_DEPTH, GL_TEXTURE_MATRIX, 10);
+}
+
+#[test]
+fn drawing_after_an_overflow_uses_the_unchanged_top_matrix() {
+    let _s = serial();
+    let draw = |overflow: bool| {
+        let t = Target::new(32, 32);
+        ortho2d();
+        glTranslatef(0.5, 0.0, 0.0);
+        if overflow {
+            for _ in 0..40 {
+                glPushMatrix();
+                glTranslatef(0.0, 0.0, 0.0);
+            }
+            assert_eq!(errors(), vec![GL_STACK_OVERFLOW]);
+        }
+        glColor3f(1.0, 1.0, 1.0);
+        quad(-0.25, -0.25, 0.25, 0.25, 0.0);
+        t.finish()
+    };
+    assert_eq!(draw(true), draw(false));
+}
+
+// ---- NULL pointers ----
+
+/// Runs `call` and expects GL_INVALID_VALUE from it.
+#[track_caller]
+fn expect_invalid_value(name: &str, call: impl FnOnce()) {
+    call();
+    assert_eq!(errors(), vec![GL_INVALID_VALUE], "{name}(NULL)");
+}
+
+#[test]
+fn null_pointers_are_invalid_value_and_change_nothing() {
+    let _s = serial();
+    let t = Target::new(8, 8);
+    lightv(GL_LIGHT0, GL_DIFFUSE, [0.25, 0.5, 0.75, 1.0]);
+    matv(GL_FRONT, GL_AMBIENT, [0.1, 0.2, 0.3, 1.0]);
+    glColor4f(0.5, 0.25, 0.125, 1.0);
+    glNormal3f(0.0, 1.0, 0.0);
+    glTranslatef(1.0, 2.0, 3.0);
+    let mv = get_floats(GL_MODELVIEW_MATRIX);
+    let light = get_light(GL_LIGHT0, GL_DIFFUSE);
+    let mat = get_material(GL_FRONT, GL_AMBIENT);
+    let model_ambient = get_floats(GL_LIGHT_MODEL_AMBIENT);
+    let colour = get_floats(GL_CURRENT_COLOR);
+    let normal = get_floats(GL_CURRENT_NORMAL);
+    assert_eq!(errors(), vec![]);
+    // SAFETY (all calls below): NULL is what is being tested; the library must not dereference it.
+    unsafe {
+        expect_invalid_value("glLightfv", || glLightfv(GL_LIGHT0, GL_DIFFUSE, null()));
+        expect_invalid_value("glLightiv", || glLightiv(GL_LIGHT0, GL_DIFFUSE, null()));
+        expect_invalid_value("glMaterialfv", || glMaterialfv(GL_FRONT, GL_AMBIENT, null()));
+        expect_invalid_value("glMaterialiv", || glMaterialiv(GL_FRONT, GL_AMBIENT, null()));
+        expect_invalid_value("glLightModelfv", || glLightModelfv(GL_LIGHT_MODEL_AMBIENT, null()));
+        expect_invalid_value("glLightModeliv", || glLightModeliv(GL_LIGHT_MODEL_AMBIENT, null()));
+        expect_invalid_value("glLoadMatrixf", || glLoadMatrixf(null()));
+        expect_invalid_value("glLoadMatrixd", || glLoadMatrixd(null()));
+        expect_invalid_value("glMultMatrixf", || glMultMatrixf(null()));
+        expect_invalid_value("glMultMatrixd", || glMultMatrixd(null()));
+        expect_invalid_value("glClipPlane", || glClipPlane(GL_CLIP_PLANE0, null()));
+        expect_invalid_value("glGetClipPlane", || glGetClipPlane(GL_CLIP_PLANE0, null_mut()));
+        expect_invalid_value("glGetFloatv", || glGetFloatv(GL_MODELVIEW_MATRIX, null_mut()));
+        expect_invalid_value("glGetDoublev", || glGetDoublev(GL_MODELVIEW_MATRIX, null_mut()));
+        expect_invalid_value("glGetIntegerv", || glGetIntegerv(GL_VIEWPORT, null_mut()));
+        expect_invalid_value("glGetBooleanv", || glGetBooleanv(GL_LIGHTING, null_mut()));
+        expect_invalid_value("glGetLightfv", || glGetLightfv(GL_LIGHT0, GL_DIFFUSE, null_mut()));
+        expect_invalid_value("glGetLightiv", || glGetLightiv(GL_LIGHT0, GL_DIFFUSE, null_mut()));
+        expect_invalid_value("glGetMaterialfv", || glGetMaterialfv(GL_FRONT, GL_AMBIENT, null_mut()));
+        expect_invalid_value("glGetMaterialiv", || glGetMaterialiv(GL_FRONT, GL_AMBIENT, null_mut()));
+        expect_invalid_value("glReadPixels", || {
+            glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, null_mut())
+        });
+        expect_invalid_value("glReadPixels depth", || {
+            glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, null_mut())
+        });
+        expect_invalid_value("glVertex3fv", || glVertex3fv(null()));
+        expect_invalid_value("glVertex4dv", || glVertex4dv(null()));
+        expect_invalid_value("glNormal3fv", || glNormal3fv(null()));
+        expect_invalid_value("glColor4fv", || glColor4fv(null()));
+        expect_invalid_value("glColor3ubv", || glColor3ubv(null()));
+        expect_invalid_value("glTexCoord2fv", || glTexCoord2fv(null()));
+        expect_invalid_value("glEdgeFlagv", || glEdgeFlagv(null()));
+        // Inside glBegin/glEnd a NULL vertex is skipped too (and the primitive goes on).
+        glBegin(GL_TRIANGLES);
+        glVertex3fv(null());
+        glEnd();
+        assert_eq!(errors(), vec![GL_INVALID_VALUE], "glVertex3fv(NULL) in glBegin");
+    }
+    assert_eq!(get_floats(GL_MODELVIEW_MATRIX), mv);
+    assert_eq!(get_light(GL_LIGHT0, GL_DIFFUSE), light);
+    assert_eq!(get_material(GL_FRONT, GL_AMBIENT), mat);
+    assert_eq!(get_floats(GL_LIGHT_MODEL_AMBIENT), model_ambient);
+    assert_eq!(get_floats(GL_CURRENT_COLOR), colour);
+    assert_eq!(get_floats(GL_CURRENT_NORMAL), normal);
+    assert_eq!(errors(), vec![]);
+    let _ = t.finish();
+}
+
+#[test]
+fn null_pointers_to_osmesa_are_refused_without_a_crash() {
+    let _s = serial();
+    let t = Target::new(8, 8);
+    // SAFETY (all calls below): NULL arguments are what is being tested.
+    unsafe {
+        OSMesaGetIntegerv(OSMESA_WIDTH, null_mut());
+        let (mut w, mut h, mut b) = (0, 0, 0);
+        let mut p: *mut GLvoid = null_mut();
+        assert_eq!(OSMesaGetDepthBuffer(t.ctx, null_mut(), &mut h, &mut b, &mut p), GL_FALSE);
+        assert_eq!(OSMesaGetColorBuffer(t.ctx, &mut w, &mut h, &mut b, null_mut()), GL_FALSE);
+        assert_eq!(OSMesaGetDepthBuffer(null_mut(), &mut w, &mut h, &mut b, &mut p), GL_FALSE);
+        assert!(OSMesaGetProcAddress(null()).is_none());
+        let defaults = OSMesaCreateContextAttribs(null(), null_mut());
+        assert!(!defaults.is_null(), "a NULL attribute list means the defaults");
+        OSMesaDestroyContext(defaults);
+        assert_eq!(OSMesaMakeCurrent(t.ctx, null_mut(), GL_UNSIGNED_BYTE, 8, 8), GL_FALSE);
+        OSMesaDestroyContext(null_mut());
+    }
+    // The failed bind left the context current on its buffer.
+    assert_eq!(OSMesaGetCurrentContext(), t.ctx);
+    glClearColor(0.0, 1.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    assert_eq!(t.finish().rgb(0, 0), [0, 255, 0]);
+    assert_eq!(errors(), vec![]);
+}
+
+// ---- invalid enums ----
+
+#[test]
+fn invalid_enums_are_invalid_enum_and_change_nothing() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    const BAD: GLenum = 0x1234;
+    let v = [1.0f32, 0.5, 0.25, 1.0];
+    let state = || {
+        (
+            get_ints(GL_MATRIX_MODE)[0],
+            get_ints(GL_SHADE_MODEL)[0],
+            get_ints(GL_DEPTH_FUNC)[0],
+            get_ints(GL_CULL_FACE_MODE)[0],
+            get_ints(GL_FRONT_FACE)[0],
+            get_ints(GL_POLYGON_MODE),
+            get_ints(GL_COLOR_MATERIAL_PARAMETER)[0],
+            get_ints(GL_LIGHT_MODEL_COLOR_CONTROL)[0],
+            get_light(GL_LIGHT0, GL_DIFFUSE),
+            get_material(GL_FRONT, GL_DIFFUSE),
+            get_ints(GL_PACK_ALIGNMENT)[0],
+            glIsEnabled(GL_LIGHTING),
+        )
+    };
+    let before = state();
+    let calls: Vec<(&str, Box<dyn Fn()>)> = vec![
+        ("glEnable", Box::new(|| glEnable(BAD))),
+        ("glEnable(GL_LIGHT0 + 8)", Box::new(|| glEnable(GL_LIGHT0 + 8))),
+        ("glDisable", Box::new(|| glDisable(BAD))),
+        ("glIsEnabled", Box::new(|| assert_eq!(glIsEnabled(BAD), 0))),
+        ("glMatrixMode", Box::new(|| glMatrixMode(BAD))),
+        ("glShadeModel", Box::new(|| glShadeModel(BAD))),
+        ("glDepthFunc", Box::new(|| glDepthFunc(BAD))),
+        ("glCullFace", Box::new(|| glCullFace(BAD))),
+        ("glFrontFace", Box::new(|| glFrontFace(BAD))),
+        ("glPolygonMode face", Box::new(|| glPolygonMode(BAD, GL_LINE))),
+        ("glPolygonMode mode", Box::new(|| glPolygonMode(GL_FRONT, BAD))),
+        ("glColorMaterial face", Box::new(|| glColorMaterial(BAD, GL_DIFFUSE))),
+        ("glColorMaterial mode", Box::new(|| glColorMaterial(GL_FRONT, BAD))),
+        ("glLightModeli", Box::new(|| glLightModeli(BAD, 1))),
+        ("glLightModeli colour control", Box::new(|| glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, BAD as i32))),
+        // SAFETY: v holds four floats.
+        ("glLightfv light", Box::new(move || unsafe { glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, v.as_ptr()) })),
+        ("glLightfv pname", Box::new(move || unsafe { glLightfv(GL_LIGHT0, GL_SHININESS, v.as_ptr()) })),
+        ("glLightf vector pname", Box::new(|| glLightf(GL_LIGHT0, GL_DIFFUSE, 0.0))),
+        ("glMaterialfv face", Box::new(move || unsafe { glMaterialfv(BAD, GL_DIFFUSE, v.as_ptr()) })),
+        ("glMaterialfv pname", Box::new(move || unsafe { glMaterialfv(GL_FRONT, GL_POSITION, v.as_ptr()) })),
+        ("glMaterialf vector pname", Box::new(|| glMaterialf(GL_FRONT, GL_DIFFUSE, 0.0))),
+        ("glBegin", Box::new(|| glBegin(BAD))),
+        ("glBegin(GL_POLYGON + 1)", Box::new(|| glBegin(GL_POLYGON + 1))),
+        ("glHint target", Box::new(|| glHint(BAD, GL_NICEST))),
+        ("glHint mode", Box::new(|| glHint(GL_FOG_HINT, BAD))),
+        ("glPixelStorei", Box::new(|| glPixelStorei(BAD, 1))),
+        ("glGetString", Box::new(|| assert!(glGetString(BAD).is_null()))),
+        ("glGetFloatv", Box::new(|| {
+            let mut f = [7.0f32; 16];
+            // SAFETY: 16 floats.
+            unsafe { glGetFloatv(BAD, f.as_mut_ptr()) };
+            assert_eq!(f, [7.0; 16], "nothing written");
+        })),
+        ("glGetLightfv", Box::new(|| {
+            let mut f = [7.0f32; 4];
+            // SAFETY: 4 floats.
+            unsafe { glGetLightfv(GL_LIGHT0, BAD, f.as_mut_ptr()) };
+            assert_eq!(f, [7.0; 4], "nothing written");
+        })),
+        ("glGetMaterialfv(GL_FRONT_AND_BACK)", Box::new(|| {
+            let mut f = [7.0f32; 4];
+            // SAFETY: 4 floats.
+            unsafe { glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, f.as_mut_ptr()) };
+            assert_eq!(f, [7.0; 4], "nothing written");
+        })),
+        ("glReadPixels format", Box::new(|| {
+            let mut b = [7u8; 64];
+            // SAFETY: 64 bytes, more than one pixel of any format.
+            unsafe { glReadPixels(0, 0, 1, 1, BAD, GL_UNSIGNED_BYTE, b.as_mut_ptr() as *mut GLvoid) };
+            assert_eq!(b, [7; 64], "nothing written");
+        })),
+        ("glReadPixels type", Box::new(|| {
+            let mut b = [7u8; 64];
+            // SAFETY: as above.
+            unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, BAD, b.as_mut_ptr() as *mut GLvoid) };
+            assert_eq!(b, [7; 64], "nothing written");
+        })),
+        ("glClipPlane(GL_CLIP_PLANE0 + 6)", Box::new(|| {
+            let p = [1.0f64; 4];
+            // SAFETY: 4 doubles.
+            unsafe { glClipPlane(GL_CLIP_PLANE0 + 6, p.as_ptr()) };
+        })),
+    ];
+    for (name, call) in &calls {
+        call();
+        assert_eq!(errors(), vec![GL_INVALID_ENUM], "{name}");
+        assert_eq!(state(), before, "state after {name}");
+    }
+    // None of them left a glBegin open.
+    glMatrixMode(GL_MODELVIEW);
+    assert_eq!(errors(), vec![]);
+}
+
+#[test]
+fn only_the_first_error_is_kept_until_glgeterror() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    glEnable(0x1234);
+    glPopMatrix();
+    glLineWidth(-1.0);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+// ---- commands between glBegin and glEnd (section 2.6.3) ----
+
+#[test]
+fn commands_not_allowed_between_begin_and_end_are_invalid_operation() {
+    let _s = serial();
+    let t = Target::new(32, 32);
+    ortho2d();
+    let v = [0.5f32; 4];
+    let mut px = [7u8; 16];
+    let pxp = px.as_mut_ptr();
+    let calls: Vec<(&str, Box<dyn Fn()>)> = vec![
+        ("glEnable", Box::new(|| glEnable(GL_LIGHTING))),
+        ("glDisable", Box::new(|| glDisable(GL_DITHER))),
+        ("glIsEnabled", Box::new(|| assert_eq!(glIsEnabled(GL_DITHER), 0))),
+        // SAFETY: v holds four floats.
+        ("glLightfv", Box::new(move || unsafe { glLightfv(GL_LIGHT0, GL_DIFFUSE, v.as_ptr()) })),
+        ("glLightModeli", Box::new(|| glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1))),
+        ("glColorMaterial", Box::new(|| glColorMaterial(GL_FRONT, GL_EMISSION))),
+        ("glShadeModel", Box::new(|| glShadeModel(GL_FLAT))),
+        ("glMatrixMode", Box::new(|| glMatrixMode(GL_PROJECTION))),
+        ("glLoadIdentity", Box::new(|| glLoadIdentity())),
+        ("glPushMatrix", Box::new(|| glPushMatrix())),
+        ("glPopMatrix", Box::new(|| glPopMatrix())),
+        ("glTranslatef", Box::new(|| glTranslatef(1.0, 0.0, 0.0))),
+        ("glRotatef", Box::new(|| glRotatef(90.0, 0.0, 0.0, 1.0))),
+        ("glOrtho", Box::new(|| glOrtho(-2.0, 2.0, -2.0, 2.0, -1.0, 1.0))),
+        ("glViewport", Box::new(|| glViewport(0, 0, 1, 1))),
+        ("glDepthRange", Box::new(|| glDepthRange(0.5, 0.5))),
+        ("glClearColor", Box::new(|| glClearColor(1.0, 1.0, 1.0, 1.0))),
+        ("glClear", Box::new(|| glClear(GL_COLOR_BUFFER_BIT))),
+        ("glPointSize", Box::new(|| glPointSize(4.0))),
+        ("glPolygonMode", Box::new(|| glPolygonMode(GL_FRONT_AND_BACK, GL_LINE))),
+        ("glCullFace", Box::new(|| glCullFace(GL_FRONT))),
+        ("glDepthFunc", Box::new(|| glDepthFunc(GL_LESS))),
+        ("glColorMask", Box::new(|| glColorMask(0, 0, 0, 0))),
+        ("glHint", Box::new(|| glHint(GL_FOG_HINT, GL_NICEST))),
+        ("glPixelStorei", Box::new(|| glPixelStorei(GL_PACK_ALIGNMENT, 1))),
+        ("glBegin", Box::new(|| glBegin(GL_POINTS))),
+        ("glFlush", Box::new(|| glFlush())),
+        ("glFinish", Box::new(|| glFinish())),
+        ("glGetString", Box::new(|| assert!(glGetString(GL_VENDOR).is_null()))),
+        ("glGetFloatv", Box::new(|| {
+            let mut f = [7.0f32; 16];
+            // SAFETY: 16 floats.
+            unsafe { glGetFloatv(GL_CURRENT_COLOR, f.as_mut_ptr()) };
+            assert_eq!(f, [7.0; 16], "nothing written");
+        })),
+        ("glReadPixels", Box::new(move || {
+            // SAFETY: 16 bytes hold one RGBA pixel.
+            unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pxp as *mut GLvoid) };
+        })),
+        ("glGetError", Box::new(|| assert_eq!(glGetError(), GL_NO_ERROR))),
+    ];
+    glClear(GL_COLOR_BUFFER_BIT);
+    let reference = t.finish();
+    for (name, call) in &calls {
+        // A white triangle over the left half, with the forbidden call in the middle of it.
+        glColor3f(1.0, 1.0, 1.0);
+        glBegin(GL_TRIANGLES);
+        glVertex2f(-1.0, -1.0);
+        glVertex2f(0.0, -1.0);
+        call();
+        glVertex2f(-1.0, 1.0);
+        glEnd();
+        assert_eq!(errors(), vec![GL_INVALID_OPERATION], "{name} between glBegin and glEnd");
+        // The state is unchanged and the triangle was drawn as if the call had not been made.
+        assert_eq!(get_ints(GL_MATRIX_MODE)[0], GL_MODELVIEW as i32, "{name}");
+        assert_eq!(get_ints(GL_MODELVIEW_STACK_DEPTH)[0], 1, "{name}");
+        assert_eq!(get_ints(GL_VIEWPORT), [0, 0, 32, 32], "{name}");
+        assert_eq!(get_ints(GL_SHADE_MODEL)[0], GL_SMOOTH as i32, "{name}");
+        assert_eq!(glIsEnabled(GL_LIGHTING), 0, "{name}");
+        assert_eq!(get_light(GL_LIGHT0, GL_DIFFUSE), [1.0; 4], "{name}");
+        assert_eq!(get_floats(GL_COLOR_CLEAR_VALUE)[..4], [0.2, 0.0, 0.3, 1.0], "{name}");
+        let img = t.finish();
+        assert_eq!(img.rgb(4, 16), [255, 255, 255], "{name}: triangle drawn");
+        assert!(img.is_bg(28, 16), "{name}: right half untouched");
+        glClear(GL_COLOR_BUFFER_BIT);
+        assert_eq!(t.finish(), reference);
+        assert_eq!(errors(), vec![]);
+    }
+    assert_eq!(px, [7; 16], "glReadPixels inside glBegin wrote");
+}
+
+#[test]
+fn attributes_and_material_are_allowed_between_begin_and_end() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    glBegin(GL_POINTS);
+    glColor3f(1.0, 0.0, 0.0);
+    glNormal3f(0.0, 0.0, 1.0);
+    glTexCoord2f(0.0, 0.0);
+    glEdgeFlag(0);
+    glMaterialf(GL_FRONT, GL_SHININESS, 3.0);
+    glVertex2f(0.0, 0.0);
+    glEnd();
+    assert_eq!(errors(), vec![]);
+    assert_eq!(get_material(GL_FRONT, GL_SHININESS)[0], 3.0);
+}
+
+#[test]
+fn end_without_begin_is_invalid_operation() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    glEnd();
+    assert_eq!(errors(), vec![GL_INVALID_OPERATION]);
+    glBegin(GL_TRIANGLES);
+    glEnd();
+    glEnd();
+    assert_eq!(errors(), vec![GL_INVALID_OPERATION]);
+}
+
+// ---- no current context ----
+
+#[test]
+fn calls_without_a_current_context_do_nothing() {
+    let _s = serial();
+    let t = Target::new(8, 8);
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    let before = t.finish();
+    // SAFETY: a null context unbinds.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    assert!(OSMesaGetCurrentContext().is_null());
+    let mut f = [7.0f32; 16];
+    let mut px = [7u8; 4 * 64];
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(0x1234);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(-1.0, -1.0);
+    glVertex2f(1.0, -1.0);
+    glVertex2f(0.0, 1.0);
+    glEnd();
+    glPushMatrix();
+    glViewport(0, 0, 1, 1);
+    lightv(GL_LIGHT0, GL_DIFFUSE, [0.0; 4]);
+    // SAFETY: the buffers are large enough for the answers; nothing should be written at all.
+    unsafe {
+        glGetFloatv(GL_MODELVIEW_MATRIX, f.as_mut_ptr());
+        glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, px.as_mut_ptr() as *mut GLvoid);
+        let mut v = 7;
+        OSMesaGetIntegerv(OSMESA_WIDTH, &mut v);
+        assert_eq!(v, 7);
+    }
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert!(glGetString(GL_VERSION).is_null());
+    assert_eq!(glIsEnabled(GL_DITHER), 0);
+    glFinish();
+    glFlush();
+    assert_eq!(f, [7.0; 16]);
+    assert!(px.iter().all(|&b| b == 7));
+    assert_eq!(t.image(), before, "the client buffer was written with no context current");
+    // Bound again: none of those calls had any effect.
+    t.make_current();
+    assert_eq!(errors(), vec![]);
+    assert_eq!(get_floats(GL_COLOR_CLEAR_VALUE)[..4], [0.0, 0.0, 1.0, 1.0]);
+    assert_eq!(get_ints(GL_MODELVIEW_STACK_DEPTH)[0], 1);
+    assert_eq!(get_ints(GL_VIEWPORT), [0, 0, 8, 8]);
+    assert_eq!(get_light(GL_LIGHT0, GL_DIFFUSE), [1.0; 4]);
+    assert_eq!(t.finish(), before);
+}
+
+#[test]
+fn destroying_the_current_context_leaves_no_context_current() {
+    let _s = serial();
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, null_mut());
+    let mut buf = vec![0u8; 4 * 4 * 4];
+    // SAFETY: ctx is live; the buffer holds 4 x 4 RGBA pixels and outlives the binding.
+    unsafe {
+        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr() as *mut GLvoid, GL_UNSIGNED_BYTE, 4, 4), GL_TRUE);
+        OSMesaDestroyContext(ctx);
+    }
+    assert!(OSMesaGetCurrentContext().is_null());
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert!(buf.iter().all(|&b| b == 0));
+}
