@@ -63,3 +63,27 @@ pub fn lookup(name: &[u8]) -> Option<unsafe extern "C" fn()> {
     // it to the right prototype as with any GetProcAddress.
     Some(unsafe { std::mem::transmute::<*mut c_void, unsafe extern "C" fn()>(sym) })
 }
+
+/// `glXGetProcAddress`: any exported entry point by name, NULL for anything unknown.
+///
+/// # Safety
+/// `name` must be null or a NUL-terminated string.
+#[no_mangle]
+pub unsafe extern "C" fn glXGetProcAddress(name: *const libc::c_uchar) -> Option<unsafe extern "C" fn()> {
+    if name.is_null() {
+        return None;
+    }
+    // SAFETY: NUL-terminated per the caller's contract.
+    let n = unsafe { std::ffi::CStr::from_ptr(name as *const libc::c_char) };
+    lookup(n.to_bytes())
+}
+
+/// `glXGetProcAddressARB`: the same as `glXGetProcAddress`.
+///
+/// # Safety
+/// `name` must be null or a NUL-terminated string.
+#[no_mangle]
+pub unsafe extern "C" fn glXGetProcAddressARB(name: *const libc::c_uchar) -> Option<unsafe extern "C" fn()> {
+    // SAFETY: forwarded caller contract.
+    unsafe { glXGetProcAddress(name) }
+}

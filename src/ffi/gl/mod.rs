@@ -11,6 +11,7 @@ pub mod pixels;
 pub mod raster;
 pub mod rasterpos;
 pub mod state;
+pub mod unsupported;
 pub mod vertex;
 
 pub use arrays::*;
@@ -24,6 +25,7 @@ pub use pixels::*;
 pub use raster::*;
 pub use rasterpos::*;
 pub use state::*;
+pub use unsupported::*;
 pub use vertex::*;
 
 pub use super::types::*;
