@@ -40,6 +40,8 @@ BUILT_LIB = ROOT / "target" / "release" / "libgl_lite.so"
 # The scenes link a snapshot of the library taken at start, so that a concurrent `cargo build`
 # cannot swap it in the middle of a run.
 LIBDIR = OUT / "lib"
+# llvmpipe's on-disk shader cache for the timed runs (private, so "warm" means the same every time).
+MESA_CACHE = OUT / "mesa-shader-cache"
 
 # Conformance tolerances of gl_lite against llvmpipe (tests/conformance/metrics.rs, Tolerance::LLVMPIPE).
 TOL_MEAN = 0.5
@@ -219,7 +221,7 @@ def run_env(cfg, scene):
     env.update(cfg.env)
     if cfg.lib == "mesa":
         # A private shader cache, filled by the image pass, so "warm" means the same on every run.
-        env["MESA_SHADER_CACHE_DIR"] = str(OUT / "mesa-shader-cache")
+        env["MESA_SHADER_CACHE_DIR"] = str(MESA_CACHE)
         env.update(scene.env_mesa)
     return env
 
@@ -287,6 +289,25 @@ def run_once(scene, cfg, args, tag, timeout, wrapper=None, extra_env=None):
     else:
         res.status, res.detail = "failed", f"exit {code}" + (": " + first_err if first_err else "")
     return res
+
+
+def cache_files(cache):
+    return sum(len(files) for _, _, files in os.walk(cache)) if cache.exists() else 0
+
+
+def warm_shader_cache(scene, cfg, args, cache, timeout, wrapper=None):
+    """Runs the Mesa build of scene until its shader cache stops growing (at most 4 runs).
+    llvmpipe writes the cache from a background thread that a short process can outlive, so one
+    run may leave some of its shaders uncached. Returns the number of runs."""
+    before = cache_files(cache)
+    for n in range(1, 5):
+        run_once(scene, cfg, args, "warmup", timeout, wrapper=wrapper,
+                 extra_env={"MESA_SHADER_CACHE_DIR": str(cache)})
+        after = cache_files(cache)
+        if after == before:
+            return n
+        before = after
+    return 4
 
 
 # ----------------------------------------------------------------------------------------------
@@ -483,6 +504,14 @@ def benchmark():
         if (s.name, "gl_lite") not in status and (s.name, REFERENCE) not in status:
             images[s.name] = compare_images(mine, ref)
 
+    # Fill llvmpipe's shader cache completely, so that every timed run sees it warm.
+    cfg = next(c for c in CONFIGS if c.name == REFERENCE)
+    for s in scenes:
+        if not s.env_mesa and (s.name, cfg.name) not in status:
+            n_warm = warm_shader_cache(s, cfg, ["-", "1"], MESA_CACHE, timeout)
+            log(f"  {s.name:22s} shader cache warm after {n_warm} run(s), "
+                f"{cache_files(MESA_CACHE)} files")
+
     # Timed rounds, round-robin across configurations.
     jobs_per_round = len(scenes) * len(CONFIGS)
     total, n = runs * jobs_per_round, 0
@@ -659,6 +688,11 @@ def callgrind():
             continue
         if state == "cold":
             shutil.rmtree(cache, ignore_errors=True)
+        elif state == "warm":
+            # The cold run may not have written all its shaders (see warm_shader_cache).
+            n_warm = warm_shader_cache(s, c, ["-", "1", "1"], cache, timeout,
+                                       wrapper=["valgrind", "--tool=none", "-q"])
+            log(f"{head} shader cache warm after {n_warm} valgrind --tool=none run(s)")
         prefix = cgdir / f"{s.name}.{c.name}{'' if state == '-' else '.' + state}.out"
         for old in cgdir.glob(prefix.name + "*"):
             old.unlink()
@@ -695,7 +729,8 @@ def callgrind():
           "calling thread; its JIT-compiled code is counted). Total = whole process (start-up, all "
           "frames, tear-down); frame = the cheapest bench_frame() call (steady state); cold cache = "
           "llvmpipe with an empty shader cache (compiles its shaders with LLVM), warm = run again "
-          "with the cache the cold run filled. Ratios are gl_lite / llvmpipe.", "",
+          "after the cache has been filled (runs under valgrind --tool=none until it stops "
+          "growing; valgrind's CPU differs from the host's, and so do the cache keys). Ratios are gl_lite / llvmpipe.", "",
           "| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     csv_rows = []
     mname = CALLGRIND_CONFIGS[1].name

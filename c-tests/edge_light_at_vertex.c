@@ -2,6 +2,9 @@
  * edge_light_at_vertex.c - a positional light exactly at a vertex (issue 7).
  * There VP = 0: no diffuse or specular term, the light's ambient scaled by
  * attenuation (here 1); a spotlight there contributes nothing at all.
+ * (With a linear attenuation term Mesa computes the distance 0 as 0 * inf =
+ * NaN and stores white; gl_lite uses d = 0.  That case is in
+ * tests/stability.rs only.)
  * Tiles: pyramid fan with the light at its apex, smooth (top left) and flat
  * (top right, the apex is every triangle's provoking vertex); local viewer,
  * shininess 0 (bottom left); a 45 degree spotlight at the apex (bottom right).
@@ -29,7 +32,6 @@ int main(int argc, char **argv)
         glShadeModel(t == 1 ? GL_FLAT : GL_SMOOTH);
         glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, t == 2);
         glMaterialf(GL_FRONT, GL_SHININESS, t == 2 ? 0.0f : 20.0f);
-        glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, t == 1 ? 1.0f : 0.0f);
         if (t == 3) {
             light4(GL_LIGHT0, GL_SPOT_DIRECTION, 0.0f, 0.0f, -1.0f, 0.0f);
             glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0f);

@@ -4,8 +4,10 @@
  * same glBegin/glEnd is drawn as usual.  Tiles (3 x 2, top row first): NaN x
  * in a GL_TRIANGLES batch; +inf and -inf; NaN in the middle of a triangle
  * strip (the three triangles using it vanish); NaN z and NaN w, with lines and
- * points; a NaN colour component (stored as 0); NaN and infinite normals
- * under lighting (N.L is not > 0: ambient only).
+ * points; NaN and infinity in quads and a quad strip; a lit triangle strip
+ * with one NaN vertex.  (NaN colours and normals are in tests/stability.rs
+ * only: Mesa turns a NaN colour into 0 or 1 depending on where it is set,
+ * and a NaN normal into ambient-only or white depending on the component.)
  */
 #include "edge_common.h"
 
@@ -78,26 +80,35 @@ int main(int argc, char **argv)
             break;
         case 4:
             glBegin(GL_QUADS);
-            glColor3f(nan, 0.5f, 1.0f);
-            glVertex2f(-0.9f, -0.9f);
-            glVertex2f(0.9f, -0.9f);
-            glColor3f(1.0f, nan, 0.2f);
-            glVertex2f(0.9f, 0.9f);
+            glVertex2f(-0.9f, 0.1f);
+            glVertex2f(-0.1f, 0.1f);
+            glVertex2f(-0.1f, nan);
             glVertex2f(-0.9f, 0.9f);
+            glVertex2f(0.1f, 0.1f);
+            glVertex2f(0.9f, 0.1f);
+            glVertex2f(0.9f, 0.9f);
+            glVertex2f(0.1f, 0.9f);
+            glEnd();
+            glBegin(GL_QUAD_STRIP);
+            for (i = 0; i < 8; i++) {
+                color_index(i);
+                glVertex2f(-0.9f + 0.25f * (GLfloat)(i / 2), (i % 2) ? -0.1f : -0.8f);
+                if (i == 4)
+                    glVertex2f(inf, -0.5f);
+            }
             glEnd();
             break;
         default:
+            /* A lit sphere band whose one vertex is NaN: only its triangles go. */
             edge_lighting();
-            light4(GL_LIGHT0, GL_POSITION, 0.2f, 0.3f, 1.0f, 0.0f);
-            glBegin(GL_QUADS);
-            glNormal3f(nan, 0.0f, 1.0f);
-            glVertex2f(-0.9f, -0.9f);
-            glNormal3f(0.0f, 0.0f, 1.0f);
-            glVertex2f(0.9f, -0.9f);
-            glNormal3f(inf, 0.0f, 1.0f);
-            glVertex2f(0.9f, 0.9f);
-            glNormal3f(0.0f, nan, nan);
-            glVertex2f(-0.9f, 0.9f);
+            light4(GL_LIGHT0, GL_POSITION, 0.2f, 0.3f, 1.0f, 1.0f);
+            glBegin(GL_TRIANGLE_STRIP);
+            for (i = 0; i <= 24; i++) {
+                double a = CT_PI * (double)i / 24.0;
+                glNormal3f((GLfloat)cos(a), 0.0f, (GLfloat)sin(a));
+                glVertex3f((GLfloat)(0.9 * cos(a)), -0.5f, (GLfloat)(0.9 * sin(a)));
+                glVertex3f((GLfloat)(0.9 * cos(a)), i == 12 ? nan : 0.5f, (GLfloat)(0.9 * sin(a)));
+            }
             glEnd();
             break;
         }

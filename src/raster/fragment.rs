@@ -118,7 +118,7 @@ impl LineStipple {
 /// ties to even (what Mesa's llvmpipe produces).
 #[inline]
 pub fn to_unorm8(c: f32) -> u8 {
-    (c.max(0.0).min(1.0) * 255.0).round_ties_even() as u8
+    super::round::round_even_small(c.max(0.0).min(1.0) * 255.0) as u8
 }
 
 #[inline]
@@ -138,6 +138,76 @@ pub struct Fragment {
 }
 
 impl FragmentOps {
+    /// Whether the depth test may run before the colour is computed: nothing
+    /// that comes before it in the spec's order (alpha test) can discard the
+    /// fragment, and the stipple test is independent of the colour.
+    #[inline]
+    pub fn early_depth(&self) -> bool {
+        self.alpha_test.is_none()
+    }
+
+    /// The depth test alone (for [`FragmentOps::early_depth`]): returns whether the
+    /// fragment survives and updates the depth buffer as the full path would.
+    #[inline]
+    pub fn depth_only(&self, fb: &mut Framebuffer, idx: usize, x: i32, y: i32, z: f32) -> bool {
+        if let Some(rows) = &self.stipple {
+            if rows[(y & 31) as usize] & (1u32 << (31 - (x & 31))) == 0 {
+                return false;
+            }
+        }
+        if let Some(func) = self.depth_func {
+            let zf = fb.depth_to_fixed(z);
+            if !func.test(zf, fb.depth[idx]) {
+                return false;
+            }
+            if self.depth_write {
+                fb.depth[idx] = zf;
+            }
+        }
+        true
+    }
+
+    /// Colour operations after an early depth test passed.
+    #[inline]
+    pub fn write_color(&self, fb: &mut Framebuffer, idx: usize, f: &Fragment) {
+        let c = self.shade(f);
+        self.store(fb, idx, c);
+    }
+
+    /// Colour sum and fog (sections 3.9, 3.10).
+    #[inline]
+    fn shade(&self, f: &Fragment) -> Vec4 {
+        let mut c = f.color;
+        if self.color_sum {
+            c = (c + Vec4::new(f.spec.x, f.spec.y, f.spec.z, 0.0)).min(Vec4::ONE);
+        }
+        if let Some(fog) = &self.fog {
+            let k = fog.factor(f.fog);
+            let rgb = c.truncate() * k + fog.color.truncate() * (1.0 - k);
+            c = rgb.extend(c.w);
+        }
+        c
+    }
+
+    /// Blending and the masked write.
+    #[inline]
+    fn store(&self, fb: &mut Framebuffer, idx: usize, c: Vec4) {
+        let mut rgba = to_rgba8(c);
+        if let Some(b) = &self.blend {
+            rgba = blend(b, rgba, fb.color[idx]);
+        }
+        let px = &mut fb.color[idx];
+        if self.color_mask == [true; 4] {
+            *px = rgba;
+        } else {
+            for k in 0..4 {
+                if self.color_mask[k] {
+                    px[k] = rgba[k];
+                }
+            }
+        }
+    }
+
     /// Runs the per-fragment operations for `f` and writes the result.
     #[inline]
     pub fn write(&self, fb: &mut Framebuffer, idx: usize, f: &Fragment) {

@@ -73,7 +73,7 @@ impl Framebuffer {
             let r = z * (65535.0 / 65536.0) + 128.0;
             return r.to_bits() & 0xffff;
         }
-        (z as f64 * self.depth_max() as f64).round() as u32
+        super::round::round_even_f64(z as f64 * self.depth_max() as f64) as u32
     }
 
     /// The minimum resolvable depth difference r of section 3.5.5.

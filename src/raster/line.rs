@@ -24,7 +24,7 @@ const ONE: i64 = 256;
 
 #[inline]
 fn snap(v: f32) -> i64 {
-    (v * ONE as f32).round_ties_even() as i64
+    super::round::round_even_f64(v as f64 * ONE as f64)
 }
 
 /// The diamond-exit decision for one endpoint along the major axis.

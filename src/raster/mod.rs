@@ -15,6 +15,7 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod line;
 pub mod point;
+pub mod round;
 pub mod triangle;
 
 use glam::Vec4;

@@ -18,7 +18,7 @@ pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, p: &WinVe
     if !(p.x.is_finite() && p.y.is_finite()) {
         return;
     }
-    let snap = |v: f32| (v * ONE as f32).round_ties_even() as i64;
+    let snap = |v: f32| super::round::round_even_f64(v as f64 * ONE as f64);
     let x0 = snap(p.x);
     let y0 = snap(fb.height as f32 - p.y) - 1;
     let fixed_width = ONE.max((snap(size) + ONE / 2 - 1) & !(ONE - 1));

@@ -19,7 +19,7 @@ const HALF: i64 = ONE / 2;
 
 #[inline]
 fn snap(v: f32) -> i64 {
-    (v * ONE as f32).round_ties_even() as i64
+    super::round::round_even_f64(v as f64 * ONE as f64)
 }
 
 /// A linear function `a0 + dx * (x - x0) + dy * (y - y0)` of window position.
@@ -201,6 +201,7 @@ pub fn draw_triangle(
     };
 
     let w = fb.width as usize;
+    let early = ops.early_depth();
     for py in r.y0..r.y1 {
         let cy = py as i64 * ONE + HALF;
         let cx0 = r.x0 as i64 * ONE + HALF;
@@ -215,6 +216,13 @@ pub fn draw_triangle(
             if (e[0] | e[1] | e[2]) >= 0 {
                 let fx = px as f32 + 0.5 - x0;
                 let z = zplane.at(px, fb.height - 1 - py);
+                let idx = py as usize * w + px as usize;
+                if early && !ops.depth_only(fb, idx, px, py, z) {
+                    e[0] += step[0];
+                    e[1] += step[1];
+                    e[2] += step[2];
+                    continue;
+                }
                 let needs_q = cp.is_some() || fogp.is_some();
                 let inv_q = if needs_q { 1.0 / qp.at(fx, fy) } else { 1.0 };
                 let (color, spec) = match cp {
@@ -227,7 +235,11 @@ pub fn draw_triangle(
                 };
                 let fog = fogp.map_or(0.0, |p| p.at(fx, fy) * inv_q);
                 let frag = Fragment { x: px, y: py, z, color, spec, fog };
-                ops.write(fb, py as usize * w + px as usize, &frag);
+                if early {
+                    ops.write_color(fb, idx, &frag);
+                } else {
+                    ops.write(fb, idx, &frag);
+                }
             }
             e[0] += step[0];
             e[1] += step[1];
