@@ -291,20 +291,26 @@ def run_once(scene, cfg, args, tag, timeout, wrapper=None, extra_env=None):
     return res
 
 
-def cache_files(cache):
-    return sum(len(files) for _, _, files in os.walk(cache)) if cache.exists() else 0
+def cache_signature(cache):
+    """Names and sizes of the files in a Mesa shader cache directory."""
+    sig = []
+    for d, _, files in os.walk(cache):
+        for f in files:
+            sig.append((os.path.join(d, f), os.path.getsize(os.path.join(d, f))))
+    return sorted(sig)
 
 
-def warm_shader_cache(scene, cfg, args, cache, timeout, wrapper=None):
-    """Runs the Mesa build of scene until its shader cache stops growing (at most 4 runs).
-    llvmpipe writes the cache from a background thread that a short process can outlive, so one
-    run may leave some of its shaders uncached. Returns the number of runs."""
-    before = cache_files(cache)
+def warm_shader_cache(scene, cfg, args, cache, timeout, measure, wrapper=None):
+    """Runs the Mesa build of scene until measure() (a figure of the run just made) stops
+    changing, at most 4 runs; returns the number of runs. llvmpipe writes its shader cache from a
+    background thread that a short process can outlive, so one run may leave shaders uncached."""
+    before = None
     for n in range(1, 5):
         run_once(scene, cfg, args, "warmup", timeout, wrapper=wrapper,
                  extra_env={"MESA_SHADER_CACHE_DIR": str(cache)})
-        after = cache_files(cache)
-        if after == before:
+        after = measure()
+        if before is not None and (after == before or (isinstance(after, int) and before
+                                                       and abs(after - before) <= 0.01 * before)):
             return n
         before = after
     return 4
@@ -508,9 +514,10 @@ def benchmark():
     cfg = next(c for c in CONFIGS if c.name == REFERENCE)
     for s in scenes:
         if not s.env_mesa and (s.name, cfg.name) not in status:
-            n_warm = warm_shader_cache(s, cfg, ["-", "1"], MESA_CACHE, timeout)
-            log(f"  {s.name:22s} shader cache warm after {n_warm} run(s), "
-                f"{cache_files(MESA_CACHE)} files")
+            n_warm = warm_shader_cache(s, cfg, ["-", "1"], MESA_CACHE, timeout,
+                                       lambda: cache_signature(MESA_CACHE))
+            log(f"  {s.name:22s} shader cache stable after {n_warm} more run(s), "
+                f"{len(cache_signature(MESA_CACHE))} files")
 
     # Timed rounds, round-robin across configurations.
     jobs_per_round = len(scenes) * len(CONFIGS)
@@ -689,10 +696,21 @@ def callgrind():
         if state == "cold":
             shutil.rmtree(cache, ignore_errors=True)
         elif state == "warm":
-            # The cold run may not have written all its shaders (see warm_shader_cache).
-            n_warm = warm_shader_cache(s, c, ["-", "1", "1"], cache, timeout,
-                                       wrapper=["valgrind", "--tool=none", "-q"])
-            log(f"{head} shader cache warm after {n_warm} valgrind --tool=none run(s)")
+            # The cold run may not have written all its shaders (see warm_shader_cache). Warm up
+            # under callgrind itself with a tiny workload until its Ir stops falling: the cache
+            # keys depend on the CPU valgrind presents.
+            wprefix = cgdir / "warmup.out"
+
+            def warm_ir():
+                ir = callgrind_parts(wprefix)[0]
+                for old in cgdir.glob(wprefix.name + "*"):
+                    old.unlink()
+                return ir
+
+            n_warm = warm_shader_cache(s, c, ["-", "1", "1"], cache, timeout, warm_ir,
+                                       wrapper=["valgrind", "--tool=callgrind",
+                                                "--callgrind-out-file=" + str(wprefix)])
+            log(f"{head} shader cache warm after {n_warm} small callgrind run(s)")
         prefix = cgdir / f"{s.name}.{c.name}{'' if state == '-' else '.' + state}.out"
         for old in cgdir.glob(prefix.name + "*"):
             old.unlink()
@@ -729,8 +747,8 @@ def callgrind():
           "calling thread; its JIT-compiled code is counted). Total = whole process (start-up, all "
           "frames, tear-down); frame = the cheapest bench_frame() call (steady state); cold cache = "
           "llvmpipe with an empty shader cache (compiles its shaders with LLVM), warm = run again "
-          "after the cache has been filled (runs under valgrind --tool=none until it stops "
-          "growing; valgrind's CPU differs from the host's, and so do the cache keys). Ratios are gl_lite / llvmpipe.", "",
+          "after the cache has been filled (small runs under callgrind until their Ir stops "
+          "falling; the cache keys depend on the CPU valgrind presents). Ratios are gl_lite / llvmpipe.", "",
           "| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     csv_rows = []
     mname = CALLGRIND_CONFIGS[1].name

@@ -33,6 +33,7 @@ int main(int argc, char **argv)
         edge_tile(3, 2, t);
         common_ortho(-1.0, 1.0, -1.0, 1.0, -10.0, 10.0);
         color_index(t);
+        glShadeModel(t < 2 ? GL_FLAT : GL_SMOOTH);
         glBegin(GL_TRIANGLES);
         switch (t) {
         case 0:

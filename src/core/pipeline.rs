@@ -33,6 +33,10 @@ pub struct PipelineBuffers {
     front: Vec<LitColor>,
     back: Vec<LitColor>,
     dist: Vec<[f32; MAX_CLIP_PLANES]>,
+    /// Window-space vertices and clip outcodes, computed once per vertex so that
+    /// triangles needing no clipping (nearly all) skip the clipper entirely.
+    pre: Vec<Win>,
+    codes: Vec<u16>,
 }
 
 /// Largest window coordinate magnitude the guard band lets through unclipped.
@@ -57,7 +61,11 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         }));
     }
     user_clip_distances(ctx, &mut pipe);
-    rasterize(ctx, &pipe, prim);
+    let mut pre = std::mem::take(&mut pipe.pre);
+    let mut codes = std::mem::take(&mut pipe.codes);
+    rasterize(ctx, &pipe, prim, &mut pre, &mut codes);
+    pipe.pre = pre;
+    pipe.codes = codes;
     ctx.pipe = pipe;
 }
 
@@ -299,7 +307,7 @@ fn fragment_ops(ctx: &Context, lit: bool) -> FragmentOps {
     }
 }
 
-fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
+fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &mut Vec<Win>, codes: &mut Vec<u16>) {
     let vp = &ctx.viewport;
     let planes = ClipPlanes {
         guard_x: (GUARD_BAND_PIXELS / (vp.width.max(1) as f32 * 0.5)).max(1.0),
@@ -364,6 +372,18 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
         let (pos, inv_w) = map.map(v.clip);
         Win { pos, inv_w, attrs: v.attrs }
     };
+    pre.clear();
+    codes.clear();
+    if matches!(prim, Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop) {
+        // Lines and points use their own clipping; nothing to precompute.
+    } else {
+        for i in 0..batch.len() {
+            let v = clip_vertex(i);
+            let code = if v.clip.is_finite() { planes.outcode(&v) } else { u16::MAX };
+            codes.push(code);
+            pre.push(if code == 0 { to_win(&v) } else { Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: v.attrs } });
+        }
+    }
     let mut poly = Polygon { verts: [clip_vertex(0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
     let mut wins = [Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: [Vec4::ZERO; NUM_ATTRS] }; MAX_POLY];
     assemble(prim, batch.len(), split, |i| batch.edge_flags[i], |a| match a {
@@ -395,17 +415,26 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive) {
             draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
         }
         Assembled::Triangle(t, p, edges) => {
-            let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
-            if v.iter().any(|v| !v.clip.is_finite()) {
-                return;
-            }
-            if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
-                return;
-            }
-            let len = poly.len;
-            for k in 0..len {
-                wins[k] = to_win(&poly.verts[k]);
-            }
+            let len = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
+                // Fast path: inside the view volume (and guard band), already mapped.
+                for k in 0..3 {
+                    wins[k] = pre[t[k]];
+                    poly.edges[k] = edges & (1 << k) != 0;
+                }
+                3
+            } else {
+                let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
+                if v.iter().any(|v| !v.clip.is_finite()) {
+                    return;
+                }
+                if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
+                    return;
+                }
+                for k in 0..poly.len {
+                    wins[k] = to_win(&poly.verts[k]);
+                }
+                poly.len
+            };
             // Facing in window space (section 3.5.1): the sign of the polygon's area.
             let mut area = 0.0f32;
             for k in 0..len {

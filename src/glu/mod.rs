@@ -16,3 +16,4 @@ pub(crate) mod mesh_check;
 pub mod project;
 pub mod quadric;
 pub mod sink;
+pub mod tess;

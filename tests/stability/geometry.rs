@@ -136,6 +136,25 @@ fn vertex_with_w_near_zero_reaches_to_infinity_without_garbage() {
 }
 
 #[test]
+#[ignore = "raster bug: attribute planes in src/raster/triangle.rs are evaluated relative to one \
+            vertex in f32 and cancel catastrophically when the vertices' 1/w differ by more than \
+            ~100x: a constant-colour triangle with a w = 1e-4 vertex varies by up to 27 levels \
+            (Mesa: exact)"]
+fn colour_towards_a_vertex_with_w_near_zero_is_accurate() {
+    let _s = serial();
+    for w in [1e-3f32, 3e-4, 1e-4, 1e-6, 1e-30] {
+        let img = render_flat(64, || {
+            // A constant colour must stay constant, however the triangle is interpolated.
+            glColor3f(0.5, 0.25, 0.75);
+            glBegin(GL_TRIANGLES);
+            tri([0.1, 0.1, 0.0, w], [1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]);
+            glEnd();
+        });
+        assert_uniform(&img, [128, 64, 191], 1, 400, &format!("constant colour, w = {w:e}"));
+    }
+}
+
+#[test]
 fn vertex_with_all_coordinates_zero_draws_nothing() {
     let _s = serial();
     let img = render_flat(64, || {

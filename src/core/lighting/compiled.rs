@@ -14,7 +14,7 @@
 //! path multiplies by exactly 1 or adds as exactly 0.
 
 use super::general::{eye_point, finish};
-use super::{attenuation, cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor};
+use super::{attenuation, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light, LitColor};
 use crate::core::light::{LightingState, Material};
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
@@ -68,6 +68,8 @@ pub struct CompiledLighting {
 #[derive(Default, Debug)]
 pub struct Scratch {
     points: Vec<Vec3>,
+    /// Unit vectors from each vertex to the eye (local viewer only).
+    views: Vec<Vec3>,
     acc_primary: Vec<Vec4>,
     acc_secondary: Vec<Vec4>,
 }
@@ -160,12 +162,18 @@ impl CompiledLighting {
         let tracked = self.tracked(back);
         let Scratch {
             points,
+            views,
             acc_primary,
             acc_secondary,
         } = scratch;
         if self.needs_eye_point {
             points.clear();
             points.extend(eye.iter().map(|e| eye_point(*e)));
+        }
+        if self.local_viewer {
+            // The same for every light: computed once per vertex.
+            views.clear();
+            views.extend(points.iter().map(|p| normalize_or_zero(-*p)));
         }
         acc_primary.clear();
         acc_secondary.clear();
@@ -188,6 +196,7 @@ impl CompiledLighting {
             colors,
             normals,
             points,
+            views,
             sign,
         };
         for light in &self.lights {
@@ -206,14 +215,13 @@ impl CompiledLighting {
                     acc_primary,
                     acc_secondary,
                     |_| (vp, spot),
-                    |i, vp| normalize_or_zero(vp + normalize_or_zero(-ctx.points[i])),
+                    |i, vp| normalize_or_zero(vp + ctx.views[i]),
                 ),
                 Shape::Positional { p, atten, spot } => {
                     let geom = |i: usize| {
-                        let d = p - ctx.points[i];
-                        let vp = normalize_or_zero(d);
+                        let (vp, dist) = to_light(p - ctx.points[i]);
                         let att = match atten {
-                            Some(k) => attenuation(k, d.length()),
+                            Some(k) => attenuation(k, dist),
                             None => 1.0,
                         };
                         let s = match spot {
@@ -224,7 +232,7 @@ impl CompiledLighting {
                     };
                     if self.local_viewer {
                         ctx.eval_light(light, acc_primary, acc_secondary, geom, |i, vp| {
-                            normalize_or_zero(vp + normalize_or_zero(-ctx.points[i]))
+                            normalize_or_zero(vp + ctx.views[i])
                         })
                     } else {
                         ctx.eval_light(light, acc_primary, acc_secondary, geom, |_, vp| {
@@ -257,6 +265,7 @@ struct EvalCtx<'a> {
     colors: &'a [Vec4],
     normals: &'a [Vec3],
     points: &'a [Vec3],
+    views: &'a [Vec3],
     sign: f32,
 }
 

@@ -11,7 +11,7 @@
 //! ambient term is scaled by attenuation and spot.
 
 use super::{
-    attenuation, clamp01, cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor,
+    attenuation, clamp01, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light, LitColor,
 };
 use crate::core::light::{Light, LightModel, Material};
 use glam::{Vec3, Vec4};
@@ -31,14 +31,13 @@ pub fn light_vertex(
     for light in lights.iter().filter(|l| l.enabled) {
         let (vp, att) = if light.position.w != 0.0 {
             let p = light.position.truncate() / light.position.w;
-            let d = p - v;
-            let dist = d.length();
+            let (vp, dist) = to_light(p - v);
             let k = [
                 light.constant_attenuation,
                 light.linear_attenuation,
                 light.quadratic_attenuation,
             ];
-            (normalize_or_zero(d), attenuation(k, dist))
+            (vp, attenuation(k, dist))
         } else {
             (normalize_or_zero(light.position.truncate()), 1.0)
         };

@@ -85,10 +85,29 @@ pub(crate) fn normalize_or_zero(v: glam::Vec3) -> glam::Vec3 {
     }
 }
 
-/// Specular power `(n.h)^s`; `0^0` is 1 as in Mesa (and IEEE `pow`).
+/// Specular power `(n.h)^s`; `0^0` is 1 as in Mesa (and IEEE `pow`). Whole
+/// exponents (the common case: 20, 50, 128 ...) use repeated multiplication,
+/// which is several times faster than `powf` and within an ulp or two of it.
 #[inline]
 pub(crate) fn spec_power(ndoth: f32, shininess: f32) -> f32 {
-    ndoth.powf(shininess)
+    if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
+        ndoth.powi(shininess as i32)
+    } else {
+        ndoth.powf(shininess)
+    }
+}
+
+/// Unit vector and distance from a vertex to a positional light, `d` being their
+/// difference: the same arithmetic as `normalize_or_zero(d)` and `d.length()`.
+#[inline]
+pub(crate) fn to_light(d: glam::Vec3) -> (glam::Vec3, f32) {
+    let len2 = d.dot(d);
+    let dist = len2.sqrt();
+    if len2 > 0.0 && len2.is_finite() {
+        (d * (1.0 / dist), dist)
+    } else {
+        (glam::Vec3::ZERO, dist)
+    }
 }
 
 /// Final per-vertex clamp (section 2.14.6).
