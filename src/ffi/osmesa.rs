@@ -149,8 +149,14 @@ fn create(
         d if d <= 24 => 24,
         _ => 32,
     };
+    let mut gl = Context::new(0, 0, depth_bits as u32);
+    // GL_LITE_LIGHTING=general selects the reference lighting implementation
+    // (for comparisons; the default state-specialized path gives the same colours).
+    if std::env::var("GL_LITE_LIGHTING").is_ok_and(|v| v == "general") {
+        gl.lighting_path = crate::core::context::LightingPath::General;
+    }
     let ctx = OsContext {
-        gl: Context::new(0, 0, depth_bits as u32),
+        gl,
         format,
         depth_bits,
         stencil_bits: if stencil > 0 { 8 } else { 0 },

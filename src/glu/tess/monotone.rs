@@ -10,7 +10,7 @@ use super::geometry::{orient, sweep_cmp, P2};
 /// The triangles of the monotone region `cycle` (corners counter-clockwise), each as three
 /// (vertex, edge flag) pairs, counter-clockwise; the edge flag is true when the edge from
 /// that vertex to the next one is on the polygon boundary. Triangles of zero area are left
-/// out.
+/// out, as are slivers of collinear corners.
 pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
     let n = cycle.len();
     let mut tris = Vec::new();
@@ -41,7 +41,11 @@ pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
     };
     let mut emit = |a: usize, b: usize, c: usize| {
         let area = orient(p(a), p(b), p(c));
-        if area == 0.0 || area.is_nan() {
+        // Slivers whose area is at the level of rounding error (collinear corners) are
+        // left out.
+        let d2 = |x: P2, y: P2| (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2);
+        let size = d2(p(a), p(b)).max(d2(p(b), p(c))).max(d2(p(c), p(a)));
+        if area.abs() <= 1e-12 * size || area.is_nan() {
             return;
         }
         let (b, c) = if area > 0.0 { (b, c) } else { (c, b) };

@@ -137,7 +137,15 @@ pub fn regularize(pos: &[P2], edges: &[BoundaryEdge]) -> Vec<(usize, usize)> {
         .collect();
     let mut status: Vec<usize> = Vec::new();
     let mut diagonals = Vec::new();
+    let mut on_boundary = vec![false; pos.len()];
+    for e in edges {
+        on_boundary[e.lo] = true;
+        on_boundary[e.hi] = true;
+    }
     for v in order(pos) {
+        if !on_boundary[v] {
+            continue;
+        }
         let (at, ending) = leave(pos, &ends, &mut status, v);
         let west = at.checked_sub(1).map(|i| status[i]);
         if ending.is_empty() {

@@ -564,7 +564,8 @@ fn random_polygons_cover_exactly_the_interior() {
 
 #[test]
 fn zz_debug() {
-    let c = polygon(&[&OUTER, &HOLE_CW]);
+    let ccw: Vec<[f64; 2]> = HOLE_CW.iter().rev().copied().collect();
+    let c = polygon(&[&OUTER, &ccw]);
     let o = opts(WindingRule::NonZero);
     let normal = geometry::choose_normal(&c, o.normal);
     let axes = geometry::projection_axes(normal);
@@ -576,4 +577,21 @@ fn zz_debug() {
     eprintln!("windings {w:?}");
     let out = tessellate(&c, &o);
     eprintln!("{:?}", triangles(&c, &out));
+    let wind = w;
+    let boundary: Vec<sweep::BoundaryEdge> = g
+        .edges
+        .iter()
+        .zip(&wind)
+        .filter_map(|(e, w)| {
+            let a = o.rule.inside(w[0]);
+            let b = o.rule.inside(w[1]);
+            (a != b).then_some(sweep::BoundaryEdge { lo: e.lo, hi: e.hi, up: a })
+        })
+        .collect();
+    eprintln!("boundary {boundary:?}");
+    let d = sweep::regularize(&g.pos, &boundary);
+    eprintln!("diagonals {d:?}");
+    for cy in faces::interior_cycles(&g.pos, &boundary, &d) {
+        eprintln!("cycle {cy:?}");
+    }
 }
