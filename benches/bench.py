@@ -303,7 +303,9 @@ def cache_signature(cache):
 def warm_shader_cache(scene, cfg, args, cache, timeout, measure, wrapper=None):
     """Runs the Mesa build of scene until measure() (a figure of the run just made) stops
     changing, at most 4 runs; returns the number of runs. llvmpipe writes its shader cache from a
-    background thread that a short process can outlive, so one run may leave shaders uncached."""
+    background thread that a short process can outlive (under valgrind, which runs one thread at
+    a time, it often does), so one run may leave shaders uncached; args should render a few
+    frames, which also compiles the variants that only later frames need."""
     before = None
     for n in range(1, 5):
         run_once(scene, cfg, args, "warmup", timeout, wrapper=wrapper,
@@ -514,7 +516,7 @@ def benchmark():
     cfg = next(c for c in CONFIGS if c.name == REFERENCE)
     for s in scenes:
         if not s.env_mesa and (s.name, cfg.name) not in status:
-            n_warm = warm_shader_cache(s, cfg, ["-", "1"], MESA_CACHE, timeout,
+            n_warm = warm_shader_cache(s, cfg, ["-", "3"], MESA_CACHE, timeout,
                                        lambda: cache_signature(MESA_CACHE))
             log(f"  {s.name:22s} shader cache stable after {n_warm} more run(s), "
                 f"{len(cache_signature(MESA_CACHE))} files")
@@ -707,7 +709,7 @@ def callgrind():
                     old.unlink()
                 return ir
 
-            n_warm = warm_shader_cache(s, c, ["-", "1", "1"], cache, timeout, warm_ir,
+            n_warm = warm_shader_cache(s, c, ["-", "3", "1"], cache, timeout, warm_ir,
                                        wrapper=["valgrind", "--tool=callgrind",
                                                 "--callgrind-out-file=" + str(wprefix)])
             log(f"{head} shader cache warm after {n_warm} small callgrind run(s)")

@@ -204,3 +204,42 @@ impl Context {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::context::Cap;
+    use crate::core::light::{LightParam, MaterialParam};
+    use crate::core::types::{CompareFunc, Face, PolygonMode};
+
+    #[test]
+    fn push_pop_round_trips_the_groups_in_the_mask() {
+        let mut c = Context::new(8, 8, 24);
+        c.set_enabled(Cap::Lighting, true).unwrap();
+        c.push_attrib(ENABLE_BIT | LIGHTING_BIT | DEPTH_BUFFER_BIT).unwrap();
+        c.set_enabled(Cap::Lighting, false).unwrap();
+        c.set_enabled(Cap::Other(0x0BE2), true).unwrap(); // GL_BLEND
+        c.light(0, LightParam::SpotCutoff(45.0)).unwrap();
+        c.material(Face::Front, MaterialParam::Shininess(90.0)).unwrap();
+        c.fragment.depth_func = CompareFunc::Greater;
+        c.raster.polygon_mode_front = PolygonMode::Line; // POLYGON_BIT: not saved
+        c.pop_attrib().unwrap();
+        assert!(c.lighting().enabled);
+        assert!(!c.is_enabled(Cap::Other(0x0BE2)));
+        assert_eq!(c.lighting().lights[0].spot_cutoff, 180.0);
+        assert_eq!(c.lighting().materials.front.shininess, 0.0, "the spec restores materials");
+        assert_eq!(c.fragment.depth_func, CompareFunc::Less);
+        assert_eq!(c.raster.polygon_mode_front, PolygonMode::Line);
+    }
+
+    #[test]
+    fn stack_overflow_and_underflow() {
+        let mut c = Context::new(8, 8, 0);
+        assert_eq!(c.pop_attrib(), Err(GlError::StackUnderflow));
+        for _ in 0..MAX_ATTRIB_STACK_DEPTH {
+            c.push_attrib(ENABLE_BIT).unwrap();
+        }
+        assert_eq!(c.push_attrib(ENABLE_BIT), Err(GlError::StackOverflow));
+        assert_eq!(c.attrib_stack_depth(), MAX_ATTRIB_STACK_DEPTH);
+    }
+}

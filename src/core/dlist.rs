@@ -336,3 +336,106 @@ fn fill_prefix<T: Copy + PartialEq>(v: &mut [T], upto: usize, value: T) {
         *x = value;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::context::Cap;
+    use crate::core::light::{LightParam, MaterialParam};
+    use crate::core::types::Face;
+
+    fn ctx() -> Context {
+        Context::new(16, 16, 24)
+    }
+
+    #[test]
+    fn gen_lists_returns_consecutive_unused_names() {
+        let mut c = ctx();
+        let a = c.lists.gen(3).unwrap();
+        let b = c.lists.gen(2).unwrap();
+        assert_eq!(a, 1);
+        assert_eq!(b, 4);
+        assert_eq!(c.lists.gen(0), Ok(0));
+        assert_eq!(c.lists.gen(-1), Err(GlError::InvalidValue));
+    }
+
+    #[test]
+    fn compile_records_without_executing_and_call_replays_in_order() {
+        let mut c = ctx();
+        c.new_list(1, ListMode::Compile).unwrap();
+        c.submit(|c| c.set_enabled(Cap::Lighting, true)).unwrap();
+        c.submit(|c| c.light(0, LightParam::Diffuse(glam::Vec4::new(1.0, 0.0, 0.0, 1.0)))).unwrap();
+        c.material_command(Face::Front, MaterialParam::Shininess(7.0)).unwrap();
+        assert!(!c.lighting().enabled, "GL_COMPILE must not execute");
+        assert_eq!(c.lighting().materials.front.shininess, 0.0);
+        c.end_list().unwrap();
+        assert!(c.lists.is_list(1));
+        c.call_list(1).unwrap();
+        assert!(c.lighting().enabled);
+        assert_eq!(c.lighting().lights[0].diffuse.x, 1.0);
+        assert_eq!(c.lighting().materials.front.shininess, 7.0);
+    }
+
+    #[test]
+    fn compile_and_execute_runs_now_and_later() {
+        let mut c = ctx();
+        c.new_list(2, ListMode::CompileAndExecute).unwrap();
+        c.submit(|c| c.set_enabled(Cap::Normalize, true)).unwrap();
+        c.end_list().unwrap();
+        assert!(c.normalize);
+        c.normalize = false;
+        c.call_list(2).unwrap();
+        assert!(c.normalize);
+    }
+
+    #[test]
+    fn geometry_is_stored_as_a_batch_and_unset_attributes_come_from_execution_time() {
+        let mut c = ctx();
+        c.new_list(3, ListMode::Compile).unwrap();
+        c.begin(Primitive::Triangles).unwrap();
+        c.vertex(glam::Vec4::new(-1.0, -1.0, 0.0, 1.0));
+        c.color_command(glam::Vec4::new(0.0, 1.0, 0.0, 1.0));
+        c.vertex(glam::Vec4::new(1.0, -1.0, 0.0, 1.0));
+        c.vertex(glam::Vec4::new(-1.0, 1.0, 0.0, 1.0));
+        c.end().unwrap();
+        c.end_list().unwrap();
+        // Nothing was drawn while compiling.
+        assert!(c.fb.color.iter().all(|p| *p == [0, 0, 0, 0]));
+        let items = c.lists.take(3).unwrap();
+        match &items[0] {
+            ListItem::Batch(b) => {
+                assert_eq!(b.batch.len(), 3);
+                assert_eq!(b.known_from.color, 1, "vertex 0 had no colour of its own");
+                assert_eq!(b.final_current.color, Some(glam::Vec4::new(0.0, 1.0, 0.0, 1.0)));
+            }
+            _ => panic!("expected a recorded batch"),
+        }
+        c.lists.restore(3, items);
+        c.set_color(glam::Vec4::new(1.0, 0.0, 0.0, 1.0));
+        c.call_list(3).unwrap();
+        // The list's glColor stays current afterwards.
+        assert_eq!(c.current.color, glam::Vec4::new(0.0, 1.0, 0.0, 1.0));
+        assert!(c.fb.color.iter().any(|p| p[0] > 0), "vertex 0 took the red current at execution");
+    }
+
+    #[test]
+    fn nesting_is_bounded_and_errors_are_recorded() {
+        let mut c = ctx();
+        c.new_list(5, ListMode::Compile).unwrap();
+        c.call_list(5).unwrap(); // calls itself: stopped at the nesting limit
+        c.submit(|c| c.pop_matrix()).unwrap();
+        c.end_list().unwrap();
+        c.call_list(5).unwrap();
+        assert_eq!(c.take_error(), Some(GlError::StackUnderflow));
+        assert_eq!(c.lists.depth, 0);
+    }
+
+    #[test]
+    fn new_list_misuse_is_rejected() {
+        let mut c = ctx();
+        assert_eq!(c.new_list(0, ListMode::Compile), Err(GlError::InvalidValue));
+        assert_eq!(c.end_list(), Err(GlError::InvalidOperation));
+        c.new_list(1, ListMode::Compile).unwrap();
+        assert_eq!(c.new_list(2, ListMode::Compile), Err(GlError::InvalidOperation));
+    }
+}

@@ -119,7 +119,7 @@ impl PixelFormat {
     }
 
     /// "Conversion to RGB" (section 3.6.4): the RGBA value of one group.
-    fn to_rgba<T: Copy>(self, g: &[T], zero: T, one: T) -> [T; 4] {
+    pub fn to_rgba<T: Copy>(self, g: &[T], zero: T, one: T) -> [T; 4] {
         match self {
             PixelFormat::Red => [g[0], zero, zero, one],
             PixelFormat::Green => [zero, g[0], zero, one],
@@ -135,7 +135,7 @@ impl PixelFormat {
     }
 }
 
-/// Client component types (table 3.5, the non-packed ones).
+/// Client component types (table 3.5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PixelType {
     U8,
@@ -145,15 +145,49 @@ pub enum PixelType {
     U32,
     I32,
     F32,
+    /// One of the packed types of OpenGL 1.2 (`GL_UNSIGNED_SHORT_5_6_5`, ...).
+    Packed(Packed),
 }
 
 impl PixelType {
+    /// Bytes of one element (the whole pixel for packed types).
     pub fn size(self) -> usize {
         match self {
             PixelType::U8 | PixelType::I8 => 1,
             PixelType::U16 | PixelType::I16 => 2,
             PixelType::U32 | PixelType::I32 | PixelType::F32 => 4,
+            PixelType::Packed(p) => p.bytes as usize,
         }
+    }
+}
+
+/// A packed pixel type (section 3.6.4, table 3.8): one 1-, 2- or 4-byte element
+/// per pixel holding the components in bit fields of the given widths, the first
+/// component in the most significant bits (or the least significant for `_REV` types).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Packed {
+    pub bytes: u8,
+    /// Field widths in component order; 3 fields for RGB-only types, 4 otherwise.
+    pub fields: [u8; 4],
+    pub components: u8,
+    pub rev: bool,
+}
+
+impl Packed {
+    /// The components of one element `v`, each in [0, 1].
+    fn unpack(&self, v: u32) -> [f32; 4] {
+        let n = self.components as usize;
+        let total = self.bytes as u32 * 8;
+        let mut out = [0.0; 4];
+        let mut used = 0u32;
+        for (k, o) in out.iter_mut().enumerate().take(n) {
+            let bits = self.fields[k] as u32;
+            let shift = if self.rev { used } else { total - used - bits };
+            used += bits;
+            let max = (1u64 << bits) - 1;
+            *o = ((v >> shift) as u64 & max) as f32 / max as f32;
+        }
+        out
     }
 }
 
@@ -179,8 +213,10 @@ pub fn client_layout(
     store: &PixelStore,
 ) -> ClientLayout {
     let size = ty.size();
-    let n = format.components();
-    let group = n * size;
+    let group = match ty {
+        PixelType::Packed(_) => size,
+        _ => format.components() * size,
+    };
     let row_pixels = if store.row_length > 0 {
         store.row_length as usize
     } else {
@@ -275,6 +311,7 @@ fn component(b: &[u8], ty: PixelType, swap: bool) -> f32 {
         PixelType::U32 => (read_u32(b, swap) as f64 / 4294967295.0) as f32,
         PixelType::I32 => ((2.0 * (read_u32(b, swap) as i32) as f64 + 1.0) / 4294967295.0) as f32,
         PixelType::F32 => f32::from_bits(read_u32(b, swap)),
+        PixelType::Packed(_) => unreachable!("packed types are unpacked whole"),
     };
     if v.is_nan() {
         0.0
@@ -313,6 +350,17 @@ pub fn unpack(
             let row = l.start + j * l.row_stride;
             for i in 0..width {
                 let at = row + i * l.group;
+                if let PixelType::Packed(p) = ty {
+                    let b = &src[at..at + size];
+                    let v = match size {
+                        1 => b[0] as u32,
+                        2 => read_u16(b, store.swap_bytes) as u32,
+                        _ => read_u32(b, store.swap_bytes),
+                    };
+                    let c = p.unpack(v);
+                    out.push(format.to_rgba(&c[..n], 0.0, 1.0));
+                    continue;
+                }
                 for (k, v) in g.iter_mut().enumerate().take(n) {
                     *v = component(&src[at + k * size..at + (k + 1) * size], ty, store.swap_bytes);
                 }

@@ -529,3 +529,56 @@ pub extern "C" fn glPopClientAttrib() {
         Ok(())
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn array(size: i32, ty: GLenum, stride: i32, data: &[u8]) -> ClientArray {
+        ClientArray { enabled: true, size, ty, stride, ptr: data.as_ptr() }
+    }
+
+    #[test]
+    fn fetches_every_component_type_packed_and_strided() {
+        // Element 1 of each array holds (1, -2, 3) in the given type.
+        let f: Vec<u8> = [0.0f32, 0.0, 0.0, 1.0, -2.0, 3.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let d: Vec<u8> = [0.0f64, 0.0, 0.0, 1.0, -2.0, 3.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let s: Vec<u8> = [0i16, 0, 0, 1, -2, 3].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let i: Vec<u8> = [0i32, 0, 0, 1, -2, 3].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        for (ty, data) in [(GL_FLOAT, &f), (GL_DOUBLE, &d), (GL_SHORT, &s), (GL_INT, &i)] {
+            let a = array(3, ty, 0, data);
+            // SAFETY: element 1 lies inside `data`.
+            let v = unsafe { a.read(1, false, [0.0, 0.0, 0.0, 1.0]) };
+            assert_eq!(v, [1.0, -2.0, 3.0, 1.0], "type {ty:#x}");
+        }
+        // Strided: 3 floats of payload then 1 float of padding per element.
+        let padded: Vec<u8> =
+            [9.0f32, 9.0, 9.0, 7.0, 1.0, -2.0, 3.0, 7.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let a = array(3, GL_FLOAT, 16, &padded);
+        // SAFETY: element 1 lies inside `padded`.
+        assert_eq!(unsafe { a.read(1, false, [0.0; 4]) }, [1.0, -2.0, 3.0, 0.0]);
+    }
+
+    #[test]
+    fn normalized_fetch_uses_table_2_9() {
+        let ub = [0u8, 255, 51, 0];
+        let a = array(3, GL_UNSIGNED_BYTE, 0, &ub);
+        // SAFETY: element 0 lies inside `ub`.
+        let v = unsafe { a.read(0, true, [0.0, 0.0, 0.0, 1.0]) };
+        assert_eq!(v, [0.0, 1.0, 0.2, 1.0]);
+        let b = [127i8 as u8, 128u8, 0];
+        let a = array(3, GL_BYTE, 0, &b);
+        // SAFETY: element 0 lies inside `b`.
+        let v = unsafe { a.read(0, true, [0.0; 4]) };
+        assert_eq!(v[0], 1.0);
+        assert_eq!(v[1], -1.0);
+        assert_eq!(v[2], 1.0 / 255.0);
+    }
+
+    #[test]
+    fn enabled_array_without_pointer_is_an_error() {
+        let mut arrays = ClientArrays::default();
+        arrays.normal.enabled = true;
+        assert_eq!(arrays.check(), Err(GlError::InvalidOperation));
+    }
+}

@@ -7,6 +7,20 @@
 use super::faces::Corner;
 use super::geometry::{orient, sweep_cmp, P2};
 
+/// `orient(a, b, c)`, or 0 when it is at the level of rounding error for the triangle's
+/// size: corners that are collinear up to rounding count as collinear, both for the
+/// convexity test and for leaving out slivers.
+fn turn(a: P2, b: P2, c: P2) -> f64 {
+    let area = orient(a, b, c);
+    let d2 = |x: P2, y: P2| (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2);
+    let size = d2(a, b).max(d2(b, c)).max(d2(c, a));
+    if area.abs() <= 1e-12 * size || area.is_nan() {
+        0.0
+    } else {
+        area
+    }
+}
+
 /// The triangles of the monotone region `cycle` (corners counter-clockwise), each as three
 /// (vertex, edge flag) pairs, counter-clockwise; the edge flag is true when the edge from
 /// that vertex to the next one is on the polygon boundary. Triangles of zero area are left
@@ -40,12 +54,8 @@ pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
         }
     };
     let mut emit = |a: usize, b: usize, c: usize| {
-        let area = orient(p(a), p(b), p(c));
-        // Slivers whose area is at the level of rounding error (collinear corners) are
-        // left out.
-        let d2 = |x: P2, y: P2| (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2);
-        let size = d2(p(a), p(b)).max(d2(p(b), p(c))).max(d2(p(c), p(a)));
-        if area.abs() <= 1e-12 * size || area.is_nan() {
+        let area = turn(p(a), p(b), p(c));
+        if area == 0.0 {
             return;
         }
         let (b, c) = if area > 0.0 { (b, c) } else { (c, b) };
@@ -69,9 +79,9 @@ pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
             let mut last = stack.pop().unwrap_or(u);
             while let Some(&t) = stack.last() {
                 let convex = if left[u] {
-                    orient(p(t), p(last), p(u)) > 0.0
+                    turn(p(t), p(last), p(u)) > 0.0
                 } else {
-                    orient(p(u), p(last), p(t)) > 0.0
+                    turn(p(u), p(last), p(t)) > 0.0
                 };
                 if !convex {
                     break;

@@ -514,11 +514,11 @@ fn random_polygons_cover_exactly_the_interior() {
         WindingRule::Negative,
         WindingRule::AbsGeqTwo,
     ];
-    for case in 0..60 {
+    for case in 0..300 {
         let ncontours = 1 + case % 3;
         let pts: Vec<Vec<[f64; 2]>> = (0..ncontours)
             .map(|_| {
-                let n = 3 + (rng.next() * 10.0) as usize;
+                let n = 3 + (rng.next() * 20.0) as usize;
                 (0..n)
                     .map(|_| {
                         // Half the cases on a coarse grid: many collinear and shared points.
@@ -534,18 +534,56 @@ fn random_polygons_cover_exactly_the_interior() {
             .collect();
         let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
         let c = polygon(&refs);
-        // Winding numbers are taken about +z, so give that normal.
-        for rule in rules {
+        // Winding numbers are taken about the normal: +z given, or the computed one.
+        let computed = geometry::choose_normal(&c, [0.0; 3])[2].signum() as i32;
+        for (rule, given) in rules.iter().flat_map(|&r| [(r, true), (r, false)]) {
             let mut o = opts(rule);
-            o.normal = [0.0, 0.0, 1.0];
+            let sign = if given {
+                o.normal = [0.0, 0.0, 1.0];
+                1
+            } else {
+                computed
+            };
             let out = tessellate(&c, &o);
             let tris = triangles(&c, &out);
             for t in &tris {
-                assert!(signed_area(t) > 0.0, "case {case} {rule:?}: clockwise triangle");
+                assert!(
+                    signed_area(t) * sign as f64 > 0.0,
+                    "case {case} {rule:?}: clockwise triangle"
+                );
             }
+            // The boundary loops enclose the same signed area, and the flagged triangle
+            // edges add up to their length.
+            o.boundary_only = true;
+            let loops = tessellate(&c, &o);
+            let (mut loop_area, mut loop_len) = (0.0, 0.0);
+            for p in &loops.primitives {
+                let q: Vec<[f64; 3]> = p.vertices.iter().map(|v| position(&c, &loops, v.0)).collect();
+                for i in 0..q.len() {
+                    let (a, b) = (q[i], q[(i + 1) % q.len()]);
+                    loop_area += 0.5 * (a[0] * b[1] - b[0] * a[1]);
+                    loop_len += (a[0] - b[0]).hypot(a[1] - b[1]);
+                }
+            }
+            let tri_area: f64 = tris.iter().map(signed_area).sum();
+            o.boundary_only = false;
+            assert!((loop_area - tri_area).abs() < 1e-9, "case {case} {rule:?}: {loop_area} vs {tri_area}");
+            let mut flagged = 0.0;
+            for p in &out.primitives {
+                for t in p.vertices.chunks(3) {
+                    for i in 0..3 {
+                        if t[i].1 {
+                            let a = position(&c, &out, t[i].0);
+                            let b = position(&c, &out, t[(i + 1) % 3].0);
+                            flagged += (a[0] - b[0]).hypot(a[1] - b[1]);
+                        }
+                    }
+                }
+            }
+            assert!((flagged - loop_len).abs() < 1e-7, "case {case} {rule:?}: {flagged} vs {loop_len}");
             for _ in 0..400 {
                 let p = [rng.next() * 8.0, rng.next() * 8.0];
-                let inside = rule.inside(winding_at(&pts, p));
+                let inside = rule.inside(sign * winding_at(&pts, p));
                 let covered = tris.iter().filter(|t| in_triangle(t, p)).count();
                 assert!(
                     covered <= 1,
@@ -562,36 +600,5 @@ fn random_polygons_cover_exactly_the_interior() {
     }
 }
 
-#[test]
-fn zz_debug() {
-    let ccw: Vec<[f64; 2]> = HOLE_CW.iter().rev().copied().collect();
-    let c = polygon(&[&OUTER, &ccw]);
-    let o = opts(WindingRule::NonZero);
-    let normal = geometry::choose_normal(&c, o.normal);
-    let axes = geometry::projection_axes(normal);
-    let g = arrangement::build(&c, axes);
-    eprintln!("normal {normal:?} axes {axes:?}");
-    eprintln!("pos {:?}", g.pos);
-    eprintln!("edges {:?}", g.edges);
-    let w = sweep::windings(&g.pos, &g.edges);
-    eprintln!("windings {w:?}");
-    let out = tessellate(&c, &o);
-    eprintln!("{:?}", triangles(&c, &out));
-    let wind = w;
-    let boundary: Vec<sweep::BoundaryEdge> = g
-        .edges
-        .iter()
-        .zip(&wind)
-        .filter_map(|(e, w)| {
-            let a = o.rule.inside(w[0]);
-            let b = o.rule.inside(w[1]);
-            (a != b).then_some(sweep::BoundaryEdge { lo: e.lo, hi: e.hi, up: a })
-        })
-        .collect();
-    eprintln!("boundary {boundary:?}");
-    let d = sweep::regularize(&g.pos, &boundary);
-    eprintln!("diagonals {d:?}");
-    for cy in faces::interior_cycles(&g.pos, &boundary, &d) {
-        eprintln!("cycle {cy:?}");
-    }
-}
+
+
