@@ -302,12 +302,12 @@ def cache_signature(cache):
 
 def warm_shader_cache(scene, cfg, args, cache, timeout, measure, wrapper=None):
     """Runs the Mesa build of scene until measure() (a figure of the run just made) stops
-    changing, at most 4 runs; returns the number of runs. llvmpipe writes its shader cache from a
+    changing, at most 6 runs; returns the number of runs. llvmpipe writes its shader cache from a
     background thread that a short process can outlive (under valgrind, which runs one thread at
     a time, it often does), so one run may leave shaders uncached; args should render a few
     frames, which also compiles the variants that only later frames need."""
     before = None
-    for n in range(1, 5):
+    for n in range(1, 7):
         run_once(scene, cfg, args, "warmup", timeout, wrapper=wrapper,
                  extra_env={"MESA_SHADER_CACHE_DIR": str(cache)})
         after = measure()
@@ -315,7 +315,7 @@ def warm_shader_cache(scene, cfg, args, cache, timeout, measure, wrapper=None):
                                                        and abs(after - before) <= 0.01 * before)):
             return n
         before = after
-    return 4
+    return 6
 
 
 # ----------------------------------------------------------------------------------------------
@@ -446,6 +446,25 @@ def loadavg():
         return "?"
 
 
+def source_line():
+    """Which gl_lite was measured: git HEAD, whether src/ differs from it, the library's mtime.
+    Read-only git calls (GIT_OPTIONAL_LOCKS=0: git status must not refresh the index)."""
+    env = dict(os.environ, GIT_OPTIONAL_LOCKS="0")
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, env=env,
+                              capture_output=True, text=True).stdout.strip() or "?"
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "src", "Cargo.toml"],
+                               cwd=ROOT, env=env, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        head, dirty = "?", ""
+    built, lib = "?", LIBDIR / "libgl_lite.so"
+    if lib.exists():
+        built = datetime.datetime.fromtimestamp(lib.stat().st_mtime).astimezone().strftime(
+            "%Y-%m-%d %H:%M:%S")
+    return (f"gl_lite source: git {head}{' with uncommitted changes in src/' if dirty else ''}; "
+            f"libgl_lite.so built {built}")
+
+
 def date_line():
     return datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
 
@@ -477,6 +496,7 @@ def benchmark():
     scenes = selected_scenes()
     load_start = loadavg()
     build_err = compile_all(scenes)
+    source = source_line()
 
     def frames_of(s):
         return frames_override if (frames_override and s.metric == "frame") else str(s.frames)
@@ -606,6 +626,7 @@ def benchmark():
     md.append(f"Run {date_line()} on {cpu_line()}; load average {load_start} at start, "
               f"{loadavg()} at end.")
     md.append("")
+    md.append(source + ".")
     md.append(f"gl_lite: {info.get('gl_lite', '?')}; GL_LITE_THREADS="
               f"{os.environ.get('GL_LITE_THREADS', '(unset)')}. Mesa: {info.get('mesa', '?')}.")
     md.append(f"Median of {runs} runs, round-robin; frame = median frame time (glFinish-terminated, "
@@ -675,6 +696,7 @@ def callgrind():
     timeout = env_int("BENCH_CALLGRIND_TIMEOUT", 600)
     scenes = [s for s in selected_scenes() if s.callgrind_args]
     build_err = compile_all(scenes)
+    source = source_line()
     cgdir = OUT / "callgrind"
     cgdir.mkdir(parents=True, exist_ok=True)
     # llvmpipe's shader cache key includes the CPU features, which differ under valgrind, so the
@@ -744,7 +766,8 @@ def callgrind():
     header = ["scene (frames, detail)", "gl_lite total Ir", "llvmpipe total Ir (warm cache)",
               "total ratio (warm)", "llvmpipe total Ir (cold cache)", "total ratio (cold)",
               "gl_lite frame Ir", "llvmpipe frame Ir", "frame ratio", "llvmpipe first frame Ir (warm)"]
-    md = [f"Callgrind instruction counts (Ir), single-threaded, {date_line()}, {cpu_line()}.", "",
+    md = [f"Callgrind instruction counts (Ir), single-threaded, {date_line()}, {cpu_line()}.",
+          source + ".", "",
           "gl_lite with GL_LITE_THREADS=1; llvmpipe with LP_NUM_THREADS=0 (rasterizes in the "
           "calling thread; its JIT-compiled code is counted). Total = whole process (start-up, all "
           "frames, tear-down); frame = the cheapest bench_frame() call (steady state); cold cache = "

@@ -11,6 +11,10 @@
 //! - [`raster`]: triangle, line and point rasterization into a [`raster::framebuffer`].
 //! - [`glu`], [`glut`]: GLU and GLUT subsets built on the GL entry points.
 
+// NaN-aware comparisons are deliberate throughout: `!(x >= 0.0)` is true for NaN,
+// and `x.max(0.0).min(1.0)` maps NaN to 0 where `clamp` would keep it.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::manual_clamp)]
+
 pub mod core;
 pub mod ffi;
 pub mod glu;

@@ -848,8 +848,8 @@ static void display(void)
 {
     glClearColor(0.2f, 0.0f, 0.3f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    glutBitmapCharacter(GLUT_BITMAP_HELVETICA_12, 'a');
-    glutBitmapCharacter(GLUT_BITMAP_HELVETICA_12, 'b');
+    glutShowOverlay();
+    glutShowOverlay();
     glutSwapBuffers();
 }
 int main(int argc, char **argv)
@@ -879,7 +879,7 @@ int main(int argc, char **argv)
     assert_eq!(o.status.code(), Some(0), "stderr: {stderr}");
     let lines: Vec<&str> = stderr
         .lines()
-        .filter(|l| l.contains("glutBitmapCharacter"))
+        .filter(|l| l.contains("glutShowOverlay"))
         .collect();
     assert_eq!(lines.len(), 1, "stderr: {stderr}");
     assert!(png.is_file());

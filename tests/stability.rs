@@ -14,7 +14,7 @@
 //! |---|---|---|---|
 //! | zero-length normal, no GL_NORMALIZE | N.L = 0: emission + ambient terms only | Mesa, spec arithmetic | `zero_normal_without_normalize_*` |
 //! | zero-length normal, GL_NORMALIZE / GL_RESCALE_NORMAL | stays zero (no NaN): emission + ambient only | Mesa | `zero_normal_with_*`, `sphere_with_some_zero_normals_*` |
-//! | positional light exactly at a vertex | VP = 0: no diffuse/specular, ambient scaled by attenuation 1/k0 | Mesa | `light_exactly_at_a_vertex_*` |
+//! | positional light exactly at a vertex | VP = 0: no diffuse/specular, ambient scaled by attenuation with d = 0 | Mesa (without a linear term; with one Mesa computes d = 0 * inf = NaN and stores white: documented departure) | `light_exactly_at_a_vertex_*` |
 //! | spotlight exactly at a vertex | VP = 0 is outside every cone: nothing, not even its ambient | Mesa | `spotlight_exactly_at_a_vertex_*` |
 //! | all attenuation constants zero | 1/0 kept finite (f32::MAX): lit terms saturate, terms whose colour is 0 stay 0 | documented: Mesa computes 0 * inf = NaN and stores 255 (white) there, which is garbage | `all_attenuation_constants_zero_*`, `zero_constant_attenuation_*` |
 //! | shininess 0 with N.H = 0 | 0^0 = 1: full specular | Mesa, IEEE pow | `shininess_zero_with_n_dot_h_zero_*` |
@@ -31,19 +31,25 @@
 //! | singular modelview (scale(1, 1, 0)) | normal matrix = identity | Mesa | `flattening_modelview_*` |
 //! | singular modelview with rotation | should be identity as well: FAILS today (ignored; core bug, see the test) | Mesa | `rotated_flattening_modelview_*` |
 //! | vertex with w near 0 (+-1e-30, denormal) | a point at infinity: clipped homogeneously, exact region | spec 2.12, Mesa | `vertex_with_w_near_zero_*` |
+//! | colour towards a vertex with w near 0 | should be perspective-correct to half a level (Mesa is): FAILS today, up to 27 levels off (ignored; raster bug) | Mesa | `colour_towards_a_vertex_with_w_near_zero_*` |
 //! | vertex (0, 0, 0, 0) | no point: its primitives draw nothing | Mesa | `vertex_with_all_coordinates_zero_*` |
 //! | all w < 0 | outside the view volume | spec 2.12, Mesa | `triangle_with_all_w_negative_*` |
 //! | behind the eye | cut at the near plane, as the same quad cut by hand | spec, Mesa | `geometry_behind_the_eye_*` |
 //! | one vertex at 1e30 | clipped to the viewport, exact region | Mesa | `vertex_at_1e30_*` |
 //! | every vertex near 1e30 / f32::MAX | valid colours only, deterministic (f32 clipping cannot place such edges exactly; Mesa's coverage is off too) | documented | `triangle_with_every_vertex_near_1e30_*` |
 //! | NaN / Inf in any vertex component | the primitives using that vertex are dropped, nothing else changes | Mesa | `nan_and_inf_vertices_*`, `nan_vertex_in_a_strip_*` |
-//! | NaN colour / NaN or Inf normal | colour component 0; N.L not > 0: ambient only | Mesa | `nan_colour_and_normal_*` |
+//! | NaN colour / NaN or Inf normal | colour component 0; N.L not > 0: ambient only | documented: Mesa stores a NaN colour as 0 or 1 depending on where it was set, and lights a NaN normal as ambient-only or white depending on the component; an infinite normal without GL_NORMALIZE Mesa saturates (N.L = inf), gl_lite's normal transform turns it into NaN (ambient only) | `nan_colour_and_normal_*` |
 //! | slivers | a fan of 2000 slivers covers its rectangle exactly (no holes, no spill); slivers below the 1/256 subpixel grid cover at most one row | llvmpipe rules | `fan_of_slivers_*`, `sliver_thinner_*` |
 //! | zero-area triangles, quads, polygons | no pixels | spec 3.5.1, Mesa | `zero_area_triangles_*` |
-//! | ten million vertices in one glBegin/glEnd | no crash, correct image; memory should stay bounded: FAILS today (ignored; core bug) | issue 7 | `ten_million_vertices_*` |
+//! | ten million vertices in one glBegin/glEnd | no crash, correct image; memory should stay bounded (peak growth < 64 MB): FAILS today, 1.6 GB (ignored; core bug) | issue 7 | `ten_million_vertices_*` |
+//! | display lists: name 0, bad mode, nesting, glEndList alone, negative counts and ranges, bad types, NULL names, self-calling lists | GL_INVALID_VALUE / ENUM / OPERATION, nothing changed; recursion stops at GL_MAX_LIST_NESTING | spec 5.4 | `display_list_*` |
+//! | glGenLists / glDeleteLists over huge ranges | constant time and memory: FAILS today for 2^31 - 1 (ignored; core bug); 2^20 is fast | documented | `gen_lists_with_a_huge_range_*`, `gen_and_delete_lists_over_*` |
+//! | vertex arrays: bad sizes, strides, types, modes, counts, NULL indices, NULL enabled array, inside glBegin | GL_INVALID_VALUE / ENUM / OPERATION, nothing drawn or changed; valid arrays draw like immediate mode | spec 2.8, project rule | `vertex_array*`, `client_attrib_stack_*` |
 //! | 1x1 buffer, 1x1 viewport | only that pixel | spec | `one_by_one_*` |
 //! | maximum viewport (16384 = GL_MAX_VIEWPORT_DIMS) | exact colour ramp over a 16384-pixel row; larger sizes clamp; a buffer over 16384 is refused | spec, OSMesa | `maximum_viewport_*`, `oversized_viewport_*` |
 //! | viewport origin at +-2^31 | nothing drawn, no overflow | documented | `viewport_far_outside_*` |
+//! | glBitmap / glReadPixels at positions near i32::MAX | nothing drawn or read, no overflow: FAILS in debug builds (overflow panics; ignored there) | documented | `bitmap_far_outside_*`, `read_pixels_near_the_end_*` |
+//! | OSMESA_ROW_LENGTH below the width | rows overlap as Mesa writes them: FAILS today, the copy-out panics (ignored; ffi bug) | Mesa | `osmesa_row_length_below_the_width_*` |
 //! | matrix stack overflow / underflow | GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW, depth and top unchanged (32/32/10) | spec, Mesa | `matrix_stack_*`, `drawing_after_an_overflow_*` |
 //! | NULL pointer arguments | GL_INVALID_VALUE, nothing read or written; OSMesa calls return GL_FALSE | project rule | `null_pointers_*` |
 //! | invalid enums | GL_INVALID_ENUM, state unchanged, nothing written (also glLightf/glMaterialf with a vector pname, where Mesa raises nothing, and glReadPixels with a bad format, where Mesa raises GL_INVALID_OPERATION) | spec 2.5 | `invalid_enums_*`, `only_the_first_error_*` |
@@ -52,8 +58,8 @@
 //! | two contexts in two threads | each image identical to the scene rendered alone | thread-local current context | `two_contexts_in_two_threads_*` |
 //! | same scene twice | identical bytes (same and fresh context) | determinism | `the_same_scene_rendered_twice_*` |
 //!
-//! Not covered yet: display lists and vertex arrays with bad pointers, counts and
-//! types (the library has neither feature so far).
+//! Fuzzing (`fuzz/`, `tests/fuzz_replay.rs`) drives the same entry points with
+//! arbitrary calls and checks guard bytes, panics and error codes after each.
 
 #[path = "stability/api.rs"]
 mod api;
@@ -61,6 +67,8 @@ mod api;
 mod geometry;
 #[path = "stability/lighting.rs"]
 mod lighting;
+#[path = "stability/lists_arrays.rs"]
+mod lists_arrays;
 #[path = "stability/memory.rs"]
 mod memory;
 #[path = "stability/scene.rs"]

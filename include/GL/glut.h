@@ -9,8 +9,9 @@
  * gl_lite's GLUT renders every window offscreen and writes its frames as PNG:
  * see README ("GLUT programs, headless") for glutMainLoop's semantics and the
  * GL_LITE_OUTPUT, GL_LITE_FRAMES, GL_LITE_KEYS and GL_LITE_SIZE variables.
- * Functions a headless run cannot honour (fonts, game mode, overlays, ...)
- * are declared and print one line naming themselves when called.
+ * The stroke and bitmap fonts are freeglut's. Functions a headless run
+ * cannot honour (game mode, overlays, ...) are declared and print one line
+ * naming themselves when called.
  */
 
 #ifndef __GLUT_H__

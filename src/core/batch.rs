@@ -16,6 +16,8 @@ pub struct Batch {
     pub edge_flags: Vec<bool>,
     /// `glMaterial` calls between `glBegin` and `glEnd`: they apply from vertex `.0` on.
     pub material_events: Vec<(usize, Face, MaterialParam)>,
+    /// For an indexed draw: the primitive stream as indices into the vertices.
+    pub indices: Option<Vec<u32>>,
 }
 
 impl Batch {
@@ -26,6 +28,10 @@ impl Batch {
         self.texcoords.clear();
         self.edge_flags.clear();
         self.material_events.clear();
+        if let Some(v) = &mut self.indices {
+            v.clear();
+        }
+        self.indices = None;
     }
 
     pub fn len(&self) -> usize {

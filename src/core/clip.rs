@@ -120,8 +120,8 @@ pub fn clip_triangle(
     if codes[0] & codes[1] & codes[2] != 0 {
         return false;
     }
-    for k in 0..3 {
-        out.verts[k] = *tri[k];
+    for (k, v) in tri.iter().enumerate() {
+        out.verts[k] = **v;
         out.edges[k] = edge_flags & (1 << k) != 0;
     }
     out.len = 3;

@@ -556,8 +556,7 @@ impl Context {
     }
 
     pub fn mult_matrix(&mut self, m: Mat4) {
-        let top = self.current_stack().top_mut();
-        *top = *top * m;
+        *self.current_stack().top_mut() *= m;
     }
 
     pub fn push_matrix(&mut self) -> GlResult {

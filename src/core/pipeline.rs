@@ -386,8 +386,14 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
     }
     let mut poly = Polygon { verts: [clip_vertex(0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
     let mut wins = [Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: [Vec4::ZERO; NUM_ATTRS] }; MAX_POLY];
-    assemble(prim, batch.len(), split, |i| batch.edge_flags[i], |a| match a {
+    // An indexed batch (glDrawElements) lists each vertex once and assembles
+    // primitives through its index stream.
+    let indices = batch.indices.as_deref();
+    let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
+    let count = indices.map_or(batch.len(), |v| v.len());
+    assemble(prim, count, split, |k| batch.edge_flags[ix(k)], |a| match a {
         Assembled::Point(i) => {
+            let i = ix(i);
             let v = clip_vertex(i);
             if !v.clip.is_finite() || exact.outcode(&v) != 0 {
                 return;
@@ -395,8 +401,10 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
             draw_point(fb, &ops, rect, &to_win(&v).for_face(false), raster.point_size);
         }
         Assembled::Line(i, j, p) => {
+            let (i0, j0) = (i, j);
+            let (i, j, p) = (ix(i), ix(j), ix(p));
             // GL_LINES restarts the stipple pattern at every segment; strips and loops continue it.
-            let restart = prim == Primitive::Lines || (i == 0 && j == 1);
+            let restart = prim == Primitive::Lines || (i0 == 0 && j0 == 1);
             if restart {
                 line_stipple.counter = 0;
             }
@@ -415,6 +423,7 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
             draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
         }
         Assembled::Triangle(t, p, edges) => {
+            let (t, p) = ([ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
             let len = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
                 // Fast path: inside the view volume (and guard band), already mapped.
                 for k in 0..3 {
@@ -430,8 +439,8 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
                 if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
                     return;
                 }
-                for k in 0..poly.len {
-                    wins[k] = to_win(&poly.verts[k]);
+                for (w, v) in wins.iter_mut().zip(poly.vertices()) {
+                    *w = to_win(v);
                 }
                 poly.len
             };
@@ -482,9 +491,9 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
                     }
                 }
                 PolygonMode::Point => {
-                    for k in 0..len {
+                    for (k, win) in wins.iter().enumerate().take(len) {
                         if poly.edges[k] {
-                            let mut w = wins[k].for_face(back);
+                            let mut w = win.for_face(back);
                             if let Shading::Flat { color, spec } = shading {
                                 w.color = color;
                                 w.spec = spec;

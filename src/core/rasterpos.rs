@@ -65,6 +65,7 @@ impl Context {
     }
 
     /// `glBitmap`: `rows[j][i]` is bit i of row j (row 0 at the bottom).
+    #[allow(clippy::too_many_arguments)]
     pub fn bitmap(&mut self, w: usize, h: usize, xorig: f32, yorig: f32, xmove: f32, ymove: f32, rows: &[Vec<bool>]) {
         if self.raster_pos.valid {
             let rp = self.raster_pos;

@@ -28,7 +28,8 @@ pub use format::{BaseFormat, ClientImage, PixelFormat, PixelType, Pixels, TexFor
 pub use gen::{GenCoord, GenMode, TexGen};
 pub use mipmap::{build_mipmaps, GluImage};
 pub use object::{
-    Filter, MinFilter, MipFilter, Target, TexParams, TextureObject, Wrap, MAX_LEVELS, MAX_TEXTURE_SIZE,
+    Filter, MinFilter, MipFilter, Target, TexParams, TextureObject, Wrap, MAX_LEVELS,
+    MAX_TEXTURE_SIZE,
 };
 pub use sample::Sampler;
 
@@ -108,7 +109,13 @@ fn pow2_or_zero(v: usize) -> bool {
 
 /// The size checks of `glTexImage` (section 3.8.1) for a level of `width` x `height`
 /// including `border` (`height` is 1 for 1D, which has no border rows).
-pub fn check_image_size(target: Target, level: i32, width: i32, height: i32, border: i32) -> GlResult {
+pub fn check_image_size(
+    target: Target,
+    level: i32,
+    width: i32,
+    height: i32,
+    border: i32,
+) -> GlResult {
     if level < 0 || level as usize >= MAX_LEVELS {
         return Err(GlError::InvalidValue);
     }
@@ -132,7 +139,13 @@ pub fn check_image_size(target: Target, level: i32, width: i32, height: i32, bor
 
 /// RGBA8 pixels of the framebuffer rectangle at (`x`, `y`) (window coordinates,
 /// bottom row first) for `glCopyTexImage`; pixels outside the framebuffer read as 0.
-pub fn read_framebuffer(fb: &Framebuffer, x: i32, y: i32, width: usize, height: usize) -> ClientImage {
+pub fn read_framebuffer(
+    fb: &Framebuffer,
+    x: i32,
+    y: i32,
+    width: usize,
+    height: usize,
+) -> ClientImage {
     let mut px = Vec::with_capacity(width * height);
     for j in 0..height as i32 {
         for i in 0..width as i32 {
@@ -158,7 +171,9 @@ fn downsample(img: &TexImage) -> TexImage {
         for x in 0..ow {
             let (i0, i1) = ((2 * x).min(w - 1), (2 * x + 1).min(w - 1));
             let t = |i: usize, j: usize| img.rgba8[j * w + i];
-            let lerp = |a: [u8; 4], b: [u8; 4]| -> [u8; 4] { std::array::from_fn(|c| sample::lerp8(128, a[c], b[c])) };
+            let lerp = |a: [u8; 4], b: [u8; 4]| -> [u8; 4] {
+                std::array::from_fn(|c| sample::lerp8(128, a[c], b[c]))
+            };
             px.push(lerp(lerp(t(i0, j0), t(i1, j0)), lerp(t(i0, j1), t(i1, j1))));
         }
     }
@@ -201,7 +216,10 @@ impl TextureState {
     /// created for the other target is `GL_INVALID_OPERATION`.
     pub fn bind(&mut self, target: Target, name: u32) -> GlResult {
         if name != 0 {
-            let obj = self.objects.entry(name).or_insert_with(|| TextureObject::new(None));
+            let obj = self
+                .objects
+                .entry(name)
+                .or_insert_with(|| TextureObject::new(None));
             match obj.target {
                 None => obj.target = Some(target),
                 Some(t) if t != target => return Err(GlError::InvalidOperation),
@@ -289,9 +307,20 @@ impl TextureState {
     /// `glTexImage1D`/`2D`: `img` includes the border (`border` = 0 or 1), already
     /// checked with [`check_image_size`]. Like Mesa's gallium drivers the border
     /// texels are stripped: the level stores the inner image and reports border 0.
-    pub fn tex_image(&mut self, target: Target, level: usize, format: TexFormat, border: usize, img: &ClientImage) {
+    pub fn tex_image(
+        &mut self,
+        target: Target,
+        level: usize,
+        format: TexFormat,
+        border: usize,
+        img: &ClientImage,
+    ) {
         let inner = if border > 0 {
-            let h = if target == Target::Tex1D { img.height } else { img.height - 2 * border };
+            let h = if target == Target::Tex1D {
+                img.height
+            } else {
+                img.height - 2 * border
+            };
             let y = if target == Target::Tex1D { 0 } else { border };
             img.crop(border, y, img.width - 2 * border, h)
         } else {
@@ -304,7 +333,15 @@ impl TextureState {
 
     /// `glTexImage` on a proxy target: records the size and format, or clears the
     /// level when `valid` is false (the size checks failed).
-    pub fn proxy_image(&mut self, target: Target, level: usize, format: TexFormat, width: usize, height: usize, valid: bool) {
+    pub fn proxy_image(
+        &mut self,
+        target: Target,
+        level: usize,
+        format: TexFormat,
+        width: usize,
+        height: usize,
+        valid: bool,
+    ) {
         let obj = match target {
             Target::Tex1D => &mut self.proxy_1d,
             Target::Tex2D => &mut self.proxy_2d,
@@ -323,13 +360,22 @@ impl TextureState {
 
     /// `glTexSubImage`: `GL_INVALID_OPERATION` if the level is not defined,
     /// `GL_INVALID_VALUE` if the rectangle is not inside it.
-    pub fn tex_sub_image(&mut self, target: Target, level: i32, x: i32, y: i32, img: &ClientImage) -> GlResult {
+    pub fn tex_sub_image(
+        &mut self,
+        target: Target,
+        level: i32,
+        x: i32,
+        y: i32,
+        img: &ClientImage,
+    ) -> GlResult {
         if level < 0 || level as usize >= MAX_LEVELS {
             return Err(GlError::InvalidValue);
         }
         let level = level as usize;
         let obj = self.bound_mut(target);
-        let t = obj.levels[level].as_mut().ok_or(GlError::InvalidOperation)?;
+        let t = obj.levels[level]
+            .as_mut()
+            .ok_or(GlError::InvalidOperation)?;
         let (w, h) = (img.width as i64, img.height as i64);
         if x < 0 || y < 0 || x as i64 + w > t.width as i64 || y as i64 + h > t.height as i64 {
             return Err(GlError::InvalidValue);
@@ -349,10 +395,13 @@ impl TextureState {
         if !p.generate_mipmap || p.base_level < 0 || level != p.base_level as usize {
             return;
         }
-        let Some(base) = obj.levels[level].clone() else { return };
+        let Some(base) = obj.levels[level].clone() else {
+            return;
+        };
         let mut prev = base;
         let mut l = level;
-        while (prev.width > 1 || prev.height > 1) && l + 1 < MAX_LEVELS && (l as i32) < p.max_level {
+        while (prev.width > 1 || prev.height > 1) && l + 1 < MAX_LEVELS && (l as i32) < p.max_level
+        {
             let next = downsample(&prev);
             l += 1;
             obj.levels[l] = Some(next.clone());
@@ -375,7 +424,9 @@ impl TextureState {
             TexParam::Priority(v) => p.priority = v.clamp(0.0, 1.0),
             TexParam::MinLod(v) => p.min_lod = v,
             TexParam::MaxLod(v) => p.max_lod = v,
-            TexParam::BaseLevel(v) | TexParam::MaxLevel(v) if v < 0 => return Err(GlError::InvalidValue),
+            TexParam::BaseLevel(v) | TexParam::MaxLevel(v) if v < 0 => {
+                return Err(GlError::InvalidValue)
+            }
             TexParam::BaseLevel(v) => p.base_level = v,
             TexParam::MaxLevel(v) => p.max_level = v,
             TexParam::GenerateMipmap(b) => p.generate_mipmap = b,
@@ -409,7 +460,14 @@ impl TextureState {
 
     /// The texture coordinates of a vertex with generation applied to the
     /// coordinates `enabled` (s, t, r, q); see [`TexGen::generate`].
-    pub fn texgen(&self, obj: Vec4, eye: Vec4, eye_normal: Vec3, current: Vec4, enabled: [bool; 4]) -> Vec4 {
+    pub fn texgen(
+        &self,
+        obj: Vec4,
+        eye: Vec4,
+        eye_normal: Vec3,
+        current: Vec4,
+        enabled: [bool; 4],
+    ) -> Vec4 {
         self.gen.generate(obj, eye, eye_normal, current, enabled)
     }
 
@@ -461,10 +519,15 @@ impl TextureState {
     pub fn restore_attrib(&mut self, a: &TextureAttrib) {
         self.env = a.env;
         self.gen = a.gen;
-        for (target, name, params) in
-            [(Target::Tex1D, a.binding_1d, a.params_1d), (Target::Tex2D, a.binding_2d, a.params_2d)]
-        {
-            let exists = name == 0 || self.objects.get(&name).is_some_and(|o| o.target == Some(target));
+        for (target, name, params) in [
+            (Target::Tex1D, a.binding_1d, a.params_1d),
+            (Target::Tex2D, a.binding_2d, a.params_2d),
+        ] {
+            let exists = name == 0
+                || self
+                    .objects
+                    .get(&name)
+                    .is_some_and(|o| o.target == Some(target));
             let name = if exists { name } else { 0 };
             match target {
                 Target::Tex1D => self.binding_1d = name,

@@ -18,6 +18,13 @@ pub fn error_string(code: u32) -> Option<&'static [u8]> {
         100902 => b"out of memory\0",
         100903 => b"incompatible gl version\0",
         100904 => b"invalid operation\0",
+        // Tessellator errors (GLU 1.3 section 5.6, GLU_TESS_ERROR1..6).
+        100151 => b"gluTessBeginPolygon() must precede a gluTessEndPolygon()\0",
+        100152 => b"gluTessBeginContour() must precede a gluTessEndContour()\0",
+        100153 => b"gluTessEndPolygon() must follow a gluTessBeginPolygon()\0",
+        100154 => b"gluTessEndContour() must follow a gluTessBeginContour()\0",
+        100155 => b"a coordinate is too large\0",
+        100156 => b"need combine callback\0",
         _ => return None,
     })
 }
@@ -42,6 +49,7 @@ mod tests {
         assert_eq!(error_string(0x0500), Some(&b"invalid enumerant\0"[..]));
         assert_eq!(error_string(100901), Some(&b"invalid value\0"[..]));
         assert_eq!(error_string(12345), None);
+        assert_eq!(error_string(100156), Some(&b"need combine callback\0"[..]));
         assert_eq!(get_string(GLU_VERSION), Some(&b"1.3\0"[..]));
         assert_eq!(get_string(7), None);
     }

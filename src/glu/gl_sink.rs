@@ -82,3 +82,51 @@ pub fn current_normal() -> [f32; 3] {
 pub fn set_normal(n: [f32; 3]) {
     gl::glNormal3f(n[0], n[1], n[2]);
 }
+
+const GL_CLIENT_PIXEL_STORE_BIT: u32 = 0x0000_0001;
+const GL_UNPACK_SWAP_BYTES: u32 = 0x0CF0;
+const GL_UNPACK_LSB_FIRST: u32 = 0x0CF1;
+const GL_UNPACK_ROW_LENGTH: u32 = 0x0CF2;
+const GL_UNPACK_SKIP_ROWS: u32 = 0x0CF3;
+const GL_UNPACK_SKIP_PIXELS: u32 = 0x0CF4;
+const GL_UNPACK_ALIGNMENT: u32 = 0x0CF5;
+
+/// Saves the pixel unpack state (glPushClientAttrib, OpenGL 1.5 section 6.1.14) and sets the
+/// one GLUT's bitmap fonts are stored in: no swapping, MSB first, tight rows, alignment 1.
+pub fn push_unpack_state_for_bitmaps() {
+    gl::glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+    gl::glPixelStorei(GL_UNPACK_SWAP_BYTES, 0);
+    gl::glPixelStorei(GL_UNPACK_LSB_FIRST, 0);
+    gl::glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    gl::glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    gl::glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    gl::glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+}
+
+/// Restores the state [`push_unpack_state_for_bitmaps`] saved.
+pub fn pop_unpack_state() {
+    gl::glPopClientAttrib();
+}
+
+/// `glBitmap` (section 3.7); `rows` holds the image (ceil(width / 8) bytes per row, `height`
+/// rows), or nothing for a pure raster position move.
+pub fn bitmap(
+    width: i32,
+    height: i32,
+    xorig: f32,
+    yorig: f32,
+    xmove: f32,
+    ymove: f32,
+    rows: &[u8],
+) {
+    let needed = (width.max(0) as usize).div_ceil(8) * height.max(0) as usize;
+    let ptr = if rows.is_empty() {
+        std::ptr::null()
+    } else if rows.len() >= needed {
+        rows.as_ptr()
+    } else {
+        return;
+    };
+    // SAFETY: `rows` holds the image the unpack state set above describes, or is null.
+    unsafe { gl::glBitmap(width, height, xorig, yorig, xmove, ymove, ptr) }
+}

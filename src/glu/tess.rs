@@ -272,6 +272,11 @@ impl Tessellator {
         self.state
     }
 
+    /// Queues an error raised outside the tessellator (an unknown callback name).
+    pub fn raise(&mut self, code: u32) {
+        self.errors.push(code);
+    }
+
     /// The errors raised since the last call, oldest first.
     pub fn take_errors(&mut self) -> Vec<u32> {
         std::mem::take(&mut self.errors)

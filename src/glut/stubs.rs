@@ -1,7 +1,7 @@
-//! Exported stand-ins for the freeglut functions a headless run cannot honour (text, game
-//! mode, overlays, devices, ...). Each prints one line naming itself, once, and returns a
-//! neutral value, so that a program calling one keeps running instead of crashing.
-//! The font handles are data symbols, as in freeglut's headers.
+//! Exported stand-ins for the freeglut functions a headless run cannot honour (game mode,
+//! overlays, devices, ...). Each prints one line naming itself, once, and returns a neutral
+//! value, so that a program calling one keeps running instead of crashing. (Text is in
+//! [`super::stroke`] and [`super::bitmap`], the font handles in [`super::font`].)
 
 use super::state::warn_once;
 use std::os::raw::{c_char, c_int, c_uint, c_void};
@@ -17,18 +17,6 @@ macro_rules! stub {
     };
 }
 
-stub!(glutBitmapCharacter(font: *mut c_void, c: c_int));
-stub!(glutBitmapString(font: *mut c_void, s: *const u8));
-stub!(glutBitmapWidth(font: *mut c_void, c: c_int) -> c_int = 0);
-stub!(glutBitmapLength(font: *mut c_void, s: *const u8) -> c_int = 0);
-stub!(glutBitmapHeight(font: *mut c_void) -> c_int = 0);
-stub!(glutStrokeCharacter(font: *mut c_void, c: c_int));
-stub!(glutStrokeString(font: *mut c_void, s: *const u8));
-stub!(glutStrokeWidth(font: *mut c_void, c: c_int) -> c_int = 0);
-stub!(glutStrokeWidthf(font: *mut c_void, c: c_int) -> f32 = 0.0);
-stub!(glutStrokeLength(font: *mut c_void, s: *const u8) -> c_int = 0);
-stub!(glutStrokeLengthf(font: *mut c_void, s: *const u8) -> f32 = 0.0);
-stub!(glutStrokeHeight(font: *mut c_void) -> f32 = 0.0);
 stub!(glutGameModeString(s: *const c_char));
 stub!(glutEnterGameMode() -> c_int = 0);
 stub!(glutLeaveGameMode());
@@ -63,33 +51,6 @@ stub!(glutWireTeacup(size: f64));
 stub!(glutSolidTeaspoon(size: f64));
 stub!(glutWireTeaspoon(size: f64));
 stub!(glutGetProcAddress(name: *const c_char) -> *mut c_void = std::ptr::null_mut());
-
-/// A font handle: programs only take its address (`GLUT_BITMAP_9_BY_15` is
-/// `&glutBitmap9By15`).
-#[repr(C)]
-pub struct FontHandle(usize);
-
-macro_rules! font {
-    ($($name:ident),*) => {
-        $(
-            #[no_mangle]
-            #[allow(non_upper_case_globals)]
-            pub static $name: FontHandle = FontHandle(0);
-        )*
-    };
-}
-
-font!(
-    glutStrokeRoman,
-    glutStrokeMonoRoman,
-    glutBitmap9By15,
-    glutBitmap8By13,
-    glutBitmapTimesRoman10,
-    glutBitmapTimesRoman24,
-    glutBitmapHelvetica10,
-    glutBitmapHelvetica12,
-    glutBitmapHelvetica18
-);
 
 stub!(glutGetModeValues(mode: c_uint, size: *mut c_int) -> *mut c_int = std::ptr::null_mut());
 stub!(glutSetMenuFont(menu: c_int, font: *mut c_void));

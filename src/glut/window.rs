@@ -475,8 +475,14 @@ pub extern "C" fn glutWarpPointer(_x: c_int, _y: c_int) {}
 pub extern "C" fn glutIgnoreKeyRepeat(_ignore: c_int) {}
 #[no_mangle]
 pub extern "C" fn glutSetKeyRepeat(_mode: c_int) {}
+/// `glutSetOption`: GLUT_STROKE_FONT_DRAW_JOIN_DOTS is honoured; the other options concern
+/// a window system and are accepted.
 #[no_mangle]
-pub extern "C" fn glutSetOption(_what: c_uint, _value: c_int) {}
+pub extern "C" fn glutSetOption(what: c_uint, value: c_int) {
+    if what == super::stroke::GLUT_STROKE_FONT_DRAW_JOIN_DOTS {
+        super::stroke::set_join_dots(value != 0);
+    }
+}
 #[no_mangle]
 pub extern "C" fn glutInitContextVersion(_major: c_int, _minor: c_int) {}
 #[no_mangle]

@@ -326,15 +326,20 @@ pub fn run_program(cfg: &Config, src: &Path) -> ProgramResult {
     // Compile.
     let mesa_bin = cfg.bin_dir().join(format!("{name}.mesa"));
     let gl_lite_bin = cfg.bin_dir().join(format!("{name}.gl_lite"));
+    // `// LINK -lGLU` and the like: libraries the Mesa build needs beyond OSMesa.
+    let link = std::fs::read_to_string(src)
+        .map(|s| process::link_libraries(&s))
+        .unwrap_or_default();
     let mesa_ok = compile_step(&mut problems, "Mesa", &mesa_bin, || {
-        vec![
-            "-O1".into(),
-            src.display().to_string(),
+        let mut args: Vec<String> = vec!["-O1".into(), src.display().to_string()];
+        args.extend(link.iter().cloned());
+        args.extend([
             "-lOSMesa".into(),
             "-lm".into(),
             "-o".into(),
             mesa_bin.display().to_string(),
-        ]
+        ]);
+        args
     });
     let gl_lite_ok = !cfg.selfcheck
         && compile_step(&mut problems, "gl_lite", &gl_lite_bin, || {

@@ -13,6 +13,36 @@ pub fn c_compiler() -> String {
         .unwrap_or_else(|| "cc".to_string())
 }
 
+/// The libraries a program's `// LINK -lNAME ...` comment lines add to its Mesa build, in
+/// order (`// LINK -lGLU` for a program using GLU: Mesa's libGLU is a separate library, while
+/// libgl_lite provides GLU itself, so the gl_lite build needs nothing extra). Only `-l`
+/// options naming a library are taken; other words are ignored.
+pub fn link_libraries(src: &str) -> Vec<String> {
+    let mut libs: Vec<String> = Vec::new();
+    for line in src.lines() {
+        let Some(body) = line.trim_start().strip_prefix("//") else {
+            continue;
+        };
+        let Some(rest) = body.trim_start().strip_prefix("LINK") else {
+            continue;
+        };
+        if !rest.starts_with(char::is_whitespace) {
+            continue;
+        }
+        for word in rest.split_whitespace() {
+            let name = word.strip_prefix("-l").unwrap_or("");
+            let ok = !name.is_empty()
+                && name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "_.+-".contains(c));
+            if ok && !libs.iter().any(|l| l == word) {
+                libs.push(word.to_string());
+            }
+        }
+    }
+    libs
+}
+
 /// Runs the C compiler with `args`; on failure, the command line and the compiler's output.
 pub fn compile(args: &[String]) -> Result<(), String> {
     let cc = c_compiler();
@@ -128,5 +158,20 @@ impl Run<'_> {
             status: status.to_string(),
             stderr,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn link_directive() {
+        let src = "// Tessellated polygons.\n// LINK -lGLU\n#include <GL/glu.h>\n";
+        assert_eq!(link_libraries(src), vec!["-lGLU".to_string()]);
+        // Several libraries, repeats, and words that are not -l options.
+        let src = "  //  LINK -lGLU -lfoo_1.2 -lGLU\n// LINK -L/tmp -l x;rm\n// LINKED -lbar\n";
+        assert_eq!(link_libraries(src), vec!["-lGLU", "-lfoo_1.2"]);
+        assert!(link_libraries("int main(void) { return 0; } // -lGLU\n").is_empty());
     }
 }

@@ -35,7 +35,11 @@ fn overflow_and_underflow(mode: GLenum, depth_q: GLenum, matrix_q: GLenum, max: 
     }
     assert_eq!(errors(), vec![]);
     let bottom = get_floats(matrix_q);
-    assert_eq!(bottom[12..15], [1.0, 2.0, 3.0], "the bottom matrix survived");
+    assert_eq!(
+        bottom[12..15],
+        [1.0, 2.0, 3.0],
+        "the bottom matrix survived"
+    );
     glPopMatrix();
     assert_eq!(errors(), vec![GL_STACK_UNDERFLOW], "pop of the last matrix");
     assert_eq!(get_ints(depth_q)[0], 1);
@@ -49,8 +53,18 @@ fn matrix_stack_overflow_and_underflow_raise_errors_and_keep_the_stack() {
     assert_eq!(get_ints(GL_MAX_MODELVIEW_STACK_DEPTH)[0], 32);
     assert_eq!(get_ints(GL_MAX_PROJECTION_STACK_DEPTH)[0], 32);
     assert_eq!(get_ints(GL_MAX_TEXTURE_STACK_DEPTH)[0], 10);
-    overflow_and_underflow(GL_MODELVIEW, GL_MODELVIEW_STACK_DEPTH, GL_MODELVIEW_MATRIX, 32);
-    overflow_and_underflow(GL_PROJECTION, GL_PROJECTION_STACK_DEPTH, GL_PROJECTION_MATRIX, 32);
+    overflow_and_underflow(
+        GL_MODELVIEW,
+        GL_MODELVIEW_STACK_DEPTH,
+        GL_MODELVIEW_MATRIX,
+        32,
+    );
+    overflow_and_underflow(
+        GL_PROJECTION,
+        GL_PROJECTION_STACK_DEPTH,
+        GL_PROJECTION_MATRIX,
+        32,
+    );
     overflow_and_underflow(GL_TEXTURE, GL_TEXTURE_STACK_DEPTH, GL_TEXTURE_MATRIX, 10);
 }
 
@@ -104,24 +118,46 @@ fn null_pointers_are_invalid_value_and_change_nothing() {
     unsafe {
         expect_invalid_value("glLightfv", || glLightfv(GL_LIGHT0, GL_DIFFUSE, null()));
         expect_invalid_value("glLightiv", || glLightiv(GL_LIGHT0, GL_DIFFUSE, null()));
-        expect_invalid_value("glMaterialfv", || glMaterialfv(GL_FRONT, GL_AMBIENT, null()));
-        expect_invalid_value("glMaterialiv", || glMaterialiv(GL_FRONT, GL_AMBIENT, null()));
-        expect_invalid_value("glLightModelfv", || glLightModelfv(GL_LIGHT_MODEL_AMBIENT, null()));
-        expect_invalid_value("glLightModeliv", || glLightModeliv(GL_LIGHT_MODEL_AMBIENT, null()));
+        expect_invalid_value("glMaterialfv", || {
+            glMaterialfv(GL_FRONT, GL_AMBIENT, null())
+        });
+        expect_invalid_value("glMaterialiv", || {
+            glMaterialiv(GL_FRONT, GL_AMBIENT, null())
+        });
+        expect_invalid_value("glLightModelfv", || {
+            glLightModelfv(GL_LIGHT_MODEL_AMBIENT, null())
+        });
+        expect_invalid_value("glLightModeliv", || {
+            glLightModeliv(GL_LIGHT_MODEL_AMBIENT, null())
+        });
         expect_invalid_value("glLoadMatrixf", || glLoadMatrixf(null()));
         expect_invalid_value("glLoadMatrixd", || glLoadMatrixd(null()));
         expect_invalid_value("glMultMatrixf", || glMultMatrixf(null()));
         expect_invalid_value("glMultMatrixd", || glMultMatrixd(null()));
         expect_invalid_value("glClipPlane", || glClipPlane(GL_CLIP_PLANE0, null()));
-        expect_invalid_value("glGetClipPlane", || glGetClipPlane(GL_CLIP_PLANE0, null_mut()));
-        expect_invalid_value("glGetFloatv", || glGetFloatv(GL_MODELVIEW_MATRIX, null_mut()));
-        expect_invalid_value("glGetDoublev", || glGetDoublev(GL_MODELVIEW_MATRIX, null_mut()));
+        expect_invalid_value("glGetClipPlane", || {
+            glGetClipPlane(GL_CLIP_PLANE0, null_mut())
+        });
+        expect_invalid_value("glGetFloatv", || {
+            glGetFloatv(GL_MODELVIEW_MATRIX, null_mut())
+        });
+        expect_invalid_value("glGetDoublev", || {
+            glGetDoublev(GL_MODELVIEW_MATRIX, null_mut())
+        });
         expect_invalid_value("glGetIntegerv", || glGetIntegerv(GL_VIEWPORT, null_mut()));
         expect_invalid_value("glGetBooleanv", || glGetBooleanv(GL_LIGHTING, null_mut()));
-        expect_invalid_value("glGetLightfv", || glGetLightfv(GL_LIGHT0, GL_DIFFUSE, null_mut()));
-        expect_invalid_value("glGetLightiv", || glGetLightiv(GL_LIGHT0, GL_DIFFUSE, null_mut()));
-        expect_invalid_value("glGetMaterialfv", || glGetMaterialfv(GL_FRONT, GL_AMBIENT, null_mut()));
-        expect_invalid_value("glGetMaterialiv", || glGetMaterialiv(GL_FRONT, GL_AMBIENT, null_mut()));
+        expect_invalid_value("glGetLightfv", || {
+            glGetLightfv(GL_LIGHT0, GL_DIFFUSE, null_mut())
+        });
+        expect_invalid_value("glGetLightiv", || {
+            glGetLightiv(GL_LIGHT0, GL_DIFFUSE, null_mut())
+        });
+        expect_invalid_value("glGetMaterialfv", || {
+            glGetMaterialfv(GL_FRONT, GL_AMBIENT, null_mut())
+        });
+        expect_invalid_value("glGetMaterialiv", || {
+            glGetMaterialiv(GL_FRONT, GL_AMBIENT, null_mut())
+        });
         expect_invalid_value("glReadPixels", || {
             glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, null_mut())
         });
@@ -139,7 +175,11 @@ fn null_pointers_are_invalid_value_and_change_nothing() {
         glBegin(GL_TRIANGLES);
         glVertex3fv(null());
         glEnd();
-        assert_eq!(errors(), vec![GL_INVALID_VALUE], "glVertex3fv(NULL) in glBegin");
+        assert_eq!(
+            errors(),
+            vec![GL_INVALID_VALUE],
+            "glVertex3fv(NULL) in glBegin"
+        );
     }
     assert_eq!(get_floats(GL_MODELVIEW_MATRIX), mv);
     assert_eq!(get_light(GL_LIGHT0, GL_DIFFUSE), light);
@@ -160,14 +200,29 @@ fn null_pointers_to_osmesa_are_refused_without_a_crash() {
         OSMesaGetIntegerv(OSMESA_WIDTH, null_mut());
         let (mut w, mut h, mut b) = (0, 0, 0);
         let mut p: *mut GLvoid = null_mut();
-        assert_eq!(OSMesaGetDepthBuffer(t.ctx, null_mut(), &mut h, &mut b, &mut p), GL_FALSE);
-        assert_eq!(OSMesaGetColorBuffer(t.ctx, &mut w, &mut h, &mut b, null_mut()), GL_FALSE);
-        assert_eq!(OSMesaGetDepthBuffer(null_mut(), &mut w, &mut h, &mut b, &mut p), GL_FALSE);
+        assert_eq!(
+            OSMesaGetDepthBuffer(t.ctx, null_mut(), &mut h, &mut b, &mut p),
+            GL_FALSE
+        );
+        assert_eq!(
+            OSMesaGetColorBuffer(t.ctx, &mut w, &mut h, &mut b, null_mut()),
+            GL_FALSE
+        );
+        assert_eq!(
+            OSMesaGetDepthBuffer(null_mut(), &mut w, &mut h, &mut b, &mut p),
+            GL_FALSE
+        );
         assert!(OSMesaGetProcAddress(null()).is_none());
         let defaults = OSMesaCreateContextAttribs(null(), null_mut());
-        assert!(!defaults.is_null(), "a NULL attribute list means the defaults");
+        assert!(
+            !defaults.is_null(),
+            "a NULL attribute list means the defaults"
+        );
         OSMesaDestroyContext(defaults);
-        assert_eq!(OSMesaMakeCurrent(t.ctx, null_mut(), GL_UNSIGNED_BYTE, 8, 8), GL_FALSE);
+        assert_eq!(
+            OSMesaMakeCurrent(t.ctx, null_mut(), GL_UNSIGNED_BYTE, 8, 8),
+            GL_FALSE
+        );
         OSMesaDestroyContext(null_mut());
     }
     // The failed bind left the context current on its buffer.
@@ -205,7 +260,10 @@ fn invalid_enums_are_invalid_enum_and_change_nothing() {
     let before = state();
     let calls: Vec<(&str, Box<dyn Fn()>)> = vec![
         ("glEnable", Box::new(|| glEnable(BAD))),
-        ("glEnable(GL_LIGHT0 + 8)", Box::new(|| glEnable(GL_LIGHT0 + 8))),
+        (
+            "glEnable(GL_LIGHT0 + 8)",
+            Box::new(|| glEnable(GL_LIGHT0 + 8)),
+        ),
         ("glDisable", Box::new(|| glDisable(BAD))),
         ("glIsEnabled", Box::new(|| assert_eq!(glIsEnabled(BAD), 0))),
         ("glMatrixMode", Box::new(|| glMatrixMode(BAD))),
@@ -213,60 +271,127 @@ fn invalid_enums_are_invalid_enum_and_change_nothing() {
         ("glDepthFunc", Box::new(|| glDepthFunc(BAD))),
         ("glCullFace", Box::new(|| glCullFace(BAD))),
         ("glFrontFace", Box::new(|| glFrontFace(BAD))),
-        ("glPolygonMode face", Box::new(|| glPolygonMode(BAD, GL_LINE))),
-        ("glPolygonMode mode", Box::new(|| glPolygonMode(GL_FRONT, BAD))),
-        ("glColorMaterial face", Box::new(|| glColorMaterial(BAD, GL_DIFFUSE))),
-        ("glColorMaterial mode", Box::new(|| glColorMaterial(GL_FRONT, BAD))),
+        (
+            "glPolygonMode face",
+            Box::new(|| glPolygonMode(BAD, GL_LINE)),
+        ),
+        (
+            "glPolygonMode mode",
+            Box::new(|| glPolygonMode(GL_FRONT, BAD)),
+        ),
+        (
+            "glColorMaterial face",
+            Box::new(|| glColorMaterial(BAD, GL_DIFFUSE)),
+        ),
+        (
+            "glColorMaterial mode",
+            Box::new(|| glColorMaterial(GL_FRONT, BAD)),
+        ),
         ("glLightModeli", Box::new(|| glLightModeli(BAD, 1))),
-        ("glLightModeli colour control", Box::new(|| glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, BAD as i32))),
+        (
+            "glLightModeli colour control",
+            Box::new(|| glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, BAD as i32)),
+        ),
         // SAFETY: v holds four floats.
-        ("glLightfv light", Box::new(move || unsafe { glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, v.as_ptr()) })),
-        ("glLightfv pname", Box::new(move || unsafe { glLightfv(GL_LIGHT0, GL_SHININESS, v.as_ptr()) })),
-        ("glLightf vector pname", Box::new(|| glLightf(GL_LIGHT0, GL_DIFFUSE, 0.0))),
-        ("glMaterialfv face", Box::new(move || unsafe { glMaterialfv(BAD, GL_DIFFUSE, v.as_ptr()) })),
-        ("glMaterialfv pname", Box::new(move || unsafe { glMaterialfv(GL_FRONT, GL_POSITION, v.as_ptr()) })),
-        ("glMaterialf vector pname", Box::new(|| glMaterialf(GL_FRONT, GL_DIFFUSE, 0.0))),
+        (
+            "glLightfv light",
+            Box::new(move || unsafe { glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, v.as_ptr()) }),
+        ),
+        (
+            "glLightfv pname",
+            Box::new(move || unsafe { glLightfv(GL_LIGHT0, GL_SHININESS, v.as_ptr()) }),
+        ),
+        (
+            "glLightf vector pname",
+            Box::new(|| glLightf(GL_LIGHT0, GL_DIFFUSE, 0.0)),
+        ),
+        (
+            "glMaterialfv face",
+            Box::new(move || unsafe { glMaterialfv(BAD, GL_DIFFUSE, v.as_ptr()) }),
+        ),
+        (
+            "glMaterialfv pname",
+            Box::new(move || unsafe { glMaterialfv(GL_FRONT, GL_POSITION, v.as_ptr()) }),
+        ),
+        (
+            "glMaterialf vector pname",
+            Box::new(|| glMaterialf(GL_FRONT, GL_DIFFUSE, 0.0)),
+        ),
         ("glBegin", Box::new(|| glBegin(BAD))),
-        ("glBegin(GL_POLYGON + 1)", Box::new(|| glBegin(GL_POLYGON + 1))),
+        (
+            "glBegin(GL_POLYGON + 1)",
+            Box::new(|| glBegin(GL_POLYGON + 1)),
+        ),
         ("glHint target", Box::new(|| glHint(BAD, GL_NICEST))),
         ("glHint mode", Box::new(|| glHint(GL_FOG_HINT, BAD))),
         ("glPixelStorei", Box::new(|| glPixelStorei(BAD, 1))),
-        ("glGetString", Box::new(|| assert!(glGetString(BAD).is_null()))),
-        ("glGetFloatv", Box::new(|| {
-            let mut f = [7.0f32; 16];
-            // SAFETY: 16 floats.
-            unsafe { glGetFloatv(BAD, f.as_mut_ptr()) };
-            assert_eq!(f, [7.0; 16], "nothing written");
-        })),
-        ("glGetLightfv", Box::new(|| {
-            let mut f = [7.0f32; 4];
-            // SAFETY: 4 floats.
-            unsafe { glGetLightfv(GL_LIGHT0, BAD, f.as_mut_ptr()) };
-            assert_eq!(f, [7.0; 4], "nothing written");
-        })),
-        ("glGetMaterialfv(GL_FRONT_AND_BACK)", Box::new(|| {
-            let mut f = [7.0f32; 4];
-            // SAFETY: 4 floats.
-            unsafe { glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, f.as_mut_ptr()) };
-            assert_eq!(f, [7.0; 4], "nothing written");
-        })),
-        ("glReadPixels format", Box::new(|| {
-            let mut b = [7u8; 64];
-            // SAFETY: 64 bytes, more than one pixel of any format.
-            unsafe { glReadPixels(0, 0, 1, 1, BAD, GL_UNSIGNED_BYTE, b.as_mut_ptr() as *mut GLvoid) };
-            assert_eq!(b, [7; 64], "nothing written");
-        })),
-        ("glReadPixels type", Box::new(|| {
-            let mut b = [7u8; 64];
-            // SAFETY: as above.
-            unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, BAD, b.as_mut_ptr() as *mut GLvoid) };
-            assert_eq!(b, [7; 64], "nothing written");
-        })),
-        ("glClipPlane(GL_CLIP_PLANE0 + 6)", Box::new(|| {
-            let p = [1.0f64; 4];
-            // SAFETY: 4 doubles.
-            unsafe { glClipPlane(GL_CLIP_PLANE0 + 6, p.as_ptr()) };
-        })),
+        (
+            "glGetString",
+            Box::new(|| assert!(glGetString(BAD).is_null())),
+        ),
+        (
+            "glGetFloatv",
+            Box::new(|| {
+                let mut f = [7.0f32; 16];
+                // SAFETY: 16 floats.
+                unsafe { glGetFloatv(BAD, f.as_mut_ptr()) };
+                assert_eq!(f, [7.0; 16], "nothing written");
+            }),
+        ),
+        (
+            "glGetLightfv",
+            Box::new(|| {
+                let mut f = [7.0f32; 4];
+                // SAFETY: 4 floats.
+                unsafe { glGetLightfv(GL_LIGHT0, BAD, f.as_mut_ptr()) };
+                assert_eq!(f, [7.0; 4], "nothing written");
+            }),
+        ),
+        (
+            "glGetMaterialfv(GL_FRONT_AND_BACK)",
+            Box::new(|| {
+                let mut f = [7.0f32; 4];
+                // SAFETY: 4 floats.
+                unsafe { glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, f.as_mut_ptr()) };
+                assert_eq!(f, [7.0; 4], "nothing written");
+            }),
+        ),
+        (
+            "glReadPixels format",
+            Box::new(|| {
+                let mut b = [7u8; 64];
+                // SAFETY: 64 bytes, more than one pixel of any format.
+                unsafe {
+                    glReadPixels(
+                        0,
+                        0,
+                        1,
+                        1,
+                        BAD,
+                        GL_UNSIGNED_BYTE,
+                        b.as_mut_ptr() as *mut GLvoid,
+                    )
+                };
+                assert_eq!(b, [7; 64], "nothing written");
+            }),
+        ),
+        (
+            "glReadPixels type",
+            Box::new(|| {
+                let mut b = [7u8; 64];
+                // SAFETY: as above.
+                unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, BAD, b.as_mut_ptr() as *mut GLvoid) };
+                assert_eq!(b, [7; 64], "nothing written");
+            }),
+        ),
+        (
+            "glClipPlane(GL_CLIP_PLANE0 + 6)",
+            Box::new(|| {
+                let p = [1.0f64; 4];
+                // SAFETY: 4 doubles.
+                unsafe { glClipPlane(GL_CLIP_PLANE0 + 6, p.as_ptr()) };
+            }),
+        ),
     ];
     for (name, call) in &calls {
         call();
@@ -302,11 +427,23 @@ fn commands_not_allowed_between_begin_and_end_are_invalid_operation() {
     let calls: Vec<(&str, Box<dyn Fn()>)> = vec![
         ("glEnable", Box::new(|| glEnable(GL_LIGHTING))),
         ("glDisable", Box::new(|| glDisable(GL_DITHER))),
-        ("glIsEnabled", Box::new(|| assert_eq!(glIsEnabled(GL_DITHER), 0))),
+        (
+            "glIsEnabled",
+            Box::new(|| assert_eq!(glIsEnabled(GL_DITHER), 0)),
+        ),
         // SAFETY: v holds four floats.
-        ("glLightfv", Box::new(move || unsafe { glLightfv(GL_LIGHT0, GL_DIFFUSE, v.as_ptr()) })),
-        ("glLightModeli", Box::new(|| glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1))),
-        ("glColorMaterial", Box::new(|| glColorMaterial(GL_FRONT, GL_EMISSION))),
+        (
+            "glLightfv",
+            Box::new(move || unsafe { glLightfv(GL_LIGHT0, GL_DIFFUSE, v.as_ptr()) }),
+        ),
+        (
+            "glLightModeli",
+            Box::new(|| glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1)),
+        ),
+        (
+            "glColorMaterial",
+            Box::new(|| glColorMaterial(GL_FRONT, GL_EMISSION)),
+        ),
         ("glShadeModel", Box::new(|| glShadeModel(GL_FLAT))),
         ("glMatrixMode", Box::new(|| glMatrixMode(GL_PROJECTION))),
         ("glLoadIdentity", Box::new(|| glLoadIdentity())),
@@ -314,33 +451,57 @@ fn commands_not_allowed_between_begin_and_end_are_invalid_operation() {
         ("glPopMatrix", Box::new(|| glPopMatrix())),
         ("glTranslatef", Box::new(|| glTranslatef(1.0, 0.0, 0.0))),
         ("glRotatef", Box::new(|| glRotatef(90.0, 0.0, 0.0, 1.0))),
-        ("glOrtho", Box::new(|| glOrtho(-2.0, 2.0, -2.0, 2.0, -1.0, 1.0))),
+        (
+            "glOrtho",
+            Box::new(|| glOrtho(-2.0, 2.0, -2.0, 2.0, -1.0, 1.0)),
+        ),
         ("glViewport", Box::new(|| glViewport(0, 0, 1, 1))),
         ("glDepthRange", Box::new(|| glDepthRange(0.5, 0.5))),
-        ("glClearColor", Box::new(|| glClearColor(1.0, 1.0, 1.0, 1.0))),
+        (
+            "glClearColor",
+            Box::new(|| glClearColor(1.0, 1.0, 1.0, 1.0)),
+        ),
         ("glClear", Box::new(|| glClear(GL_COLOR_BUFFER_BIT))),
         ("glPointSize", Box::new(|| glPointSize(4.0))),
-        ("glPolygonMode", Box::new(|| glPolygonMode(GL_FRONT_AND_BACK, GL_LINE))),
+        (
+            "glPolygonMode",
+            Box::new(|| glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)),
+        ),
         ("glCullFace", Box::new(|| glCullFace(GL_FRONT))),
         ("glDepthFunc", Box::new(|| glDepthFunc(GL_LESS))),
         ("glColorMask", Box::new(|| glColorMask(0, 0, 0, 0))),
         ("glHint", Box::new(|| glHint(GL_FOG_HINT, GL_NICEST))),
-        ("glPixelStorei", Box::new(|| glPixelStorei(GL_PACK_ALIGNMENT, 1))),
+        (
+            "glPixelStorei",
+            Box::new(|| glPixelStorei(GL_PACK_ALIGNMENT, 1)),
+        ),
         ("glBegin", Box::new(|| glBegin(GL_POINTS))),
         ("glFlush", Box::new(|| glFlush())),
         ("glFinish", Box::new(|| glFinish())),
-        ("glGetString", Box::new(|| assert!(glGetString(GL_VENDOR).is_null()))),
-        ("glGetFloatv", Box::new(|| {
-            let mut f = [7.0f32; 16];
-            // SAFETY: 16 floats.
-            unsafe { glGetFloatv(GL_CURRENT_COLOR, f.as_mut_ptr()) };
-            assert_eq!(f, [7.0; 16], "nothing written");
-        })),
-        ("glReadPixels", Box::new(move || {
-            // SAFETY: 16 bytes hold one RGBA pixel.
-            unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pxp as *mut GLvoid) };
-        })),
-        ("glGetError", Box::new(|| assert_eq!(glGetError(), GL_NO_ERROR))),
+        (
+            "glGetString",
+            Box::new(|| assert!(glGetString(GL_VENDOR).is_null())),
+        ),
+        (
+            "glGetFloatv",
+            Box::new(|| {
+                let mut f = [7.0f32; 16];
+                // SAFETY: 16 floats.
+                unsafe { glGetFloatv(GL_CURRENT_COLOR, f.as_mut_ptr()) };
+                assert_eq!(f, [7.0; 16], "nothing written");
+            }),
+        ),
+        (
+            "glReadPixels",
+            Box::new(move || {
+                // SAFETY: 16 bytes hold one RGBA pixel.
+                unsafe { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pxp as *mut GLvoid) };
+            }),
+        ),
+        (
+            "glGetError",
+            Box::new(|| assert_eq!(glGetError(), GL_NO_ERROR)),
+        ),
     ];
     glClear(GL_COLOR_BUFFER_BIT);
     let reference = t.finish();
@@ -353,7 +514,11 @@ fn commands_not_allowed_between_begin_and_end_are_invalid_operation() {
         call();
         glVertex2f(-1.0, 1.0);
         glEnd();
-        assert_eq!(errors(), vec![GL_INVALID_OPERATION], "{name} between glBegin and glEnd");
+        assert_eq!(
+            errors(),
+            vec![GL_INVALID_OPERATION],
+            "{name} between glBegin and glEnd"
+        );
         // The state is unchanged and the triangle was drawn as if the call had not been made.
         assert_eq!(get_ints(GL_MATRIX_MODE)[0], GL_MODELVIEW as i32, "{name}");
         assert_eq!(get_ints(GL_MODELVIEW_STACK_DEPTH)[0], 1, "{name}");
@@ -361,7 +526,11 @@ fn commands_not_allowed_between_begin_and_end_are_invalid_operation() {
         assert_eq!(get_ints(GL_SHADE_MODEL)[0], GL_SMOOTH as i32, "{name}");
         assert_eq!(glIsEnabled(GL_LIGHTING), 0, "{name}");
         assert_eq!(get_light(GL_LIGHT0, GL_DIFFUSE), [1.0; 4], "{name}");
-        assert_eq!(get_floats(GL_COLOR_CLEAR_VALUE)[..4], [0.2, 0.0, 0.3, 1.0], "{name}");
+        assert_eq!(
+            get_floats(GL_COLOR_CLEAR_VALUE)[..4],
+            [0.2, 0.0, 0.3, 1.0],
+            "{name}"
+        );
         let img = t.finish();
         assert_eq!(img.rgb(4, 16), [255, 255, 255], "{name}: triangle drawn");
         assert!(img.is_bg(28, 16), "{name}: right half untouched");
@@ -428,7 +597,15 @@ fn calls_without_a_current_context_do_nothing() {
     // SAFETY: the buffers are large enough for the answers; nothing should be written at all.
     unsafe {
         glGetFloatv(GL_MODELVIEW_MATRIX, f.as_mut_ptr());
-        glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, px.as_mut_ptr() as *mut GLvoid);
+        glReadPixels(
+            0,
+            0,
+            8,
+            8,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr() as *mut GLvoid,
+        );
         let mut v = 7;
         OSMesaGetIntegerv(OSMESA_WIDTH, &mut v);
         assert_eq!(v, 7);
@@ -441,7 +618,11 @@ fn calls_without_a_current_context_do_nothing() {
     glFlush();
     assert_eq!(f, [7.0; 16]);
     assert!(px.iter().all(|&b| b == 7));
-    assert_eq!(t.image(), before, "the client buffer was written with no context current");
+    assert_eq!(
+        t.image(),
+        before,
+        "the client buffer was written with no context current"
+    );
     // Bound again: none of those calls had any effect.
     t.make_current();
     assert_eq!(errors(), vec![]);
@@ -459,7 +640,10 @@ fn destroying_the_current_context_leaves_no_context_current() {
     let mut buf = vec![0u8; 4 * 4 * 4];
     // SAFETY: ctx is live; the buffer holds 4 x 4 RGBA pixels and outlives the binding.
     unsafe {
-        assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr() as *mut GLvoid, GL_UNSIGNED_BYTE, 4, 4), GL_TRUE);
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, buf.as_mut_ptr() as *mut GLvoid, GL_UNSIGNED_BYTE, 4, 4),
+            GL_TRUE
+        );
         OSMesaDestroyContext(ctx);
     }
     assert!(OSMesaGetCurrentContext().is_null());
@@ -468,4 +652,77 @@ fn destroying_the_current_context_leaves_no_context_current() {
     glFinish();
     assert_eq!(glGetError(), GL_NO_ERROR);
     assert!(buf.iter().all(|&b| b == 0));
+}
+
+// ---- OSMesa row length ----
+
+#[test]
+#[ignore = "ffi bug (found by fuzzing): OSMESA_ROW_LENGTH below the width makes the copy-out in \
+            src/ffi/osmesa.rs (OsContext::copy_out) slice past row_length * height and panic; \
+            glFinish then delivers nothing. Fix: the written extent is ((h - 1) * row_length + w) \
+            pixels, as Mesa writes it"]
+fn osmesa_row_length_below_the_width_overlaps_rows_like_mesa() {
+    let _s = serial();
+    let t = Target::new(8, 4);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 4);
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    let ((), panics) = count_panics(|| glFinish());
+    assert_eq!(panics, 0, "glFinish panicked inside the library");
+    assert_eq!(errors(), vec![]);
+    // Mesa writes row y at y * row_length, 8 pixels each: pixels 0..20 red, the rest untouched.
+    let img = t.image();
+    for (i, p) in img.px.iter().enumerate() {
+        let want = if i < 3 * 4 + 8 {
+            [255, 0, 0, 255]
+        } else {
+            [GUARD_FILL; 4]
+        };
+        assert_eq!(*p, want, "pixel {i}");
+    }
+}
+
+// ---- glReadPixels at the end of the int range ----
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "ffi bug (found by fuzzing): src/ffi/gl/pixels.rs glReadPixels computes x + i and \
+              y + j in i32, which overflows for x or y near i32::MAX: debug builds panic and the \
+              call is dropped. Fix: compute the window position in i64 (or clip the rectangle to \
+              the framebuffer first)"
+)]
+fn read_pixels_near_the_end_of_the_int_range_reads_nothing_and_does_not_overflow() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    let mut px = [7u8; 4 * 16];
+    let ((), panics) = count_panics(|| {
+        // SAFETY: 16 RGBA pixels fit the 4 x 4 read.
+        unsafe {
+            glReadPixels(
+                i32::MAX - 1,
+                0,
+                4,
+                4,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                px.as_mut_ptr() as *mut GLvoid,
+            );
+            glReadPixels(
+                0,
+                i32::MAX - 2,
+                4,
+                4,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                px.as_mut_ptr() as *mut GLvoid,
+            );
+        }
+    });
+    assert_eq!(panics, 0, "glReadPixels panicked inside the library");
+    assert_eq!(errors(), vec![]);
+    assert!(
+        px.iter().all(|&b| b == 7),
+        "pixels outside the window were written"
+    );
 }

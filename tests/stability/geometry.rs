@@ -37,9 +37,15 @@ fn assert_region(img: &Image, distance: impl Fn(f32, f32) -> f32, margin: f32, w
         let d = distance(u, v);
         let covered = p[..3] != BG;
         if d > margin {
-            assert!(covered, "{what}: pixel ({x}, {y}) inside the region is not covered");
+            assert!(
+                covered,
+                "{what}: pixel ({x}, {y}) inside the region is not covered"
+            );
         } else if d < -margin {
-            assert!(!covered, "{what}: pixel ({x}, {y}) outside the region is covered: {p:?}");
+            assert!(
+                !covered,
+                "{what}: pixel ({x}, {y}) outside the region is covered: {p:?}"
+            );
         }
     }
 }
@@ -113,7 +119,12 @@ fn rotated_flattening_modelview_uses_an_identity_normal_matrix() {
         })
     };
     let (plain, singular) = (draw(false), draw(true));
-    assert_rgb(singular.rgb(32, 32), plain.rgb(32, 32), 1, "normal matrix of a singular modelview");
+    assert_rgb(
+        singular.rgb(32, 32),
+        plain.rgb(32, 32),
+        1,
+        "normal matrix of a singular modelview",
+    );
 }
 
 // ---- vertices with w near 0, behind the eye, far away ----
@@ -124,7 +135,11 @@ fn vertex_with_w_near_zero_reaches_to_infinity_without_garbage() {
     for w in [1e-30f32, -1e-30, f32::MIN_POSITIVE, 1e-45] {
         let img = render_flat(64, || {
             glBegin(GL_TRIANGLES);
-            tri([0.1, 0.1, 0.0, w], [1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]);
+            tri(
+                [0.1, 0.1, 0.0, w],
+                [1.0, 0.0, 0.0, 1.0],
+                [0.0, 1.0, 0.0, 1.0],
+            );
             glEnd();
         });
         img.assert_only(&[YELLOW], 0, "w near 0");
@@ -147,10 +162,20 @@ fn colour_towards_a_vertex_with_w_near_zero_is_accurate() {
             // A constant colour must stay constant, however the triangle is interpolated.
             glColor3f(0.5, 0.25, 0.75);
             glBegin(GL_TRIANGLES);
-            tri([0.1, 0.1, 0.0, w], [1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]);
+            tri(
+                [0.1, 0.1, 0.0, w],
+                [1.0, 0.0, 0.0, 1.0],
+                [0.0, 1.0, 0.0, 1.0],
+            );
             glEnd();
         });
-        assert_uniform(&img, [128, 64, 191], 1, 400, &format!("constant colour, w = {w:e}"));
+        assert_uniform(
+            &img,
+            [128, 64, 191],
+            1,
+            400,
+            &format!("constant colour, w = {w:e}"),
+        );
     }
 }
 
@@ -177,13 +202,25 @@ fn triangle_with_all_w_negative_is_outside_the_view_volume() {
     let _s = serial();
     let img = render_flat(64, || {
         glBegin(GL_TRIANGLES);
-        tri([0.2, 0.2, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]);
-        tri([-0.2, -0.2, 0.0, -1.0], [-1.0, 0.0, 0.0, -1.0], [0.0, -1.0, 0.0, -1.0]);
+        tri(
+            [0.2, 0.2, 0.0, 1.0],
+            [1.0, 0.0, 0.0, 1.0],
+            [0.0, 1.0, 0.0, 1.0],
+        );
+        tri(
+            [-0.2, -0.2, 0.0, -1.0],
+            [-1.0, 0.0, 0.0, -1.0],
+            [0.0, -1.0, 0.0, -1.0],
+        );
         glEnd();
     });
     let only_positive = render_flat(64, || {
         glBegin(GL_TRIANGLES);
-        tri([0.2, 0.2, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]);
+        tri(
+            [0.2, 0.2, 0.0, 1.0],
+            [1.0, 0.0, 0.0, 1.0],
+            [0.0, 1.0, 0.0, 1.0],
+        );
         glEnd();
     });
     // -w <= x <= w is empty for w < 0 (section 2.12): the second triangle is not drawn.
@@ -209,8 +246,18 @@ fn geometry_behind_the_eye_is_cut_at_the_near_plane() {
     let behind = draw(&[[-1.0, -1.0, 1.0], [1.0, -1.0, 1.0], [0.0, 1.0, 2.0]]);
     assert_eq!(behind.count_non_bg(), 0);
     // From 2 in front of the eye to 2 behind it, against the same quad cut by hand at z = -0.5.
-    let through = draw(&[[-0.4, -0.6, -2.0], [0.4, -0.6, -2.0], [0.4, -0.6, 2.0], [-0.4, -0.6, 2.0]]);
-    let by_hand = draw(&[[-0.4, -0.6, -2.0], [0.4, -0.6, -2.0], [0.4, -0.6, -0.5], [-0.4, -0.6, -0.5]]);
+    let through = draw(&[
+        [-0.4, -0.6, -2.0],
+        [0.4, -0.6, -2.0],
+        [0.4, -0.6, 2.0],
+        [-0.4, -0.6, 2.0],
+    ]);
+    let by_hand = draw(&[
+        [-0.4, -0.6, -2.0],
+        [0.4, -0.6, -2.0],
+        [0.4, -0.6, -0.5],
+        [-0.4, -0.6, -0.5],
+    ]);
     through.assert_only(&[YELLOW], 0, "clipped at the near plane");
     let differ = through
         .px
@@ -219,7 +266,10 @@ fn geometry_behind_the_eye_is_cut_at_the_near_plane() {
         .filter(|(a, b)| a != b)
         .count();
     assert!(by_hand.count_non_bg() > 300);
-    assert!(differ <= 64, "{differ} pixels differ from the hand-clipped quad");
+    assert!(
+        differ <= 64,
+        "{differ} pixels differ from the hand-clipped quad"
+    );
 }
 
 #[test]
@@ -266,7 +316,11 @@ fn triangle_with_every_vertex_near_1e30_leaves_only_its_colour() {
 #[test]
 fn nan_and_inf_vertices_drop_only_their_primitives() {
     let _s = serial();
-    let good = [[-1.0, -1.0, 0.0, 1.0], [0.0, -1.0, 0.0, 1.0], [-1.0, 0.0, 0.0, 1.0]];
+    let good = [
+        [-1.0, -1.0, 0.0, 1.0],
+        [0.0, -1.0, 0.0, 1.0],
+        [-1.0, 0.0, 0.0, 1.0],
+    ];
     let reference = render_flat(64, || {
         glBegin(GL_TRIANGLES);
         tri(good[0], good[1], good[2]);
@@ -318,7 +372,10 @@ fn nan_vertex_in_a_strip_drops_the_three_triangles_that_use_it() {
     for (x, y, p) in holed.pixels() {
         let (u, _) = ndc(64, x, y);
         if p[..3] != BG {
-            assert!(u < -0.45 || u > -0.05, "pixel ({x}, {y}) at x = {u} belongs to a dropped triangle");
+            assert!(
+                u < -0.45 || u > -0.05,
+                "pixel ({x}, {y}) at x = {u} belongs to a dropped triangle"
+            );
             assert_eq!(p, whole.at(x, y));
         }
     }
@@ -354,7 +411,13 @@ fn nan_colour_and_normal_do_not_reach_the_image() {
         glNormal3f(f32::INFINITY, 0.0, 1.0);
         quad(-1.0, -1.0, 1.0, 1.0, 0.0);
     });
-    assert_uniform(&img, rgb8(ambient_only_colour()), 1, 64 * 64, "infinite normal, normalized to zero");
+    assert_uniform(
+        &img,
+        rgb8(ambient_only_colour()),
+        1,
+        64 * 64,
+        "infinite normal, normalized to zero",
+    );
 }
 
 // ---- slivers and zero-area triangles ----
@@ -385,11 +448,27 @@ fn zero_area_triangles_draw_nothing() {
     let _s = serial();
     let img = render_flat(64, || {
         glBegin(GL_TRIANGLES);
-        tri([0.1, 0.1, 0.0, 1.0], [0.1, 0.1, 0.0, 1.0], [0.1, 0.1, 0.0, 1.0]);
-        tri([-0.9, -0.9, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0], [0.9, 0.9, 0.0, 1.0]);
-        tri([-0.9, 0.3, 0.0, 1.0], [0.9, 0.3, 0.0, 1.0], [-0.9, 0.3, 0.0, 1.0]);
+        tri(
+            [0.1, 0.1, 0.0, 1.0],
+            [0.1, 0.1, 0.0, 1.0],
+            [0.1, 0.1, 0.0, 1.0],
+        );
+        tri(
+            [-0.9, -0.9, 0.0, 1.0],
+            [0.0, 0.0, 0.0, 1.0],
+            [0.9, 0.9, 0.0, 1.0],
+        );
+        tri(
+            [-0.9, 0.3, 0.0, 1.0],
+            [0.9, 0.3, 0.0, 1.0],
+            [-0.9, 0.3, 0.0, 1.0],
+        );
         // Collinear in window space only after projection (w scales along the line).
-        tri([-0.5, 0.5, 0.0, 1.0], [0.5, -0.5, 0.0, 1.0], [0.5, -0.5, 0.0, 2.0]);
+        tri(
+            [-0.5, 0.5, 0.0, 1.0],
+            [0.5, -0.5, 0.0, 1.0],
+            [0.5, -0.5, 0.0, 2.0],
+        );
         glEnd();
         glBegin(GL_QUADS);
         for v in [[-0.7, -0.2], [0.7, -0.2], [0.2, -0.2], [-0.1, -0.2]] {
@@ -508,7 +587,10 @@ fn maximum_viewport_renders_a_16384_pixel_wide_row_exactly() {
     for x in 0..16384 {
         let p = img.rgb(x, 0);
         let want = unorm8((x as f32 + 0.5) / 16384.0);
-        assert!(p[0].abs_diff(want) <= 1 && p[1] == 0 && p[2] == 0, "pixel {x} = {p:?}, want red {want}");
+        assert!(
+            p[0].abs_diff(want) <= 1 && p[1] == 0 && p[2] == 0,
+            "pixel {x} = {p:?}, want red {want}"
+        );
         assert!(p[0] >= last, "red ramp not monotonic at {x}");
         last = p[0];
     }
@@ -528,19 +610,35 @@ fn oversized_viewport_is_clamped_and_oversized_buffer_refused() {
     // A buffer wider than OSMESA_MAX_WIDTH is refused and the old binding stays.
     let mut big = vec![0u8; 16385 * 4];
     // SAFETY: the buffer holds 16385 x 1 RGBA pixels.
-    let ok = unsafe { OSMesaMakeCurrent(t.ctx, big.as_mut_ptr() as *mut GLvoid, GL_UNSIGNED_BYTE, 16385, 1) };
+    let ok = unsafe {
+        OSMesaMakeCurrent(
+            t.ctx,
+            big.as_mut_ptr() as *mut GLvoid,
+            GL_UNSIGNED_BYTE,
+            16385,
+            1,
+        )
+    };
     assert_eq!(ok, GL_FALSE);
     assert_eq!(OSMesaGetCurrentContext(), t.ctx);
     glClearColor(1.0, 1.0, 1.0, 1.0);
     glClear(GL_COLOR_BUFFER_BIT);
     assert_eq!(t.finish().rgb(3, 3), [255, 255, 255]);
-    assert!(big.iter().all(|&b| b == 0), "the refused buffer was written");
+    assert!(
+        big.iter().all(|&b| b == 0),
+        "the refused buffer was written"
+    );
 }
 
 #[test]
 fn viewport_far_outside_the_buffer_draws_nothing() {
     let _s = serial();
-    for (x, y) in [(i32::MAX, 0), (i32::MIN, i32::MIN), (0, i32::MAX - 3), (-20000, 5)] {
+    for (x, y) in [
+        (i32::MAX, 0),
+        (i32::MIN, i32::MIN),
+        (0, i32::MAX - 3),
+        (-20000, 5),
+    ] {
         let t = Target::new(16, 16);
         ortho2d();
         glViewport(x, y, 16384, 16384);
@@ -560,10 +658,46 @@ fn viewport_far_outside_the_buffer_draws_nothing() {
         glEnd();
         assert_eq!(errors(), vec![]);
         let img = t.finish();
-        let expect_empty = x > 16 || y > 16 || x.saturating_add(16384) < 0 || y.saturating_add(16384) < 0;
+        let expect_empty =
+            x > 16 || y > 16 || x.saturating_add(16384) < 0 || y.saturating_add(16384) < 0;
         if expect_empty {
             assert_eq!(img.count_non_bg(), 0, "viewport at ({x}, {y})");
         }
         img.assert_only(&[YELLOW], 0, "far viewport");
     }
+}
+
+// ---- glBitmap far outside the window ----
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "core bug (found by fuzzing): src/core/rasterpos.rs Context::bitmap computes pixel \
+              positions as i32 (x0 + i) from a window position that saturates at i32::MAX, which \
+              overflows: debug builds panic and the glBitmap (and its raster move) is dropped. \
+              Fix: skip rows/columns outside the window in i64 or clamp x0/y0 first"
+)]
+fn bitmap_far_outside_the_window_does_not_overflow() {
+    let _s = serial();
+    let t = Target::new(16, 16);
+    ortho2d();
+    glRasterPos2f(0.0, 0.0);
+    let bits = [0xFFu8; 8 * 4];
+    let ((), panics) = count_panics(|| {
+        // SAFETY: 8 rows of 4 bytes hold the 32 x 8 bitmap at the default unpack alignment.
+        unsafe { glBitmap(32, 8, -1e30, 1e30, 3.0, 2.0, bits.as_ptr()) };
+    });
+    assert_eq!(panics, 0, "glBitmap panicked inside the library");
+    assert_eq!(errors(), vec![]);
+    let pos = get_floats(0x0B07); // GL_CURRENT_RASTER_POSITION
+    assert_eq!(
+        pos[..2],
+        [8.0 + 3.0, 8.0 + 2.0],
+        "the raster position moved by (xmove, ymove)"
+    );
+    assert_eq!(
+        t.finish().count_non_bg(),
+        0,
+        "nothing drawn: the bitmap lies far outside"
+    );
 }

@@ -57,7 +57,13 @@ fn zero_normal_with_normalize_stays_zero_and_gives_emission_and_ambient_only() {
         glNormal3f(0.0, 0.0, 0.0);
         quad(-0.25, -0.25, 0.25, 0.25, 0.0);
     });
-    assert_uniform(&img, rgb8(ambient_only_colour()), 1, 64 * 64, "zero normal, GL_NORMALIZE");
+    assert_uniform(
+        &img,
+        rgb8(ambient_only_colour()),
+        1,
+        64 * 64,
+        "zero normal, GL_NORMALIZE",
+    );
 }
 
 #[test]
@@ -70,7 +76,13 @@ fn zero_normal_with_rescale_normal_gives_emission_and_ambient_only() {
         glNormal3f(0.0, 0.0, 0.0);
         quad(-0.25, -0.25, 0.25, 0.25, 0.0);
     });
-    assert_uniform(&img, rgb8(ambient_only_colour()), 1, 64 * 64, "zero normal, GL_RESCALE_NORMAL");
+    assert_uniform(
+        &img,
+        rgb8(ambient_only_colour()),
+        1,
+        64 * 64,
+        "zero normal, GL_RESCALE_NORMAL",
+    );
 }
 
 #[test]
@@ -101,7 +113,13 @@ fn sphere_with_some_zero_normals_under_normalize_has_no_garbage_pixels() {
             glEnd();
         }
     });
-    assert_between(&img, rgb8(base_colour()), brightest(), 1, "sphere with zero normals");
+    assert_between(
+        &img,
+        rgb8(base_colour()),
+        brightest(),
+        1,
+        "sphere with zero normals",
+    );
     assert!(img.count_non_bg() > 2000);
 }
 
@@ -130,7 +148,13 @@ fn light_exactly_at_a_vertex_gives_that_vertex_its_ambient_term_only() {
         glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 1.0); // d = 0: attenuation 1/(1 + 0)
         apex_fan();
     });
-    assert_uniform(&img, rgb8(ambient_only_colour()), 1, 64 * 64, "light at the provoking vertex");
+    assert_uniform(
+        &img,
+        rgb8(ambient_only_colour()),
+        1,
+        64 * 64,
+        "light at the provoking vertex",
+    );
 }
 
 #[test]
@@ -163,7 +187,13 @@ fn spotlight_exactly_at_a_vertex_contributes_nothing_there() {
         apex_fan();
     });
     // No direction to the light: outside every cone, so not even the light's ambient (Mesa agrees).
-    assert_uniform(&img, rgb8(base_colour()), 1, 64 * 64, "spotlight at the vertex");
+    assert_uniform(
+        &img,
+        rgb8(base_colour()),
+        1,
+        64 * 64,
+        "spotlight at the vertex",
+    );
 }
 
 // ---- attenuation ----
@@ -201,7 +231,13 @@ fn zero_constant_attenuation_with_the_light_at_a_vertex_saturates_without_nan() 
     });
     // d = 0: 1/0 again; the light's ambient term (all channels but blue non-zero) saturates.
     let b = rgb8(base_colour());
-    assert_uniform(&img, [255, 255, b[2]], 1, 64 * 64, "light at the vertex, 1/d^2");
+    assert_uniform(
+        &img,
+        [255, 255, b[2]],
+        1,
+        64 * 64,
+        "light at the vertex, 1/d^2",
+    );
 }
 
 // ---- shininess ----
@@ -212,7 +248,11 @@ fn n_dot_h_zero(shininess: f32) -> Image {
     render_lit(|| {
         lightv(GL_LIGHT0, GL_POSITION, [1.0, 0.0, 0.0, 0.0]);
         glMaterialf(GL_FRONT, GL_SHININESS, shininess);
-        glNormal3f(std::f32::consts::FRAC_1_SQRT_2, 0.0, -std::f32::consts::FRAC_1_SQRT_2);
+        glNormal3f(
+            std::f32::consts::FRAC_1_SQRT_2,
+            0.0,
+            -std::f32::consts::FRAC_1_SQRT_2,
+        );
         full_quad();
     })
 }
@@ -234,7 +274,13 @@ fn shininess_zero_with_n_dot_h_zero_gives_full_specular() {
 #[test]
 fn shininess_128_with_n_dot_h_zero_gives_no_specular() {
     let _s = serial();
-    assert_uniform(&n_dot_h_zero(128.0), rgb8(diffuse_45()), 1, 64 * 64, "0^128");
+    assert_uniform(
+        &n_dot_h_zero(128.0),
+        rgb8(diffuse_45()),
+        1,
+        64 * 64,
+        "0^128",
+    );
 }
 
 #[test]
@@ -254,13 +300,23 @@ fn shininess_128_highlight_is_finite_and_peaks_where_n_equals_h() {
     // Light and eye on the axis: N = H at the centre vertex only, so the four pixels
     // around it are the brightest; the corners get nothing.
     let sum = |p: [u8; 3]| p.iter().map(|&c| c as u32).sum::<u32>();
-    let peak = img.pixels().map(|(_, _, p)| sum([p[0], p[1], p[2]])).max().unwrap();
+    let peak = img
+        .pixels()
+        .map(|(_, _, p)| sum([p[0], p[1], p[2]]))
+        .max()
+        .unwrap();
     let centre: Vec<u32> = [(31, 31), (32, 31), (31, 32), (32, 32)]
         .iter()
         .map(|&(x, y)| sum(img.rgb(x, y)))
         .collect();
-    assert!(centre.contains(&peak), "peak {peak} not at the centre {centre:?}");
-    assert!(centre.iter().all(|&s| s >= 3 * 240), "highlight centre too dim: {centre:?}");
+    assert!(
+        centre.contains(&peak),
+        "peak {peak} not at the centre {centre:?}"
+    );
+    assert!(
+        centre.iter().all(|&s| s >= 3 * 240),
+        "highlight centre too dim: {centre:?}"
+    );
     assert_rgb(img.rgb(0, 0), a, 1, "far from the highlight");
 }
 
@@ -283,7 +339,13 @@ const DOWN: [f32; 4] = [0.0, 0.0, -1.0, 0.0];
 fn spot_cutoff_0_lights_nothing_even_on_its_axis() {
     let _s = serial();
     // The cone test is strict (cos angle > cos cutoff), so a zero cone is empty.
-    assert_uniform(&spot_scene(0.0, 0.0, DOWN), rgb8(base_colour()), 1, 64 * 64, "cutoff 0");
+    assert_uniform(
+        &spot_scene(0.0, 0.0, DOWN),
+        rgb8(base_colour()),
+        1,
+        64 * 64,
+        "cutoff 0",
+    );
 }
 
 #[test]
@@ -291,7 +353,10 @@ fn spot_cutoff_90_lights_the_whole_half_space_like_no_spot() {
     let _s = serial();
     let spot = spot_scene(90.0, 0.0, DOWN);
     let plain = spot_scene(180.0, 0.0, DOWN);
-    assert_eq!(spot, plain, "every vertex is below the light: inside a 90 degree cone");
+    assert_eq!(
+        spot, plain,
+        "every vertex is below the light: inside a 90 degree cone"
+    );
     assert!(plain.rgb(32, 32)[0] > rgb8(ambient_only_colour())[0] + 50);
 }
 
@@ -305,7 +370,13 @@ fn spot_cutoff_90_leaves_vertices_level_with_the_light_dark() {
         grid(16, 0.0);
     });
     // Every vertex is exactly at 90 degrees (or at the light): on the cone, so outside it.
-    assert_uniform(&img, rgb8(base_colour()), 1, 64 * 64, "vertices on the 90 degree cone");
+    assert_uniform(
+        &img,
+        rgb8(base_colour()),
+        1,
+        64 * 64,
+        "vertices on the 90 degree cone",
+    );
 }
 
 #[test]
@@ -405,7 +476,13 @@ fn directional_light_of_zero_direction_gives_ambient_only() {
             lightv(GL_LIGHT0, GL_POSITION, [0.0, 0.0, 0.0, 0.0]);
             grid(8, 0.0);
         });
-        assert_uniform(&img, rgb8(ambient_only_colour()), 1, 64 * 64, "direction (0,0,0,0)");
+        assert_uniform(
+            &img,
+            rgb8(ambient_only_colour()),
+            1,
+            64 * 64,
+            "direction (0,0,0,0)",
+        );
     }
 }
 
@@ -417,7 +494,13 @@ fn directional_spotlight_of_zero_direction_lights_nothing() {
         glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0);
         grid(8, 0.0);
     });
-    assert_uniform(&img, rgb8(base_colour()), 1, 64 * 64, "zero direction, cutoff 45");
+    assert_uniform(
+        &img,
+        rgb8(base_colour()),
+        1,
+        64 * 64,
+        "zero direction, cutoff 45",
+    );
 }
 
 // ---- grazing light ----
@@ -453,7 +536,10 @@ fn grazing_light_does_not_flicker_between_neighbouring_frames() {
     for step in [1e-6, -1e-6, 2e-6] {
         let b = grazing_frame(step, 20.0);
         let d = a.max_diff(&b);
-        assert!(d <= 1, "rotating the light by {step} degrees changed a pixel by {d} levels");
+        assert!(
+            d <= 1,
+            "rotating the light by {step} degrees changed a pixel by {d} levels"
+        );
     }
     assert!(a.count_non_bg() > 4000);
     let base = rgb8(base_colour());

@@ -62,8 +62,15 @@ fn ten_million_vertices_in_one_begin_end_render_correctly() {
     let _s = serial();
     let (img, _, _) = ten_million_vertices();
     // A tiny triangle covers the pixel centres that fall in it: a sparse, uniform pattern.
-    let (_, _, lit) = img.pixels().find(|p| p.2[..3] != BG).expect("the triangles were drawn");
-    img.assert_only(&[[lit[0], lit[1], lit[2]]], 0, "ten million vertices: one lit colour");
+    let (_, _, lit) = img
+        .pixels()
+        .find(|p| p.2[..3] != BG)
+        .expect("the triangles were drawn");
+    img.assert_only(
+        &[[lit[0], lit[1], lit[2]]],
+        0,
+        "ten million vertices: one lit colour",
+    );
     let n = img.count_non_bg();
     assert!(n > 64 * 64 / 5 && n < 64 * 64, "{n} pixels covered");
     // The lit colour is the directional light's on the standard material.

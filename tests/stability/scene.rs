@@ -149,7 +149,10 @@ pub fn assert_rgb(got: [u8; 3], want: [u8; 3], tol: u8, what: &str) {
 pub fn assert_uniform(img: &Image, want: [u8; 3], tol: u8, min_covered: usize, what: &str) {
     img.assert_only(&[want], tol, what);
     let n = img.count_non_bg();
-    assert!(n >= min_covered, "{what}: only {n} pixels covered, expected at least {min_covered}");
+    assert!(
+        n >= min_covered,
+        "{what}: only {n} pixels covered, expected at least {min_covered}"
+    );
 }
 
 /// Panics unless every pixel is the background or lies channel-wise between `lo`
@@ -163,6 +166,9 @@ pub fn assert_between(img: &Image, lo: [u8; 3], hi: [u8; 3], tol: u8, what: &str
         let ok = (0..3).all(|c| {
             p[c] as i32 >= lo[c] as i32 - tol as i32 && p[c] as i32 <= hi[c] as i32 + tol as i32
         });
-        assert!(ok, "{what}: pixel ({x}, {y}) = {p:?} outside [{lo:?}, {hi:?}]");
+        assert!(
+            ok,
+            "{what}: pixel ({x}, {y}) = {p:?} outside [{lo:?}, {hi:?}]"
+        );
     }
 }

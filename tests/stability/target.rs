@@ -33,7 +33,13 @@ pub struct Image {
 
 impl std::fmt::Debug for Image {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Image {}x{} ({} non-background)", self.w, self.h, self.count_non_bg())
+        write!(
+            f,
+            "Image {}x{} ({} non-background)",
+            self.w,
+            self.h,
+            self.count_non_bg()
+        )
     }
 }
 
@@ -84,7 +90,10 @@ impl Image {
                 || allowed
                     .iter()
                     .any(|a| (0..3).all(|c| rgb[c].abs_diff(a[c]) <= tol));
-            assert!(ok, "{what}: pixel ({x}, {y}) = {p:?} is neither background nor one of {allowed:?}");
+            assert!(
+                ok,
+                "{what}: pixel ({x}, {y}) = {p:?} is neither background nor one of {allowed:?}"
+            );
         }
     }
 }
@@ -193,7 +202,8 @@ impl Drop for Target {
         }
         // SAFETY: ctx came from OSMesaCreateContextExt and is destroyed once, here.
         unsafe { OSMesaDestroyContext(self.ctx) };
-        let guards_ok = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.check_guards()));
+        let guards_ok =
+            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.check_guards()));
         // SAFETY: mem/len came from Box::into_raw of a boxed slice of len bytes; freed once.
         drop(unsafe { Box::from_raw(std::ptr::slice_from_raw_parts_mut(self.mem, self.len)) });
         if guards_ok.is_err() && !std::thread::panicking() {
@@ -252,4 +262,21 @@ pub fn get_material(face: GLenum, pname: GLenum) -> [f32; 4] {
     // SAFETY: material parameters have at most 4 values.
     unsafe { glGetMaterialfv(face, pname, v.as_mut_ptr()) };
     v
+}
+
+/// Runs `f` and counts the panics raised meanwhile, including ones the library
+/// catches at its C boundary (it reports those as "internal error" and ignores
+/// the call). Tests are serialized (see [`serial`]), so the hook sees only `f`.
+pub fn count_panics<R>(f: impl FnOnce() -> R) -> (R, usize) {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static PANICS: AtomicUsize = AtomicUsize::new(0);
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {
+        PANICS.fetch_add(1, Ordering::SeqCst);
+    }));
+    let before = PANICS.load(Ordering::SeqCst);
+    let r = f();
+    let n = PANICS.load(Ordering::SeqCst) - before;
+    std::panic::set_hook(previous);
+    (r, n)
 }

@@ -37,7 +37,11 @@ fn scene_b() {
     glVertex2f(0.0, 0.0);
     for i in 0..=64 {
         let a = std::f32::consts::TAU * i as f32 / 64.0;
-        glColor3f(0.5 + 0.5 * a.cos(), 0.5 + 0.5 * a.sin(), (i % 3) as f32 / 2.0);
+        glColor3f(
+            0.5 + 0.5 * a.cos(),
+            0.5 + 0.5 * a.sin(),
+            (i % 3) as f32 / 2.0,
+        );
         glVertex2f(0.9 * a.cos(), 0.9 * (2.0 * a).sin());
     }
     glEnd();
@@ -99,7 +103,10 @@ fn two_contexts_in_two_threads_render_as_they_do_alone() {
         .collect();
     for (k, h) in handles.into_iter().enumerate() {
         for (i, img) in h.join().expect("render thread panicked").iter().enumerate() {
-            assert_eq!(img, &alone[k], "scene {k}, frame {i} rendered beside the other thread");
+            assert_eq!(
+                img, &alone[k],
+                "scene {k}, frame {i} rendered beside the other thread"
+            );
         }
     }
 }

@@ -14,8 +14,7 @@ fn black() -> Vec4 {
 
 /// A material with every term zero, and one white light with every term zero.
 fn zero_state() -> LightingState {
-    let mut s = LightingState::default();
-    s.enabled = true;
+    let mut s = LightingState { enabled: true, ..Default::default() };
     s.model.ambient = black();
     s.materials.front = Material { ambient: black(), diffuse: black(), specular: black(), emission: black(), shininess: 0.0 };
     s.materials.back = s.materials.front;
@@ -321,8 +320,7 @@ impl Rng {
 }
 
 fn random_state(rng: &mut Rng) -> LightingState {
-    let mut s = LightingState::default();
-    s.enabled = true;
+    let mut s = LightingState { enabled: true, ..Default::default() };
     s.model = LightModel {
         ambient: rng.color(),
         local_viewer: rng.chance(0.5),

@@ -26,7 +26,11 @@ pub struct TexEnv {
 
 impl Default for TexEnv {
     fn default() -> Self {
-        TexEnv { mode: EnvMode::Modulate, color: Vec4::ZERO, lod_bias: 0.0 }
+        TexEnv {
+            mode: EnvMode::Modulate,
+            color: Vec4::ZERO,
+            lod_bias: 0.0,
+        }
     }
 }
 
@@ -37,7 +41,13 @@ impl Default for TexEnv {
 ///
 /// `GL_DECAL` with an alpha, luminance, luminance-alpha or intensity texture is
 /// undefined in the spec; like Mesa it passes the fragment colour through.
-pub fn tex_env(mode: EnvMode, base: BaseFormat, fragment: Vec4, tex: Vec4, env_color: Vec4) -> Vec4 {
+pub fn tex_env(
+    mode: EnvMode,
+    base: BaseFormat,
+    fragment: Vec4,
+    tex: Vec4,
+    env_color: Vec4,
+) -> Vec4 {
     use BaseFormat::*;
     let cf = fragment.truncate();
     let af = fragment.w;
@@ -51,11 +61,19 @@ pub fn tex_env(mode: EnvMode, base: BaseFormat, fragment: Vec4, tex: Vec4, env_c
     let (c, a): (Vec3, f32) = match mode {
         EnvMode::Replace => (
             if has_color { ct } else { cf },
-            if has_alpha || base == Intensity { at } else { af },
+            if has_alpha || base == Intensity {
+                at
+            } else {
+                af
+            },
         ),
         EnvMode::Modulate => (
             if has_color { cf * ct } else { cf },
-            if has_alpha || base == Intensity { af * at } else { af },
+            if has_alpha || base == Intensity {
+                af * at
+            } else {
+                af
+            },
         ),
         EnvMode::Decal => match base {
             Rgb => (ct, af),
@@ -93,5 +111,9 @@ fn lerp3(t: f32, a: Vec3, b: Vec3) -> Vec3 {
 
 /// Per-component `a (1 - t) + b t`.
 fn lerp3v(t: Vec3, a: Vec3, b: Vec3) -> Vec3 {
-    Vec3::new(lerp1(t.x, a.x, b.x), lerp1(t.y, a.y, b.y), lerp1(t.z, a.z, b.z))
+    Vec3::new(
+        lerp1(t.x, a.x, b.x),
+        lerp1(t.y, a.y, b.y),
+        lerp1(t.z, a.z, b.z),
+    )
 }

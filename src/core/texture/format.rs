@@ -69,7 +69,11 @@ impl TexFormat {
                 *v = 0;
             }
         }
-        TexFormat { base, bits: b, requested }
+        TexFormat {
+            base,
+            bits: b,
+            requested,
+        }
     }
 
     /// Bits of each expanded RGBA channel (constant 0 and 1 channels count as 8).
@@ -228,13 +232,19 @@ pub fn client_layout(
     } else {
         (row_pixels * group).div_ceil(align) * align
     };
-    let start = store.skip_rows.max(0) as usize * row_stride + store.skip_pixels.max(0) as usize * group;
+    let start =
+        store.skip_rows.max(0) as usize * row_stride + store.skip_pixels.max(0) as usize * group;
     let len = if width == 0 || height == 0 {
         0
     } else {
         start + (height - 1) * row_stride + width * group
     };
-    ClientLayout { start, row_stride, group, len }
+    ClientLayout {
+        start,
+        row_stride,
+        group,
+        len,
+    }
 }
 
 /// RGBA client pixels after unpacking and conversion to RGB(A), bottom row first:
@@ -256,13 +266,21 @@ pub struct ClientImage {
 impl ClientImage {
     /// An image of zeros (`glTexImage` with a null pointer: the contents are undefined).
     pub fn zeroed(width: usize, height: usize) -> Self {
-        ClientImage { width, height, pixels: Pixels::U8(vec![[0, 0, 0, 0]; width * height]) }
+        ClientImage {
+            width,
+            height,
+            pixels: Pixels::U8(vec![[0, 0, 0, 0]; width * height]),
+        }
     }
 
     /// An image from RGBA8 pixels (the framebuffer, for `glCopyTexImage`).
     pub fn from_rgba8(width: usize, height: usize, px: Vec<[u8; 4]>) -> Self {
         debug_assert_eq!(px.len(), width * height);
-        ClientImage { width, height, pixels: Pixels::U8(px) }
+        ClientImage {
+            width,
+            height,
+            pixels: Pixels::U8(px),
+        }
     }
 
     /// The sub-image of `self` starting at (`x`, `y`) of the given size (used to strip borders).
@@ -279,7 +297,11 @@ impl ClientImage {
             Pixels::U8(v) => Pixels::U8(pick(v, self.width, x, y, width, height)),
             Pixels::F32(v) => Pixels::F32(pick(v, self.width, x, y, width, height)),
         };
-        ClientImage { width, height, pixels }
+        ClientImage {
+            width,
+            height,
+            pixels,
+        }
     }
 }
 
@@ -362,14 +384,22 @@ pub fn unpack(
                     continue;
                 }
                 for (k, v) in g.iter_mut().enumerate().take(n) {
-                    *v = component(&src[at + k * size..at + (k + 1) * size], ty, store.swap_bytes);
+                    *v = component(
+                        &src[at + k * size..at + (k + 1) * size],
+                        ty,
+                        store.swap_bytes,
+                    );
                 }
                 out.push(format.to_rgba(&g[..n], 0.0, 1.0));
             }
         }
         Pixels::F32(out)
     };
-    ClientImage { width, height, pixels }
+    ClientImage {
+        width,
+        height,
+        pixels,
+    }
 }
 
 /// The largest value of an `n`-bit unsigned normalized number.
@@ -428,7 +458,11 @@ impl TexImage {
             height: img.height,
             format,
             rgba8: vec![[0; 4]; n],
-            hi: if format.fits8() { Vec::new() } else { vec![[0; 4]; n] },
+            hi: if format.fits8() {
+                Vec::new()
+            } else {
+                vec![[0; 4]; n]
+            },
         };
         t.store(0, 0, img);
         t

@@ -67,7 +67,14 @@ impl TexGen {
     /// from the object-space position `obj`, eye-space position `eye` and eye-space
     /// normal `eye_normal` (normalized as the lighting pipeline has it); disabled
     /// ones keep the vertex's `current` value.
-    pub fn generate(&self, obj: Vec4, eye: Vec4, eye_normal: Vec3, current: Vec4, enabled: [bool; 4]) -> Vec4 {
+    pub fn generate(
+        &self,
+        obj: Vec4,
+        eye: Vec4,
+        eye_normal: Vec3,
+        current: Vec4,
+        enabled: [bool; 4],
+    ) -> Vec4 {
         let mut out = current;
         let mut refl: Option<Vec3> = None;
         for (i, g) in self.coords.iter().enumerate() {

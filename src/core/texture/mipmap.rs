@@ -109,7 +109,12 @@ pub fn halve<T: GluComponent>(img: &GluImage<T>) -> GluImage<T> {
             }
         }
         let (ow, oh) = if h == 1 { (count, 1) } else { (1, count) };
-        return GluImage { width: ow, height: oh, components: n, data: out };
+        return GluImage {
+            width: ow,
+            height: oh,
+            components: n,
+            data: out,
+        };
     }
     let (ow, oh) = (w / 2, h / 2);
     let mut out = Vec::with_capacity(ow * oh * n);
@@ -122,7 +127,12 @@ pub fn halve<T: GluComponent>(img: &GluImage<T>) -> GluImage<T> {
             }
         }
     }
-    GluImage { width: ow, height: oh, components: n, data: out }
+    GluImage {
+        width: ow,
+        height: oh,
+        components: n,
+        data: out,
+    }
 }
 
 /// Rescales an image to `wout` x `hout` with libGLU's `scale_internal_*` box filter
@@ -295,7 +305,12 @@ pub fn scale<T: GluComponent>(img: &GluImage<T>, wout: usize, hout: usize) -> Gl
             highy_int += 1;
         }
     }
-    GluImage { width: wout, height: hout, components: comps, data: out }
+    GluImage {
+        width: wout,
+        height: hout,
+        components: comps,
+        data: out,
+    }
 }
 
 /// `gluBuild2DMipmaps`' images: level 0 at the closest power-of-two size, then
@@ -304,7 +319,11 @@ pub fn build_mipmaps<T: GluComponent>(img: &GluImage<T>) -> Vec<GluImage<T>> {
     let (w, h) = closest_fit(img.width, img.height);
     let levels = w.ilog2().max(h.ilog2()) as usize;
     let mut out = Vec::with_capacity(levels + 1);
-    out.push(if img.width == w && img.height == h { img.clone() } else { scale(img, w, h) });
+    out.push(if img.width == w && img.height == h {
+        img.clone()
+    } else {
+        scale(img, w, h)
+    });
     for l in 1..=levels {
         let next = halve(&out[l - 1]);
         out.push(next);

@@ -47,9 +47,9 @@ impl MinFilter {
     /// The filter applied within a level.
     pub fn image(self) -> Filter {
         match self {
-            MinFilter::Nearest | MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear => {
-                Filter::Nearest
-            }
+            MinFilter::Nearest
+            | MinFilter::NearestMipmapNearest
+            | MinFilter::NearestMipmapLinear => Filter::Nearest,
             _ => Filter::Linear,
         }
     }
@@ -135,7 +135,11 @@ pub struct TextureObject {
 
 impl TextureObject {
     pub fn new(target: Option<Target>) -> Self {
-        TextureObject { target, params: TexParams::default(), levels: vec![None; MAX_LEVELS] }
+        TextureObject {
+            target,
+            params: TexParams::default(),
+            levels: vec![None; MAX_LEVELS],
+        }
     }
 
     pub fn level(&self, level: usize) -> Option<&TexImage> {
@@ -159,7 +163,9 @@ impl TextureObject {
         }
         let largest = base.width.max(base.height);
         let levels_below = largest.ilog2() as usize;
-        let last = (first + levels_below).min(p.max_level as usize).min(MAX_LEVELS - 1);
+        let last = (first + levels_below)
+            .min(p.max_level as usize)
+            .min(MAX_LEVELS - 1);
         for l in first + 1..=last {
             let img = self.level(l)?;
             let k = l - first;

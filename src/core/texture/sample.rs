@@ -100,7 +100,11 @@ fn linear_index_simple(c: f32, size: usize, wrap: Wrap) -> (usize, usize, i32) {
     let v = (c * (size * 256) as f32).round_ties_even() as i32 - 128;
     let i0 = v >> 8;
     let w = v & 255;
-    (wrap_simple(i0, size, wrap), wrap_simple(i0.saturating_add(1), size, wrap), w)
+    (
+        wrap_simple(i0, size, wrap),
+        wrap_simple(i0.saturating_add(1), size, wrap),
+        w,
+    )
 }
 
 /// Mirrored repeat of an integer texel index (section 3.8.7).
@@ -144,7 +148,11 @@ fn linear_index_float(c: f32, size: usize, wrap: Wrap) -> (Option<usize>, Option
             let u = c * n - 0.5;
             let f = u.floor();
             let i0 = f as i32;
-            (Some(i0.rem_euclid(s) as usize), Some(i0.saturating_add(1).rem_euclid(s) as usize), u - f)
+            (
+                Some(i0.rem_euclid(s) as usize),
+                Some(i0.saturating_add(1).rem_euclid(s) as usize),
+                u - f,
+            )
         }
         Wrap::Clamp => {
             let u = (c * n).clamp(0.0, n) - 0.5;
@@ -168,7 +176,11 @@ fn linear_index_float(c: f32, size: usize, wrap: Wrap) -> (Option<usize>, Option
             let u = c * n - 0.5;
             let f = u.floor();
             let i0 = f as i32;
-            (Some(mirror(i0, s) as usize), Some(mirror(i0.saturating_add(1), s) as usize), u - f)
+            (
+                Some(mirror(i0, s) as usize),
+                Some(mirror(i0.saturating_add(1), s) as usize),
+                u - f,
+            )
         }
     }
 }
@@ -337,7 +349,11 @@ impl<'a> Sampler<'a> {
         }
         let p = &self.params;
         let min_lod = p.min_lod.max(0.0);
-        let (lo, hi) = if p.max_lod < min_lod { (p.max_lod, min_lod) } else { (min_lod, p.max_lod) };
+        let (lo, hi) = if p.max_lod < min_lod {
+            (p.max_lod, min_lod)
+        } else {
+            (min_lod, p.max_lod)
+        };
         let lod = if lo == hi {
             lo
         } else {
@@ -362,7 +378,9 @@ impl<'a> Sampler<'a> {
     }
 
     fn image(&self, level: usize) -> &'a TexImage {
-        self.levels[level].as_ref().expect("sampler levels are complete")
+        self.levels[level]
+            .as_ref()
+            .expect("sampler levels are complete")
     }
 
     /// One level, 8-bit fixed-point path.
@@ -374,7 +392,11 @@ impl<'a> Sampler<'a> {
         match filter {
             Filter::Nearest => {
                 let i = nearest_index_simple(s, w, p.wrap_s);
-                let j = if self.dims < 2 { 0 } else { nearest_index_simple(t, h, p.wrap_t) };
+                let j = if self.dims < 2 {
+                    0
+                } else {
+                    nearest_index_simple(t, h, p.wrap_t)
+                };
                 px[j * w + i]
             }
             Filter::Linear => {
@@ -395,7 +417,9 @@ impl<'a> Sampler<'a> {
         match (i, j) {
             (Some(i), Some(j)) => {
                 let idx = j * img.width + i;
-                std::array::from_fn(|c| img.quantized(idx, c, self.bits[c]) as f32 * self.inv_max[c])
+                std::array::from_fn(|c| {
+                    img.quantized(idx, c, self.bits[c]) as f32 * self.inv_max[c]
+                })
             }
             _ => self.border,
         }
@@ -409,7 +433,11 @@ impl<'a> Sampler<'a> {
         match filter {
             Filter::Nearest => {
                 let i = nearest_index_float(s, w, p.wrap_s);
-                let j = if self.dims < 2 { Some(0) } else { nearest_index_float(t, h, p.wrap_t) };
+                let j = if self.dims < 2 {
+                    Some(0)
+                } else {
+                    nearest_index_float(t, h, p.wrap_t)
+                };
                 self.texel_f(img, i, j)
             }
             Filter::Linear => {

@@ -184,6 +184,7 @@ impl ClientArrays {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn set_pointer(name: &str, which: GLenum, size: i32, ty: GLenum, stride: i32, ptr: *const GLvoid, sizes: &[i32], types: &[GLenum]) {
     with_os(name, |os| {
         if !sizes.contains(&size) || stride < 0 {
@@ -278,8 +279,10 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
     })
 }
 
-/// Draws `indices` (array element numbers) as `mode`.
-fn draw(name: &str, mode: GLenum, count: i32, indices: impl Fn(usize) -> usize) {
+/// Draws `indices` (array element numbers) as `mode`. With `indexed`, each
+/// referenced vertex is fetched, transformed and lit once (Mesa's vertex cache
+/// does the same) and the primitives are assembled through the index stream.
+fn draw(name: &str, mode: GLenum, count: i32, indexed: bool, indices: impl Fn(usize) -> usize) {
     with_os(name, |os| {
         let prim = Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         if count < 0 {
@@ -298,10 +301,56 @@ fn draw(name: &str, mode: GLenum, count: i32, indices: impl Fn(usize) -> usize) 
         // leaves them undefined after a vertex-array draw).
         let saved = c.current;
         c.begin(prim)?;
-        for k in 0..count as usize {
-            // SAFETY: the GL contract for DrawArrays/DrawElements: every enabled
-            // array covers every element the call references.
-            unsafe { arrays.element(c, indices(k)) };
+        if c.is_compiling() {
+            for k in 0..count as usize {
+                // SAFETY: the GL contract for DrawArrays/DrawElements: every enabled
+                // array covers every element the call references.
+                unsafe { arrays.element(c, indices(k)) };
+            }
+        } else {
+            // Straight into the batch: disabled arrays take the current values.
+            let cur = c.current;
+            let n = count as usize;
+            let (lo, hi) = if indexed {
+                (0..n).map(&indices).fold((usize::MAX, 0), |(lo, hi), i| (lo.min(i), hi.max(i)))
+            } else {
+                (0, 0)
+            };
+            // Index only when the referenced range is compact enough to be worth it.
+            let use_indices = indexed && hi - lo < 4 * n + 64;
+            let fetch: Box<dyn Iterator<Item = usize>> =
+                if use_indices { Box::new(lo..=hi) } else { Box::new((0..n).map(&indices)) };
+            if use_indices {
+                c.batch.indices = Some((0..n).map(|k| (indices(k) - lo) as u32).collect());
+            }
+            for i in fetch {
+                // SAFETY: as above, every enabled array covers element i.
+                unsafe {
+                    let color = if arrays.color.enabled {
+                        Vec4::from_array(arrays.color.read(i, true, [0.0, 0.0, 0.0, 1.0]))
+                    } else {
+                        cur.color
+                    };
+                    let normal = if arrays.normal.enabled {
+                        let n = arrays.normal.read(i, true, [0.0; 4]);
+                        Vec3::new(n[0], n[1], n[2])
+                    } else {
+                        cur.normal
+                    };
+                    let tex = if arrays.texcoord.enabled {
+                        Vec4::from_array(arrays.texcoord.read(i, false, [0.0, 0.0, 0.0, 1.0]))
+                    } else {
+                        cur.texcoord
+                    };
+                    let edge = if arrays.edge_flag.enabled {
+                        *arrays.edge_flag.ptr.add(i * arrays.edge_flag.step()) != 0
+                    } else {
+                        cur.edge_flag
+                    };
+                    let pos = Vec4::from_array(arrays.vertex.read(i, false, [0.0, 0.0, 0.0, 1.0]));
+                    c.batch.push(pos, normal, color, tex, edge);
+                }
+            }
         }
         let r = c.end();
         if !c.is_compiling() {
@@ -319,7 +368,7 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
         outside("glDrawArrays", |_| Err::<(), _>(GlError::InvalidValue));
         return;
     }
-    draw("glDrawArrays", mode, count, |k| first as usize + k)
+    draw("glDrawArrays", mode, count, false, |k| first as usize + k)
 }
 
 /// Reads index `k` of an index array of type `ty`.
@@ -351,7 +400,7 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
     }
     let p = indices as *const u8;
     // SAFETY: indices holds count indices of type ty per the caller's contract.
-    draw("glDrawElements", mode, count, |k| unsafe { index_at(p, ty, k) })
+    draw("glDrawElements", mode, count, true, |k| unsafe { index_at(p, ty, k) })
 }
 
 /// # Safety

@@ -11,6 +11,7 @@ pub mod pixels;
 pub mod raster;
 pub mod rasterpos;
 pub mod state;
+pub mod texture;
 pub mod unsupported;
 pub mod vertex;
 
@@ -25,6 +26,7 @@ pub use pixels::*;
 pub use raster::*;
 pub use rasterpos::*;
 pub use state::*;
+pub use texture::*;
 pub use unsupported::*;
 pub use vertex::*;
 

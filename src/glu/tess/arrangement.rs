@@ -1,8 +1,8 @@
 //! The planar arrangement of the contours (GLU 1.3 section 5.1: contours may intersect
 //! themselves and each other; the combine callback creates the intersection vertices).
 //!
-//! Vertices with identical projected coordinates are merged (the first one's data is kept,
-//! as merging is optional). Every edge is split wherever another vertex lies on it and
+//! Vertices closer than a tolerance (1e-10 of the polygon's extent) are merged, the first
+//! one's data being kept (merging is optional, section 5.3: GLU_TESS_TOLERANCE). Every edge is split wherever another vertex lies on it and
 //! wherever another edge crosses it; a crossing is a new vertex, interpolated from the four
 //! endpoints of the two crossing edges. The resulting edges are undirected with a signed
 //! weight: how many contour edges run along them upwards (in the sweep order) minus how
@@ -65,6 +65,50 @@ impl Merge {
     }
 }
 
+/// Input vertices by position, on a grid of cells `eps` wide, so that a vertex within `eps`
+/// of an earlier one is merged into it (exactly equal positions when `eps` is 0).
+struct NearbyVertices {
+    eps: f64,
+    cells: HashMap<[i64; 2], Vec<usize>>,
+}
+
+impl NearbyVertices {
+    fn new(eps: f64) -> Self {
+        NearbyVertices {
+            eps,
+            cells: HashMap::new(),
+        }
+    }
+    fn cell(&self, p: P2) -> [i64; 2] {
+        if self.eps > 0.0 {
+            [
+                (p[0] / self.eps).floor() as i64,
+                (p[1] / self.eps).floor() as i64,
+            ]
+        } else {
+            [0, 0]
+        }
+    }
+    fn find(&self, verts: &[Vertex], p: P2) -> Option<usize> {
+        let c = self.cell(p);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                let Some(list) = self.cells.get(&[c[0] + dx, c[1] + dy]) else {
+                    continue;
+                };
+                if let Some(&v) = list.iter().find(|&&v| dist(verts[v].pos, p) <= self.eps) {
+                    return Some(v);
+                }
+            }
+        }
+        None
+    }
+    fn insert(&mut self, p: P2, v: usize) {
+        let c = self.cell(p);
+        self.cells.entry(c).or_default().push(v);
+    }
+}
+
 fn dist(a: P2, b: P2) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
@@ -91,22 +135,19 @@ pub fn build(contours: &[Vec<InputVertex>], axes: (usize, usize)) -> Graph {
     let eps = extent * 1e-10;
 
     let mut verts: Vec<Vertex> = Vec::new();
-    let mut by_pos: HashMap<[u64; 2], usize> = HashMap::new();
+    let mut nearby = NearbyVertices::new(eps);
     let mut segments: Vec<Segment> = Vec::new();
     for contour in contours {
         let mut ids: Vec<usize> = Vec::with_capacity(contour.len());
         for v in contour {
-            // `+ 0.0` turns -0.0 into 0.0 so that both hash alike.
-            let p = [
-                v.coords[axes.0] - min[0] + 0.0,
-                v.coords[axes.1] - min[1] + 0.0,
-            ];
-            let id = *by_pos.entry([p[0].to_bits(), p[1].to_bits()]).or_insert_with(|| {
+            let p = [v.coords[axes.0] - min[0], v.coords[axes.1] - min[1]];
+            let id = nearby.find(&verts, p).unwrap_or_else(|| {
                 verts.push(Vertex {
                     pos: p,
                     coords: v.coords,
                     input: Some(v.id),
                 });
+                nearby.insert(p, verts.len() - 1);
                 verts.len() - 1
             });
             if ids.last() != Some(&id) {
@@ -131,7 +172,13 @@ pub fn build(contours: &[Vec<InputVertex>], axes: (usize, usize)) -> Graph {
     let mut crossings: Vec<NewVertex> = Vec::new();
     // Crossing vertex id -> index in `crossings`.
     let mut crossing_of: HashMap<usize, usize> = HashMap::new();
-    intersect_all(&mut verts, &mut segments, &mut crossings, &mut crossing_of, eps);
+    intersect_all(
+        &mut verts,
+        &mut segments,
+        &mut crossings,
+        &mut crossing_of,
+        eps,
+    );
 
     // Merge vertices that end up (nearly) coincident along a segment.
     let mut merge = Merge((0..verts.len()).collect());
@@ -224,7 +271,12 @@ fn intersect_all(
 ) {
     let bbox = |s: &Segment, verts: &[Vertex]| {
         let (a, b) = (verts[s.a].pos, verts[s.b].pos);
-        [a[0].min(b[0]), a[0].max(b[0]), a[1].min(b[1]), a[1].max(b[1])]
+        [
+            a[0].min(b[0]),
+            a[0].max(b[0]),
+            a[1].min(b[1]),
+            a[1].max(b[1]),
+        ]
     };
     let boxes: Vec<[f64; 4]> = segments.iter().map(|s| bbox(s, verts)).collect();
     let mut order: Vec<usize> = (0..segments.len()).collect();

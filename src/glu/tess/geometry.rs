@@ -132,7 +132,7 @@ mod tests {
     #[test]
     fn newell_normal_follows_orientation() {
         let ccw = contour(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
-        let n = choose_normal(&[ccw.clone()], [0.0; 3]);
+        let n = choose_normal(std::slice::from_ref(&ccw), [0.0; 3]);
         assert!(n[2] > 0.0 && n[0] == 0.0 && n[1] == 0.0);
         let cw: Vec<_> = ccw.into_iter().rev().collect();
         assert!(choose_normal(&[cw], [0.0; 3])[2] < 0.0);

@@ -33,7 +33,14 @@ fn opts(rule: WindingRule) -> Options {
 
 fn position(contours: &[Vec<InputVertex>], out: &Output, v: VRef) -> [f64; 3] {
     match v {
-        VRef::Input(id) => contours.iter().flatten().find(|x| x.id == id).unwrap().coords,
+        VRef::Input(id) => {
+            contours
+                .iter()
+                .flatten()
+                .find(|x| x.id == id)
+                .unwrap()
+                .coords
+        }
         VRef::New(k) => out.new_vertices[k].coords,
     }
 }
@@ -136,7 +143,11 @@ const HOLE_CW: [[f64; 2]; 4] = [[1.0, 1.0], [1.0, 3.0], [3.0, 3.0], [3.0, 1.0]];
 #[test]
 fn square_with_hole() {
     let c = polygon(&[&OUTER, &HOLE_CW]);
-    for rule in [WindingRule::Odd, WindingRule::NonZero, WindingRule::Positive] {
+    for rule in [
+        WindingRule::Odd,
+        WindingRule::NonZero,
+        WindingRule::Positive,
+    ] {
         let out = tessellate(&c, &opts(rule));
         assert!(close(area(&c, &out), 12.0), "{rule:?}");
         assert!(out.new_vertices.is_empty());
@@ -193,11 +204,7 @@ fn boundary_only_gives_oriented_loops() {
         .iter()
         .map(|p| {
             assert_eq!(p.mode, GL_LINE_LOOP);
-            let pts: Vec<[f64; 3]> = p
-                .vertices
-                .iter()
-                .map(|v| position(&c, &out, v.0))
-                .collect();
+            let pts: Vec<[f64; 3]> = p.vertices.iter().map(|v| position(&c, &out, v.0)).collect();
             (0..pts.len())
                 .map(|i| {
                     let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
@@ -331,7 +338,11 @@ fn degenerate_input_does_not_panic() {
     for case in &cases {
         let refs: Vec<&[[f64; 2]]> = case.iter().map(|c| c.as_slice()).collect();
         let c = polygon(&refs);
-        for rule in [WindingRule::Odd, WindingRule::NonZero, WindingRule::AbsGeqTwo] {
+        for rule in [
+            WindingRule::Odd,
+            WindingRule::NonZero,
+            WindingRule::AbsGeqTwo,
+        ] {
             for boundary_only in [false, true] {
                 let mut o = opts(rule);
                 o.boundary_only = boundary_only;
@@ -394,7 +405,10 @@ fn state_machine_reports_and_recovers() {
     t.vertex([0.0, 0.0, 0.0]);
     assert_eq!(
         t.take_errors(),
-        vec![GLU_TESS_MISSING_BEGIN_POLYGON, GLU_TESS_MISSING_BEGIN_CONTOUR]
+        vec![
+            GLU_TESS_MISSING_BEGIN_POLYGON,
+            GLU_TESS_MISSING_BEGIN_CONTOUR
+        ]
     );
     t.vertex([1.0, 0.0, 0.0]);
     t.vertex([0.0, 1.0, 0.0]);
@@ -413,10 +427,7 @@ fn state_machine_reports_and_recovers() {
     );
     assert_eq!(t.state(), State::InPolygon);
     t.end_contour();
-    assert_eq!(
-        t.take_errors(),
-        vec![GLU_TESS_MISSING_BEGIN_CONTOUR]
-    );
+    assert_eq!(t.take_errors(), vec![GLU_TESS_MISSING_BEGIN_CONTOUR]);
     t.end_polygon();
     t.end_polygon();
     assert_eq!(t.take_errors(), vec![GLU_TESS_MISSING_BEGIN_POLYGON]);
@@ -558,7 +569,11 @@ fn random_polygons_cover_exactly_the_interior() {
             let loops = tessellate(&c, &o);
             let (mut loop_area, mut loop_len) = (0.0, 0.0);
             for p in &loops.primitives {
-                let q: Vec<[f64; 3]> = p.vertices.iter().map(|v| position(&c, &loops, v.0)).collect();
+                let q: Vec<[f64; 3]> = p
+                    .vertices
+                    .iter()
+                    .map(|v| position(&c, &loops, v.0))
+                    .collect();
                 for i in 0..q.len() {
                     let (a, b) = (q[i], q[(i + 1) % q.len()]);
                     loop_area += 0.5 * (a[0] * b[1] - b[0] * a[1]);
@@ -567,7 +582,10 @@ fn random_polygons_cover_exactly_the_interior() {
             }
             let tri_area: f64 = tris.iter().map(signed_area).sum();
             o.boundary_only = false;
-            assert!((loop_area - tri_area).abs() < 1e-9, "case {case} {rule:?}: {loop_area} vs {tri_area}");
+            assert!(
+                (loop_area - tri_area).abs() < 1e-9,
+                "case {case} {rule:?}: {loop_area} vs {tri_area}"
+            );
             let mut flagged = 0.0;
             for p in &out.primitives {
                 for t in p.vertices.chunks(3) {
@@ -580,7 +598,10 @@ fn random_polygons_cover_exactly_the_interior() {
                     }
                 }
             }
-            assert!((flagged - loop_len).abs() < 1e-7, "case {case} {rule:?}: {flagged} vs {loop_len}");
+            assert!(
+                (flagged - loop_len).abs() < 1e-7,
+                "case {case} {rule:?}: {flagged} vs {loop_len}"
+            );
             for _ in 0..400 {
                 let p = [rng.next() * 8.0, rng.next() * 8.0];
                 let inside = rule.inside(sign * winding_at(&pts, p));
@@ -600,5 +621,62 @@ fn random_polygons_cover_exactly_the_interior() {
     }
 }
 
+#[test]
+fn zz_stress() {
+    let mut rng = Lcg(99);
+    let rules = [WindingRule::Odd, WindingRule::NonZero, WindingRule::Positive, WindingRule::Negative, WindingRule::AbsGeqTwo];
+    let mut bad = 0;
+    for case in 0..20000 {
+        let kind = case % 4;
+        let ncontours = 1 + (rng.next() * 3.0) as usize;
+        let pts: Vec<Vec<[f64; 2]>> = (0..ncontours).map(|_| {
+            let n = 2 + (rng.next() * 12.0) as usize;
+            (0..n).map(|_| {
+                let (x, y) = (rng.next(), rng.next());
+                match kind {
+                    0 => [(x * 3.0).floor(), (y * 3.0).floor()],
+                    1 => [(x * 4.0).floor() + 1e-12 * (rng.next() - 0.5), (y * 4.0).floor() + 1e-12 * (rng.next() - 0.5)],
+                    2 => { let a = (x * 8.0).floor() * std::f64::consts::TAU / 8.0; [a.cos() * 0.1, a.sin() * 0.1] }
+                    _ => [(x * 10.0).floor() * 0.1, (y * 10.0).floor() * 0.1],
+                }
+            }).collect()
+        }).collect();
+        let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
+        let c = polygon(&refs);
+        for rule in rules {
+            let mut o = opts(rule);
+            o.normal = [0.0, 0.0, 1.0];
+            let out = tessellate(&c, &o);
+            let tris = triangles(&c, &out);
+            o.boundary_only = true;
+            let _ = tessellate(&c, &o);
+            for _ in 0..20 {
+                let p = [rng.next() * 4.0 - 0.5, rng.next() * 4.0 - 0.5];
+                let inside = rule.inside(winding_at(&pts, p));
+                let covered = tris.iter().filter(|t| in_triangle(t, p)).count();
+                if covered > 1 || inside != (covered == 1) {
+                    bad += 1;
+                    if bad < 5 { eprintln!("case {case} kind {kind} {rule:?} p {p:?} covered {covered} inside {inside}\n{pts:?}"); }
+                }
+            }
+        }
+    }
+    eprintln!("bad {bad}");
+}
 
-
+#[test]
+fn zz_case89() {
+    let pts = vec![vec![[1.9999999999998712, 3.000000000000171], [3.0000000000002136, 0.9999999999996537], [0.9999999999998829, 0.9999999999997338], [-4.2416872904233494e-13, 2.9999999999999614], [-3.6645429746528846e-14, 2.9999999999995492], [2.00000000000036, 2.000000000000488], [2.000000000000392, 2.0000000000004574], [1.000000000000263, 1.9999999999995781], [2.000000000000209, 2.0000000000004525], [1.999999999999818, 3.000000000000474], [2.000000000000045, 1.0000000000002531], [1.0000000000004752, -9.916443901667748e-14]]];
+    let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
+    let c = polygon(&refs);
+    let g = arrangement::build(&c, (0, 1));
+    for (i, p) in g.pos.iter().enumerate() { eprintln!("v{i} {p:?} {:?}", g.vref[i]); }
+    let w = sweep::windings(&g.pos, &g.edges);
+    for (e, w) in g.edges.iter().zip(&w) { eprintln!("e {}-{} w{} left {:?}", e.lo, e.hi, e.w, w); }
+    let p = [1.0951678387844646, 0.8154454640857671];
+    eprintln!("winding at p {}", winding_at(&pts, p));
+    let mut o = opts(WindingRule::Negative);
+    o.normal = [0.0, 0.0, 1.0];
+    let out = tessellate(&c, &o);
+    for t in triangles(&c, &out) { if in_triangle(&t, p) { eprintln!("tri {t:?}"); } }
+}
