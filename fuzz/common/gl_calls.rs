@@ -331,9 +331,14 @@ const BUF_W: i32 = 64;
 const BUF_H: i32 = 32;
 /// Vertex-array storage; every array pointer points into it and draws never
 /// reference an element past `MAX_INDEX`, with strides of at most `MAX_STRIDE`.
-const ARRAY_BYTES: usize = 1 << 20;
+const ARRAY_BYTES: usize = 1 << 17;
 const MAX_INDEX: i32 = 1023;
 const MAX_STRIDE: i32 = 96;
+/// Array pointers start at most this far into the storage.
+const MAX_ARRAY_OFFSET: usize = 4096;
+// The furthest byte a draw can read: offset, element MAX_INDEX at the largest
+// stride (an implicit stride is at most 60 bytes), and one element of 4 doubles.
+const _: () = assert!(MAX_ARRAY_OFFSET + MAX_INDEX as usize * MAX_STRIDE as usize + 32 <= ARRAY_BYTES);
 /// Source bytes for bitmaps and stipples, and the limit of what a read may need.
 const SOURCE_BYTES: usize = 1 << 16;
 /// Largest glReadPixels destination the decoder allocates.
@@ -545,7 +550,7 @@ impl Run {
 
     /// A pointer to `n` values of type T decoded from the input, or NULL (1 in 16).
     fn in_ptr<T: Copy>(&self, b: &mut Bytes, vals: &[T]) -> *const T {
-        if b.u8() % 16 == 0 {
+        if b.u8().is_multiple_of(16) {
             return null();
         }
         let p = self.source.ptr() as *mut T;
@@ -671,7 +676,7 @@ impl Run {
                 // SAFETY: p is NULL or holds 4 doubles.
                 unsafe { glClipPlane(plane, p) };
                 if b.bool() {
-                    let out = if b.u8() % 8 == 0 {
+                    let out = if b.u8().is_multiple_of(8) {
                         null_mut()
                     } else {
                         self.out_ptr() as *mut f64
@@ -757,7 +762,7 @@ impl Run {
             37 => glColorMask(b.u8() & 1, b.u8() & 1, b.u8() & 1, b.u8() % 3),
             38 => {
                 let mask = if b.u8() < 200 {
-                    (b.u8() as u32 & 0x7) << 8 | 0x4000 * (b.u8() as u32 & 1)
+                    ((b.u8() as u32 & 0x7) << 8) | (0x4000 * (b.u8() as u32 & 1))
                 } else {
                     b.u32()
                 };
@@ -775,7 +780,7 @@ impl Run {
             }
             41 => {
                 let pname = b.gl_enum();
-                let out = if b.u8() % 16 == 0 {
+                let out = if b.u8().is_multiple_of(16) {
                     null_mut()
                 } else {
                     self.out_ptr()
@@ -792,7 +797,7 @@ impl Run {
             }
             42 => {
                 let (which, pname) = (b.gl_enum(), b.gl_enum());
-                let out = if b.u8() % 16 == 0 {
+                let out = if b.u8().is_multiple_of(16) {
                     null_mut()
                 } else {
                     self.out_ptr()
@@ -994,8 +999,8 @@ impl Run {
                 glReadPixels(
                     x,
                     y,
-                    w.max(0).min(1),
-                    h.max(0).min(1),
+                    w.clamp(0, 1),
+                    h.clamp(0, 1),
                     format,
                     ty,
                     dst.ptr() as *mut GLvoid,
@@ -1024,7 +1029,7 @@ impl Run {
             return Ok(());
         }
         let dst = Guarded::new((total as usize).max(1));
-        let p = if b.u8() % 16 == 0 {
+        let p = if b.u8().is_multiple_of(16) {
             null_mut()
         } else {
             dst.ptr() as *mut GLvoid
@@ -1061,7 +1066,7 @@ impl Run {
                 return;
             }
         }
-        let p = if b.u8() % 16 == 0 {
+        let p = if b.u8().is_multiple_of(16) {
             null()
         } else {
             self.source.ptr() as *const u8
@@ -1115,7 +1120,7 @@ impl Run {
                     // SAFETY: 16 bytes of the 64.
                     unsafe { *names.ptr().add(k * 4) = b.u8() % 5 };
                 }
-                let p = if b.u8() % 16 == 0 {
+                let p = if b.u8().is_multiple_of(16) {
                     null()
                 } else {
                     names.ptr() as *const GLvoid
@@ -1160,8 +1165,8 @@ impl Run {
         } else {
             -(b.u8() as i32) - 1
         };
-        let offset = b.u16() as usize % 4096;
-        let p = if b.u8() % 16 == 0 {
+        let offset = b.u16() as usize % MAX_ARRAY_OFFSET;
+        let p = if b.u8().is_multiple_of(16) {
             null()
         } else {
             self.arrays.ptr().wrapping_add(offset) as *const GLvoid
@@ -1224,7 +1229,7 @@ impl Run {
                         }
                     }
                 }
-                let p = if b.u8() % 16 == 0 {
+                let p = if b.u8().is_multiple_of(16) {
                     null()
                 } else {
                     base as *const GLvoid
@@ -1284,7 +1289,7 @@ impl Run {
             }
             1 => {
                 let mut v = 0x5A5A_5A5A;
-                let p = if b.u8() % 16 == 0 {
+                let p = if b.u8().is_multiple_of(16) {
                     null_mut()
                 } else {
                     &mut v as *mut i32

@@ -20,8 +20,8 @@ use super::types::{Face, FrontFace, PolygonMode, Primitive, ShadeModel};
 use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
-use crate::raster::triangle::draw_triangle;
-use crate::raster::{Rect, Shading, WinVertex};
+use crate::raster::triangle::draw_textured_triangle;
+use crate::raster::{Rect, Shading, TexStage, WinVertex};
 use glam::{Mat3, Vec3, Vec4};
 
 /// Per-batch working arrays, reused across batches.
@@ -37,6 +37,8 @@ pub struct PipelineBuffers {
     /// triangles needing no clipping (nearly all) skip the clipper entirely.
     pre: Vec<Win>,
     codes: Vec<u16>,
+    /// Texture coordinates after generation and the texture matrix (section 2.10.2).
+    texcoords: Vec<Vec4>,
 }
 
 /// Largest window coordinate magnitude the guard band lets through unclipped.
@@ -61,6 +63,7 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         }));
     }
     user_clip_distances(ctx, &mut pipe);
+    texture_coordinates(ctx, &mut pipe);
     let mut pre = std::mem::take(&mut pipe.pre);
     let mut codes = std::mem::take(&mut pipe.codes);
     rasterize(ctx, &pipe, prim, &mut pre, &mut codes);
@@ -206,6 +209,47 @@ fn light_segment(
     }
 }
 
+const GL_TEXTURE_1D: u32 = 0x0DE0;
+const GL_TEXTURE_2D: u32 = 0x0DE1;
+const GL_TEXTURE_GEN_S: u32 = 0x0C60;
+
+/// Whether texturing applies to this batch (an enabled, complete texture).
+fn texturing(ctx: &Context) -> bool {
+    let (e1, e2) = (ctx.is_enabled(Cap::Other(GL_TEXTURE_1D)), ctx.is_enabled(Cap::Other(GL_TEXTURE_2D)));
+    (e1 || e2) && ctx.textures.active_sampler(e1, e2).is_some()
+}
+
+/// Per-vertex texture coordinates: generated where `glTexGen` is enabled
+/// (section 2.10.4), then transformed by the texture matrix.
+fn texture_coordinates(ctx: &Context, pipe: &mut PipelineBuffers) {
+    pipe.texcoords.clear();
+    if !texturing(ctx) {
+        return;
+    }
+    let gen: [bool; 4] = std::array::from_fn(|k| ctx.is_enabled(Cap::Other(GL_TEXTURE_GEN_S + k as u32)));
+    let tm = *ctx.texture.top();
+    let identity = tm == glam::Mat4::IDENTITY;
+    let any_gen = gen.iter().any(|g| *g);
+    let b = &ctx.batch;
+    if any_gen && pipe.normals.len() != b.len() {
+        // Sphere maps need eye-space normals even without lighting.
+        let inv = inverse_or_identity(ctx.modelview.top());
+        let m = Mat3::from_mat4(inv).transpose();
+        pipe.normals.clear();
+        pipe.normals.extend(b.normals.iter().map(|n| normalize_or_zero(m * *n)));
+    }
+    for i in 0..b.len() {
+        let mut t = b.texcoords[i];
+        if any_gen {
+            t = ctx.textures.texgen(b.positions[i], pipe.eye[i], pipe.normals[i], t, gen);
+        }
+        if !identity {
+            t = tm * t;
+        }
+        pipe.texcoords.push(t);
+    }
+}
+
 fn user_clip_distances(ctx: &Context, pipe: &mut PipelineBuffers) {
     pipe.dist.clear();
     if ctx.clip_enabled == 0 {
@@ -337,6 +381,16 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
     let raster = ctx.raster;
     let flat = raster.shade_model == ShadeModel::Flat;
     let batch = &ctx.batch;
+    let tex = if pipe.texcoords.is_empty() {
+        None
+    } else {
+        let (e1, e2) = (ctx.is_enabled(Cap::Other(GL_TEXTURE_1D)), ctx.is_enabled(Cap::Other(GL_TEXTURE_2D)));
+        ctx.textures.active_sampler(e1, e2).map(|sampler| TexStage {
+            sampler,
+            mode: ctx.textures.env.mode,
+            env_color: ctx.textures.env.color,
+        })
+    };
     let dist = |i: usize| pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]);
     // Mesa's primitive pipeline (and with it its quad split) is engaged for a
     // batch when any vertex lies outside the view volume (no guard band there),
@@ -364,7 +418,14 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
         let fog = if fog_on { pipe.eye[i].z.abs() } else { 0.0 };
         ClipVertex {
             clip: pipe.clip[i],
-            attrs: [f.primary, f.secondary, b.primary, b.secondary, batch.texcoords[i], Vec4::new(fog, 0.0, 0.0, 0.0)],
+            attrs: [
+                f.primary,
+                f.secondary,
+                b.primary,
+                b.secondary,
+                pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
+                Vec4::new(fog, 0.0, 0.0, 0.0),
+            ],
             dist: dist(i),
         }
     };
@@ -477,7 +538,7 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
                     let w0 = wins[0].for_face(back);
                     for k in 1..len - 1 {
                         let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
-                        draw_triangle(fb, &tri_ops, rect, [&w0, &w1, &w2], shading);
+                        draw_textured_triangle(fb, &tri_ops, rect, [&w0, &w1, &w2], shading, tex.as_ref());
                     }
                 }
                 PolygonMode::Line => {

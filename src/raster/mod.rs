@@ -60,6 +60,15 @@ impl Rect {
     }
 }
 
+/// The texture unit as the rasterizer applies it (OpenGL 1.5, sections 3.8.8-3.8.13):
+/// the sampler of the enabled, complete texture and the texture environment.
+#[derive(Clone, Copy, Debug)]
+pub struct TexStage<'a> {
+    pub sampler: crate::core::texture::Sampler<'a>,
+    pub mode: crate::core::texture::EnvMode,
+    pub env_color: Vec4,
+}
+
 /// How the colours of a primitive are interpolated.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shading {

@@ -9,7 +9,7 @@
 
 use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::Framebuffer;
-use super::{Rect, Shading, WinVertex};
+use super::{Rect, Shading, TexStage, WinVertex};
 use glam::Vec4;
 
 /// Subpixel bits of the snapped vertex positions.
@@ -22,7 +22,11 @@ fn snap(v: f32) -> i64 {
     super::round::round_even_f64(v as f64 * ONE as f64)
 }
 
-/// A linear function `a0 + dx * (x - x0) + dy * (y - y0)` of window position.
+/// A linear function of pixel position in llvmpipe's formulation: set up in the
+/// rasterizer's y-down frame from the (unsnapped) vertex positions, with its
+/// constant term at the origin, and sampled at integer pixel coordinates
+/// `a0 + dadx * x + dady * y`. Using the same arithmetic as the reference keeps
+/// rounding identical where it decides ties (depth fighting, nearest texels).
 #[derive(Clone, Copy, Debug)]
 struct Plane<T> {
     a0: T,
@@ -32,60 +36,43 @@ struct Plane<T> {
 
 impl<T> Plane<T>
 where
-    T: Copy
-        + std::ops::Sub<Output = T>
-        + std::ops::Mul<f32, Output = T>
-        + std::ops::Add<Output = T>,
+    T: Copy + std::ops::Sub<Output = T> + std::ops::Mul<f32, Output = T> + std::ops::Add<Output = T>,
 {
     fn new(a: [T; 3], d: &Deltas) -> Self {
-        let (a10, a20) = (a[1] - a[0], a[2] - a[0]);
-        Plane {
-            a0: a[0],
-            dx: (a10 * d.y20 - a20 * d.y10) * d.inv_det,
-            dy: (a20 * d.x10 - a10 * d.x20) * d.inv_det,
-        }
+        let (a01, a20) = (a[0] - a[1], a[2] - a[0]);
+        let dx = (a01 * d.dy20 - a20 * d.dy01) * d.inv;
+        let dy = (a20 * d.dx01 - a01 * d.dx20) * d.inv;
+        let a0 = a[0] - (dx * (d.x0 - 0.5) + dy * (d.y0 - 0.5));
+        Plane { a0, dx, dy }
     }
 
+    /// The value at pixel `px` of row `py_down` (counted from the top).
     #[inline]
-    fn at(&self, x: f32, y: f32) -> T {
-        self.a0 + self.dx * x + self.dy * y
+    fn at(&self, px: i32, py_down: i32) -> T {
+        self.a0 + self.dx * px as f32 + self.dy * py_down as f32
     }
 }
 
-/// Window depth as a plane in the rasterizer's y-down frame (see `draw_triangle`).
-struct DepthPlane {
-    a0: f32,
-    dzdx: f32,
-    dzdy: f32,
+/// Triangle geometry for plane setup, in the y-down frame.
+struct Deltas {
+    x0: f32,
+    y0: f32,
+    dx01: f32,
+    dy01: f32,
+    dx20: f32,
+    dy20: f32,
+    inv: f32,
 }
 
-impl DepthPlane {
+impl Deltas {
     fn new(v: [&WinVertex; 3], height: f32) -> Self {
         let (x0, y0) = (v[0].x, height - v[0].y);
         let (x1, y1) = (v[1].x, height - v[1].y);
         let (x2, y2) = (v[2].x, height - v[2].y);
         let (dx01, dy01, dx20, dy20) = (x0 - x1, y0 - y1, x2 - x0, y2 - y0);
         let det = dx01 * dy20 - dx20 * dy01;
-        let inv = if det != 0.0 { 1.0 / det } else { 0.0 };
-        let (dz01, dz20) = (v[0].z - v[1].z, v[2].z - v[0].z);
-        let dzdx = (dz01 * dy20 - dz20 * dy01) * inv;
-        let dzdy = (dz20 * dx01 - dx20 * dz01) * inv;
-        let a0 = v[0].z - (dzdx * (x0 - 0.5) + dzdy * (y0 - 0.5));
-        DepthPlane { a0, dzdx, dzdy }
+        Deltas { x0, y0, dx01, dy01, dx20, dy20, inv: if det != 0.0 { 1.0 / det } else { 0.0 } }
     }
-
-    #[inline]
-    fn at(&self, px: i32, py_down: i32) -> f32 {
-        self.a0 + self.dzdx * px as f32 + self.dzdy * py_down as f32
-    }
-}
-
-struct Deltas {
-    x10: f32,
-    y10: f32,
-    x20: f32,
-    y20: f32,
-    inv_det: f32,
 }
 
 /// One edge function `E(p) = a * px + b * py + c`, biased so that covered means `>= 0`.
@@ -114,12 +101,21 @@ impl Edge {
 
 /// Rasterizes a triangle into `fb` within `clip`. Winding does not matter here:
 /// facing and culling were decided upstream.
-pub fn draw_triangle(
+pub fn draw_triangle(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, v: [&WinVertex; 3], shading: Shading) {
+    draw_textured_triangle(fb, ops, clip, v, shading, None)
+}
+
+/// [`draw_triangle`] with a texture stage: texture coordinates interpolate
+/// perspective-correctly as `(s/w, t/w, q/w)` planes, the level of detail comes
+/// from their analytic screen-space derivatives, and the texture function
+/// applies before the colour sum and fog (section 3.9).
+pub fn draw_textured_triangle(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
     clip: Rect,
     v: [&WinVertex; 3],
     shading: Shading,
+    tex: Option<&TexStage>,
 ) {
     let mut v = v;
     let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
@@ -149,25 +145,14 @@ pub fn draw_triangle(
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
 
-    // Attribute planes from the (unsnapped) float positions, relative to v0.
-    let (x0, y0) = (v[0].x, v[0].y);
-    let det = (v[1].x - x0) * (v[2].y - y0) - (v[2].x - x0) * (v[1].y - y0);
-    let d = Deltas {
-        x10: v[1].x - x0,
-        y10: v[1].y - y0,
-        x20: v[2].x - x0,
-        y20: v[2].y - y0,
-        inv_det: if det != 0.0 { 1.0 / det } else { 0.0 },
-    };
-    // Depth as llvmpipe evaluates it: a plane in the y-down frame with its
-    // constant term at the origin, sampled at integer pixel positions. Keeping the
-    // same rounding matters where surfaces nearly coincide in a 16-bit buffer.
-    let mut zplane = DepthPlane::new(v, fb.height as f32);
+    let d = Deltas::new(v, fb.height as f32);
+    let mut zplane = Plane::new([v[0].z, v[1].z, v[2].z], &d);
     if let Some((factor, units)) = ops.offset {
         // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
-        let m = zplane.dzdx.abs().max(zplane.dzdy.abs());
+        let m = zplane.dx.abs().max(zplane.dy.abs());
         zplane.a0 += m * factor + units * fb.depth_resolution();
     }
+    let texp = tex.map(|_| Plane::new([v[0].tex * v[0].inv_w, v[1].tex * v[1].inv_w, v[2].tex * v[2].inv_w], &d));
     let fogp = ops.fog.is_some().then(|| {
         Plane::new([v[0].fog * v[0].inv_w, v[1].fog * v[1].inv_w, v[2].fog * v[2].inv_w], &d)
     });
@@ -211,11 +196,10 @@ pub fn draw_triangle(
             edges[2].at(cx0, cy),
         ];
         let step = [edges[0].a * ONE, edges[1].a * ONE, edges[2].a * ONE];
-        let fy = py as f32 + 0.5 - y0;
         for px in r.x0..r.x1 {
             if (e[0] | e[1] | e[2]) >= 0 {
-                let fx = px as f32 + 0.5 - x0;
-                let z = zplane.at(px, fb.height - 1 - py);
+                let pyd = fb.height - 1 - py;
+                let z = zplane.at(px, pyd);
                 let idx = py as usize * w + px as usize;
                 if early && !ops.depth_only(fb, idx, px, py, z) {
                     e[0] += step[0];
@@ -223,17 +207,45 @@ pub fn draw_triangle(
                     e[2] += step[2];
                     continue;
                 }
-                let needs_q = cp.is_some() || fogp.is_some();
-                let inv_q = if needs_q { 1.0 / qp.at(fx, fy) } else { 1.0 };
+                let needs_q = cp.is_some() || fogp.is_some() || texp.is_some();
+                let inv_q = if needs_q { 1.0 / qp.at(px, pyd) } else { 1.0 };
                 let (color, spec) = match cp {
                     Some(cp) => {
-                        let c = cp.at(fx, fy) * inv_q;
-                        let s = sp.map_or(Vec4::ZERO, |sp| sp.at(fx, fy) * inv_q);
+                        let c = cp.at(px, pyd) * inv_q;
+                        let s = sp.map_or(Vec4::ZERO, |sp| sp.at(px, pyd) * inv_q);
                         (c, s)
                     }
                     None => (flat_c, flat_s),
                 };
-                let fog = fogp.map_or(0.0, |p| p.at(fx, fy) * inv_q);
+                let fog = fogp.map_or(0.0, |p| p.at(px, pyd) * inv_q);
+                let color = match (tex, texp) {
+                    (Some(t), Some(tp)) => {
+                        let n = tp.at(px, pyd);
+                        let inv_tq = 1.0 / n.w;
+                        let (s, tt) = (n.x * inv_tq, n.y * inv_tq);
+                        let rho2 = if t.sampler.uses_lod() {
+                            // llvmpipe takes one level of detail per 2x2 quad (aligned
+                            // in its y-down frame) from differences of the coordinates
+                            // at the quad's pixels; do the same.
+                            let st_at = |x: i32, gy: i32| {
+                                let n = tp.at(x, fb.height - 1 - gy);
+                                (n.x / n.w, n.y / n.w)
+                            };
+                            let ry0 = (fb.height - 1 - py) & !1;
+                            let qx = px & !1;
+                            let g0 = fb.height - 1 - ry0;
+                            let (s00, t00) = st_at(qx, g0);
+                            let (s10, t10) = st_at(qx + 1, g0);
+                            let (s01, t01) = st_at(qx, g0 - 1);
+                            t.sampler.rho2(s10 - s00, t10 - t00, s01 - s00, t01 - t00)
+                        } else {
+                            1.0
+                        };
+                        let texel = t.sampler.sample_rho2(s, tt, rho2);
+                        crate::core::texture::tex_env(t.mode, t.sampler.base_format(), color, texel, t.env_color)
+                    }
+                    _ => color,
+                };
                 let frag = Fragment { x: px, y: py, z, color, spec, fog };
                 if early {
                     ops.write_color(fb, idx, &frag);

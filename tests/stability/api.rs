@@ -11,6 +11,9 @@ use gl_lite::ffi::gl::*;
 use gl_lite::ffi::osmesa::*;
 use std::ptr::{null, null_mut};
 
+/// A named API call of a table of cases.
+type Call = Box<dyn Fn()>;
+
 // ---- matrix stacks (section 2.11.2) ----
 
 /// Pushes `mode`'s stack until it overflows; checks depth and top are unchanged,
@@ -258,7 +261,7 @@ fn invalid_enums_are_invalid_enum_and_change_nothing() {
         )
     };
     let before = state();
-    let calls: Vec<(&str, Box<dyn Fn()>)> = vec![
+    let calls: Vec<(&str, Call)> = vec![
         ("glEnable", Box::new(|| glEnable(BAD))),
         (
             "glEnable(GL_LIGHT0 + 8)",
@@ -424,7 +427,7 @@ fn commands_not_allowed_between_begin_and_end_are_invalid_operation() {
     let v = [0.5f32; 4];
     let mut px = [7u8; 16];
     let pxp = px.as_mut_ptr();
-    let calls: Vec<(&str, Box<dyn Fn()>)> = vec![
+    let calls: Vec<(&str, Call)> = vec![
         ("glEnable", Box::new(|| glEnable(GL_LIGHTING))),
         ("glDisable", Box::new(|| glDisable(GL_DITHER))),
         (

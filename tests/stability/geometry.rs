@@ -373,7 +373,7 @@ fn nan_vertex_in_a_strip_drops_the_three_triangles_that_use_it() {
         let (u, _) = ndc(64, x, y);
         if p[..3] != BG {
             assert!(
-                u < -0.45 || u > -0.05,
+                !(-0.45..=-0.05).contains(&u),
                 "pixel ({x}, {y}) at x = {u} belongs to a dropped triangle"
             );
             assert_eq!(p, whole.at(x, y));

@@ -12,7 +12,6 @@ use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
 
 const GL_COMPILE: GLenum = 0x1300;
-const GL_COMPILE_AND_EXECUTE: GLenum = 0x1301;
 const GL_LIST_INDEX: GLenum = 0x0B33;
 const GL_VERTEX_ARRAY: GLenum = 0x8074;
 const GL_COLOR_ARRAY: GLenum = 0x8076;

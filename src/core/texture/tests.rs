@@ -679,14 +679,25 @@ fn glu_build_mipmaps_matches_libglu() {
 #[test]
 fn one_dimensional_textures_ignore_t() {
     let mut ts = TextureState::default();
-    let px = vec![[0, 0, 0, 255], [100, 0, 0, 255], [200, 0, 0, 255], [50, 0, 0, 255]];
-    ts.tex_image(Target::Tex1D, 0, rgba8(), 0, &ClientImage::from_rgba8(4, 1, px));
-    ts.set_param(Target::Tex1D, TexParam::MinFilter(MinFilter::Linear)).unwrap();
+    let px = vec![
+        [0, 0, 0, 255],
+        [100, 0, 0, 255],
+        [200, 0, 0, 255],
+        [50, 0, 0, 255],
+    ];
+    ts.tex_image(
+        Target::Tex1D,
+        0,
+        rgba8(),
+        0,
+        &ClientImage::from_rgba8(4, 1, px),
+    );
+    ts.set_param(Target::Tex1D, TexParam::MinFilter(MinFilter::Linear))
+        .unwrap();
     assert!(ts.sampler(true).is_none()); // the 2D texture is incomplete
-    let smp = ts.active_sampler(true, false).or(ts.active_sampler(true, true));
-    assert!(smp.is_none(), "2D has precedence: its incompleteness disables texturing");
-    let smp = ts.active_sampler(true, false).map(|_| ()).or_else(|| ts.sampler_1d(true).map(|_| ()));
-    assert!(smp.is_some());
+                                         // With both enabled, 2D has precedence and its incompleteness disables texturing.
+    assert!(ts.active_sampler(true, true).is_none());
+    assert!(ts.active_sampler(true, false).is_some());
     let s1 = ts.sampler_1d(true).unwrap();
     assert_eq!(to8v(s1.sample(0.375, 5.0, 0.0))[0], 100);
     assert_eq!(to8v(s1.sample(0.5, -3.0, 0.0))[0], 150);

@@ -7,24 +7,32 @@
 use super::faces::Corner;
 use super::geometry::{orient, sweep_cmp, P2};
 
-/// `orient(a, b, c)`, or 0 when it is at the level of rounding error for the triangle's
-/// size: corners that are collinear up to rounding count as collinear, both for the
-/// convexity test and for leaving out slivers.
-fn turn(a: P2, b: P2, c: P2) -> f64 {
-    let area = orient(a, b, c);
+/// Whether `orient(a, b, c)` is at the level of rounding error for the triangle's size
+/// (corners collinear up to rounding).
+fn flat(a: P2, b: P2, c: P2) -> bool {
     let d2 = |x: P2, y: P2| (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2);
     let size = d2(a, b).max(d2(b, c)).max(d2(c, a));
-    if area.abs() <= 1e-12 * size || area.is_nan() {
-        0.0
+    let area = orient(a, b, c);
+    area.abs() <= 1e-12 * size || area.is_nan()
+}
+
+/// Whether the chain `a`, `b`, `c` (in counter-clockwise order along the region boundary)
+/// turns left at `b`, so that the diagonal a–c is inside. Corners collinear up to rounding
+/// count as a left turn only when the chain doubles back (`c` lies between `a` and `b`):
+/// the diagonal then runs along the segment a–b, which is inside; a straight continuation
+/// is not a left turn.
+fn left_turn(a: P2, b: P2, c: P2) -> bool {
+    if flat(a, b, c) {
+        (a[0] - c[0]) * (b[0] - c[0]) + (a[1] - c[1]) * (b[1] - c[1]) < 0.0
     } else {
-        area
+        orient(a, b, c) > 0.0
     }
 }
 
 /// The triangles of the monotone region `cycle` (corners counter-clockwise), each as three
 /// (vertex, edge flag) pairs, counter-clockwise; the edge flag is true when the edge from
 /// that vertex to the next one is on the polygon boundary. Triangles of zero area are left
-/// out, as are slivers of collinear corners.
+/// out, as are slivers of collinear corners unless they carry a boundary edge.
 pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
     let n = cycle.len();
     let mut tris = Vec::new();
@@ -54,8 +62,11 @@ pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
         }
     };
     let mut emit = |a: usize, b: usize, c: usize| {
-        let area = turn(p(a), p(b), p(c));
-        if area == 0.0 {
+        let area = orient(p(a), p(b), p(c));
+        // A sliver (collinear corners up to rounding) covers nothing; it is kept only to
+        // carry a boundary edge's flag.
+        let carries_boundary = boundary(a, b) || boundary(b, c) || boundary(c, a);
+        if area == 0.0 || area.is_nan() || (flat(p(a), p(b), p(c)) && !carries_boundary) {
             return;
         }
         let (b, c) = if area > 0.0 { (b, c) } else { (c, b) };
@@ -79,9 +90,9 @@ pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
             let mut last = stack.pop().unwrap_or(u);
             while let Some(&t) = stack.last() {
                 let convex = if left[u] {
-                    turn(p(t), p(last), p(u)) > 0.0
+                    left_turn(p(t), p(last), p(u))
                 } else {
-                    turn(p(u), p(last), p(t)) > 0.0
+                    left_turn(p(u), p(last), p(t))
                 };
                 if !convex {
                     break;
