@@ -7,7 +7,7 @@
  * origin) magnified: GL_NEAREST, GL_LINEAR, then coordinates -0.5..1.5
  * with GL_CLAMP (the linear filter blends in the green border colour) and
  * GL_CLAMP_TO_EDGE (it does not).
- * Second row, coordinates -1..2: GL_REPEAT linear and nearest, GL_CLAMP
+ * Second row, coordinates about -1..2: GL_REPEAT linear and nearest, GL_CLAMP
  * nearest (the border never shows), and GL_REPEAT in s with GL_CLAMP in t.
  * Third and bottom rows, a 64x64 checkerboard (16-texel checks) whose
  * mipmap levels are each tinted a different colour, minified 4x (level-of-detail 2) with the six
@@ -140,15 +140,17 @@ int main(int argc, char **argv)
     params(GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     cell(3, 0, -0.5f, 1.5f, -0.5f, 1.5f, 2.0f);
 
-    /* Row 1: wrap modes over -1..2. */
+    /* Row 1: wrap modes over about -1..2 (shifted by 0.03 so that no texel edge
+     * falls on a pixel centre: 48 texels over 60 pixels would put one on every
+     * fifth centre, where a nearest filter's choice hangs on rounding). */
     params(GL_LINEAR, GL_LINEAR, GL_REPEAT, GL_REPEAT);
-    cell(0, 1, -1.0f, 2.0f, -1.0f, 2.0f, 2.0f);
+    cell(0, 1, -1.03f, 1.97f, -1.03f, 1.97f, 2.0f);
     params(GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT);
-    cell(1, 1, -1.0f, 2.0f, -1.0f, 2.0f, 2.0f);
+    cell(1, 1, -1.03f, 1.97f, -1.03f, 1.97f, 2.0f);
     params(GL_NEAREST, GL_NEAREST, GL_CLAMP, GL_CLAMP);
-    cell(2, 1, -1.0f, 2.0f, -1.0f, 2.0f, 2.0f);
+    cell(2, 1, -1.03f, 1.97f, -1.03f, 1.97f, 2.0f);
     params(GL_LINEAR, GL_LINEAR, GL_REPEAT, GL_CLAMP);
-    cell(3, 1, -1.0f, 2.0f, -1.0f, 2.0f, 2.0f);
+    cell(3, 1, -1.03f, 1.97f, -1.03f, 1.97f, 2.0f);
 
     /* Rows 2 and 3: minification by 4 (a 64x64 texture over 64 pixels, 4 repeats). */
     glBindTexture(GL_TEXTURE_2D, tex[1]);

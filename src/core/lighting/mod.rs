@@ -91,7 +91,16 @@ pub(crate) fn normalize_or_zero(v: glam::Vec3) -> glam::Vec3 {
 #[inline]
 pub(crate) fn spec_power(ndoth: f32, shininess: f32) -> f32 {
     if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
-        ndoth.powi(shininess as i32)
+        // Exponentiation by squaring, inline (the same steps as `powi`'s runtime call).
+        let (mut n, mut x, mut r) = (shininess as u32, ndoth, 1.0f32);
+        while n != 0 {
+            if n & 1 != 0 {
+                r *= x;
+            }
+            n >>= 1;
+            x *= x;
+        }
+        r
     } else {
         ndoth.powf(shininess)
     }

@@ -8,22 +8,22 @@ use super::faces::Corner;
 use super::geometry::{orient, sweep_cmp, P2};
 
 /// Whether `orient(a, b, c)` is at the level of rounding error for the triangle's size
-/// (corners collinear up to rounding).
+/// (corners collinear up to rounding, as crossings computed on one line are).
 fn flat(a: P2, b: P2, c: P2) -> bool {
     let d2 = |x: P2, y: P2| (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2);
     let size = d2(a, b).max(d2(b, c)).max(d2(c, a));
     let area = orient(a, b, c);
-    area.abs() <= 1e-12 * size || area.is_nan()
+    area.abs() <= 1e-14 * size || area.is_nan()
 }
 
 /// Whether the chain `a`, `b`, `c` (in counter-clockwise order along the region boundary)
-/// turns left at `b`, so that the diagonal a–c is inside. Corners collinear up to rounding
-/// count as a left turn only when the chain doubles back (`c` lies between `a` and `b`):
-/// the diagonal then runs along the segment a–b, which is inside; a straight continuation
-/// is not a left turn.
+/// turns left at `b`, so that the diagonal a–c is inside. For corners collinear up to
+/// rounding the sign means nothing: a straight continuation is not a left turn, and a chain
+/// that doubles back (which a monotone chain can only do by rounding) is taken as one, its
+/// diagonal running along the line of a–b.
 fn left_turn(a: P2, b: P2, c: P2) -> bool {
     if flat(a, b, c) {
-        (a[0] - c[0]) * (b[0] - c[0]) + (a[1] - c[1]) * (b[1] - c[1]) < 0.0
+        (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]) < 0.0
     } else {
         orient(a, b, c) > 0.0
     }

@@ -713,6 +713,7 @@ fn zz_case257() {
         let a = rule.inside(w[0]); let b = rule.inside(w[1]);
         (a != b).then_some(sweep::BoundaryEdge { lo: e.lo, hi: e.hi, up: a })
     }).collect();
+    for (i, p) in g.pos.iter().enumerate() { eprintln!("v{i} {p:?}"); }
     eprintln!("boundary {boundary:?}");
     let d = sweep::regularize(&g.pos, &boundary);
     eprintln!("diagonals {d:?}");
