@@ -31,6 +31,7 @@ pub const COLOR_BUFFER_BIT: u32 = 0x0000_4000;
 pub const HINT_BIT: u32 = 0x0000_8000;
 pub const LIST_BIT: u32 = 0x0002_0000;
 pub const SCISSOR_BIT: u32 = 0x0008_0000;
+pub const TEXTURE_BIT: u32 = 0x0004_0000;
 
 const GL_POINT_SMOOTH: u32 = 0x0B10;
 const GL_LINE_SMOOTH: u32 = 0x0B20;
@@ -63,6 +64,7 @@ pub struct SavedAttribs {
     other_caps: Vec<u32>,
     hints: Vec<(u32, u32)>,
     list_base: u32,
+    texture: crate::core::texture::TextureAttrib,
 }
 
 impl Context {
@@ -87,6 +89,7 @@ impl Context {
             other_caps: self.other_caps().to_vec(),
             hints: self.hints().to_vec(),
             list_base: self.lists.base,
+            texture: self.textures.save_attrib(),
         };
         self.attrib_stack.push(saved);
         Ok(())
@@ -179,6 +182,13 @@ impl Context {
         }
         if has(LIST_BIT) {
             self.lists.base = s.list_base;
+        }
+        if has(TEXTURE_BIT) {
+            self.textures.restore_attrib(&s.texture);
+            // The texture enables and texgen enables belong to the texture group too.
+            let mut caps = vec![0x0DE0, 0x0DE1];
+            caps.extend(0x0C60..=0x0C63);
+            restore_caps(self, &caps);
         }
         if has(SCISSOR_BIT) {
             self.fragment.scissor = s.fragment.scissor;

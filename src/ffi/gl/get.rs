@@ -82,6 +82,8 @@ fn query(c: &Context, pname: GLenum) -> Result<Values, GlError> {
         GL_MAX_TEXTURE_SIZE => Values::int(2048),
         GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => Values::int(1 << 20),
         GL_SUBPIXEL_BITS => Values::int(8),
+        0x8068 => Values::int(c.textures.binding(crate::core::texture::Target::Tex1D) as i64),
+        0x8069 => Values::int(c.textures.binding(crate::core::texture::Target::Tex2D) as i64),
         0x0B61 => Values::num(&[c.fragment.fog.index as f64]),
         0x0B62 => Values::num(&[c.fragment.fog.density as f64]),
         0x0B63 => Values::num(&[c.fragment.fog.start as f64]),

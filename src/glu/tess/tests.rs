@@ -664,35 +664,23 @@ fn zz_stress() {
     eprintln!("bad {bad}");
 }
 
-#[test]
-fn zz_case89() {
-    let pts = vec![vec![[1.9999999999998712, 3.000000000000171], [3.0000000000002136, 0.9999999999996537], [0.9999999999998829, 0.9999999999997338], [-4.2416872904233494e-13, 2.9999999999999614], [-3.6645429746528846e-14, 2.9999999999995492], [2.00000000000036, 2.000000000000488], [2.000000000000392, 2.0000000000004574], [1.000000000000263, 1.9999999999995781], [2.000000000000209, 2.0000000000004525], [1.999999999999818, 3.000000000000474], [2.000000000000045, 1.0000000000002531], [1.0000000000004752, -9.916443901667748e-14]]];
+fn zz_debug_case(pts: Vec<Vec<[f64; 2]>>, rule: WindingRule) {
     let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
     let c = polygon(&refs);
     let g = arrangement::build(&c, (0, 1));
-    for (i, p) in g.pos.iter().enumerate() { eprintln!("v{i} {p:?} {:?}", g.vref[i]); }
+    for (i, p) in g.pos.iter().enumerate() {
+        eprintln!("v{i} {p:?} {:?}", g.vref[i]);
+    }
     let w = sweep::windings(&g.pos, &g.edges);
-    for (e, w) in g.edges.iter().zip(&w) { eprintln!("e {}-{} w{} left {:?}", e.lo, e.hi, e.w, w); }
-    let p = [1.0951678387844646, 0.8154454640857671];
-    eprintln!("winding at p {}", winding_at(&pts, p));
-    let mut o = opts(WindingRule::Negative);
-    o.normal = [0.0, 0.0, 1.0];
-    let out = tessellate(&c, &o);
-    for t in triangles(&c, &out) { if in_triangle(&t, p) { eprintln!("tri {t:?}"); } }
-}
-#[test]
-fn zz_case89b() {
-    let pts = vec![vec![[1.9999999999998712, 3.000000000000171], [3.0000000000002136, 0.9999999999996537], [0.9999999999998829, 0.9999999999997338], [-4.2416872904233494e-13, 2.9999999999999614], [-3.6645429746528846e-14, 2.9999999999995492], [2.00000000000036, 2.000000000000488], [2.000000000000392, 2.0000000000004574], [1.000000000000263, 1.9999999999995781], [2.000000000000209, 2.0000000000004525], [1.999999999999818, 3.000000000000474], [2.000000000000045, 1.0000000000002531], [1.0000000000004752, -9.916443901667748e-14]]];
-    let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
-    let c = polygon(&refs);
-    let g = arrangement::build(&c, (0, 1));
-    let w = sweep::windings(&g.pos, &g.edges);
-    let rule = WindingRule::Negative;
+    for (e, w) in g.edges.iter().zip(&w) {
+        eprintln!("e {}-{} w{} left {:?}", e.lo, e.hi, e.w, w);
+    }
     let boundary: Vec<sweep::BoundaryEdge> = g.edges.iter().zip(&w).filter_map(|(e, w)| {
-        let a = rule.inside(w[0]); let b = rule.inside(w[1]);
+        let a = rule.inside(w[0]);
+        let b = rule.inside(w[1]);
         (a != b).then_some(sweep::BoundaryEdge { lo: e.lo, hi: e.hi, up: a })
     }).collect();
-    eprintln!("boundary {boundary:?}");
+    eprintln!("boundary {:?}", boundary.iter().map(|b| (b.lo, b.hi, b.up)).collect::<Vec<_>>());
     let d = sweep::regularize(&g.pos, &boundary);
     eprintln!("diagonals {d:?}");
     for cy in faces::interior_cycles(&g.pos, &boundary, &d) {
@@ -702,23 +690,7 @@ fn zz_case89b() {
 }
 
 #[test]
-fn zz_case257() {
-    let pts: Vec<Vec<[f64; 2]>> = vec![vec![[1.9999999999995564, 2.908310945948098e-13], [2.0000000000001177, 2.0000000000000697], [-4.4324904598442527e-13, 0.9999999999999428], [3.000000000000247, 3.0000000000004405], [-7.070340981170985e-14, 2.000000000000299], [1.9999999999996247, 2.9999999999996145], [1.9999999999996851, 2.9999999999999414], [-2.8784218424597806e-13, 4.2089497630138717e-13], [0.9999999999997128, -1.6002325461437938e-13], [3.0000000000001403, 1.0000000000004248], [-5.1914282246837697e-14, 1.0000000000004845], [2.9999999999995537, 1.0000000000001232]], vec![[0.9999999999999152, 0.9999999999998637], [1.9999999999996816, 4.3836717394725165e-15], [2.0000000000002296, 2.0000000000003504], [8.798117726225363e-14, 1.9999999999998734], [2.000000000000172, 0.9999999999998709]]];
-    let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
-    let c = polygon(&refs);
-    let g = arrangement::build(&c, (0, 1));
-    let w = sweep::windings(&g.pos, &g.edges);
-    let rule = WindingRule::Odd;
-    let boundary: Vec<sweep::BoundaryEdge> = g.edges.iter().zip(&w).filter_map(|(e, w)| {
-        let a = rule.inside(w[0]); let b = rule.inside(w[1]);
-        (a != b).then_some(sweep::BoundaryEdge { lo: e.lo, hi: e.hi, up: a })
-    }).collect();
-    for (i, p) in g.pos.iter().enumerate() { eprintln!("v{i} {p:?}"); }
-    eprintln!("boundary {boundary:?}");
-    let d = sweep::regularize(&g.pos, &boundary);
-    eprintln!("diagonals {d:?}");
-    for cy in faces::interior_cycles(&g.pos, &boundary, &d) {
-        eprintln!("cycle {:?}", cy.iter().map(|c| c.vertex).collect::<Vec<_>>());
-        eprintln!("  tris {:?}", monotone::triangulate(&g.pos, &cy).iter().map(|t| [t[0].0, t[1].0, t[2].0]).collect::<Vec<_>>());
-    }
+fn zz_case() {
+    let pts: Vec<Vec<[f64; 2]>> = vec![vec![[1.0, 2.0], [0.0, 0.0], [2.0, 2.0], [0.0, 1.0], [2.0, 0.0]], vec![[1.0, 2.0], [1.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0], [0.0, 0.0], [2.0, 0.0], [0.0, 1.0], [1.0, 2.0], [1.0, 2.0], [0.0, 2.0], [2.0, 1.0]], vec![[1.0, 0.0], [1.0, 1.0], [0.0, 0.0], [2.0, 2.0], [1.0, 0.0], [2.0, 1.0], [1.0, 0.0], [0.0, 1.0], [2.0, 1.0], [2.0, 2.0], [0.0, 1.0], [1.0, 0.0]]];
+    zz_debug_case(pts, WindingRule::NonZero);
 }
