@@ -190,21 +190,34 @@ pub fn draw_textured_triangle(
     for py in r.y0..r.y1 {
         let cy = py as i64 * ONE + HALF;
         let cx0 = r.x0 as i64 * ONE + HALF;
-        let mut e = [
+        let e = [
             edges[0].at(cx0, cy),
             edges[1].at(cx0, cy),
             edges[2].at(cx0, cy),
         ];
         let step = [edges[0].a * ONE, edges[1].a * ONE, edges[2].a * ONE];
-        for px in r.x0..r.x1 {
-            if (e[0] | e[1] | e[2]) >= 0 {
+        // The covered span of this row, solved from the three edge functions
+        // (a triangle covers one run of pixels per row), so no work is spent on
+        // the rest of the bounding box.
+        let (mut lo, mut hi) = (r.x0 as i64, r.x1 as i64 - 1);
+        for k in 0..3 {
+            let (a, e0) = (step[k], e[k]);
+            if a > 0 {
+                // smallest t with e0 + a t >= 0 is ceil(-e0 / a) = -floor(e0 / a)
+                lo = lo.max(r.x0 as i64 - e0.div_euclid(a));
+            } else if a < 0 {
+                // largest t with e0 + a t >= 0 is floor(e0 / -a)
+                hi = hi.min(r.x0 as i64 + e0.div_euclid(-a));
+            } else if e0 < 0 {
+                hi = lo - 1;
+            }
+        }
+        for px in lo.max(r.x0 as i64) as i32..=hi as i32 {
+            {
                 let pyd = fb.height - 1 - py;
                 let z = zplane.at(px, pyd);
                 let idx = py as usize * w + px as usize;
                 if early && !ops.depth_only(fb, idx, px, py, z) {
-                    e[0] += step[0];
-                    e[1] += step[1];
-                    e[2] += step[2];
                     continue;
                 }
                 let needs_q = cp.is_some() || fogp.is_some() || texp.is_some();
@@ -253,9 +266,6 @@ pub fn draw_textured_triangle(
                     ops.write(fb, idx, &frag);
                 }
             }
-            e[0] += step[0];
-            e[1] += step[1];
-            e[2] += step[2];
         }
     }
 }
