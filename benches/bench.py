@@ -20,6 +20,7 @@ every frame-timed scene), BENCH_CALLGRIND_TIMEOUT (default 600), CC (default cc)
 import csv
 import datetime
 import os
+import resource
 import shutil
 import signal
 import statistics
@@ -183,6 +184,21 @@ def compile_all(scenes):
 # Running
 # ----------------------------------------------------------------------------------------------
 
+def cpu_jiffies():
+    """(busy, total) CPU time of the whole machine from /proc/stat, in clock ticks."""
+    try:
+        v = [int(x) for x in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:9]]
+    except (OSError, ValueError):
+        return 0, 0
+    idle = v[3] + v[4]
+    return sum(v) - idle, sum(v)
+
+
+def children_cpu_s():
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
 class Result:
     """One run of one scene under one configuration."""
 
@@ -192,6 +208,8 @@ class Result:
         self.kv = {}
         self.wall_ms = None
         self.rss_kib = None
+        # Share of the machine's CPU capacity used by other processes during the run (percent).
+        self.foreign_cpu_pct = None
 
     @property
     def ok(self):
@@ -246,9 +264,11 @@ def run_once(scene, cfg, args, tag, timeout, wrapper=None, extra_env=None):
     else:
         cmd = wrapper + [str(exe)] + args
     with open(str(base) + ".stdout", "w") as out, open(str(base) + ".stderr", "w") as err:
-        t0 = time.perf_counter()
         env = run_env(cfg, scene)
         env.update(extra_env or {})
+        busy0, total0 = cpu_jiffies()
+        own0 = children_cpu_s()
+        t0 = time.perf_counter()
         p = subprocess.Popen(cmd, stdout=out, stderr=err, stdin=subprocess.DEVNULL,
                              env=env, cwd=str(ROOT), start_new_session=True)
         try:
@@ -259,6 +279,11 @@ def run_once(scene, cfg, args, tag, timeout, wrapper=None, extra_env=None):
             res.status, res.detail = "timeout", f"{timeout} s"
             return res
         wall = (time.perf_counter() - t0) * 1000.0
+        busy1, total1 = cpu_jiffies()
+        if total1 > total0:
+            hz = os.sysconf("SC_CLK_TCK")
+            own = (children_cpu_s() - own0) * hz
+            res.foreign_cpu_pct = max(0.0, 100.0 * (busy1 - busy0 - own) / (total1 - total0))
     stdout = Path(str(base) + ".stdout").read_text(errors="replace")
     stderr = Path(str(base) + ".stderr").read_text(errors="replace")
     for line in stdout.splitlines():
@@ -560,19 +585,22 @@ def benchmark():
                 if not r.ok:
                     status[key] = r
                     log(f"{head} {r.cell()}")
-                    raw_rows.append([s.name, c.name, rnd + 1, r.status, "", "", "", ""])
+                    raw_rows.append([s.name, c.name, rnd + 1, r.status, "", "", "", "", ""])
                     continue
                 values[key].append(r)
                 v = r.value(s.metric)
                 what = "process" if s.metric == "process" else "frame"
-                log(f"{head} {what} {v:9.2f} ms   rss {r.rss_kib / 1024.0:7.1f} MiB")
+                fc = r.foreign_cpu_pct
+                log(f"{head} {what} {v:9.2f} ms   rss {r.rss_kib / 1024.0:7.1f} MiB"
+                    + (f"   other load {fc:4.0f} %" if fc is not None else ""))
                 raw_rows.append([s.name, c.name, rnd + 1, "ok", r.kv.get("frame_ms", ""),
-                                 "%.3f" % r.wall_ms, r.rss_kib, r.kv.get("frames", "")])
+                                 "%.3f" % r.wall_ms, r.rss_kib, r.kv.get("frames", ""),
+                                 "%.1f" % fc if fc is not None else ""])
 
     with open(OUT / "runs.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["scene", "config", "round", "status", "frame_ms", "process_wall_ms",
-                    "peak_rss_kib", "frames"])
+                    "peak_rss_kib", "frames", "other_processes_cpu_pct"])
         w.writerows(raw_rows)
 
     # Summaries.
@@ -632,6 +660,12 @@ def benchmark():
     md.append(f"Median of {runs} runs, round-robin; frame = median frame time (glFinish-terminated, "
               f"CLOCK_MONOTONIC) within a run (frames per run below); "
               "process wall = spawn to exit; MiB = peak RSS (ru_maxrss) of the process.")
+    loads = sorted(r.foreign_cpu_pct for rs in values.values() for r in rs
+                   if r.foreign_cpu_pct is not None)
+    if loads:
+        med, mx = statistics.median(loads), loads[-1]
+        md.append(f"Other processes used a median {med:.0f} % (max {mx:.0f} %) of the machine's CPU "
+                  "during the timed runs" + (" - NOISY: rerun on a quiet machine." if med > 10 else "."))
     md.append("")
     md.append("| " + " | ".join(header) + " |")
     md.append("|" + "|".join(" --- " for _ in header) + "|")

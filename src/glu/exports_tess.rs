@@ -398,3 +398,243 @@ pub unsafe extern "C" fn gluEndPolygon(tess: *mut GLUtesselator) {
         gluTessEndPolygon(tess);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+
+    thread_local! {
+        static LOG: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+    }
+
+    fn log(s: String) {
+        LOG.with(|l| l.borrow_mut().push(s));
+    }
+    fn take() -> Vec<String> {
+        LOG.with(|l| std::mem::take(&mut *l.borrow_mut()))
+    }
+
+    extern "C" fn begin(mode: u32) {
+        log(format!("begin {mode}"));
+    }
+    extern "C" fn begin_data(mode: u32, pd: *mut c_void) {
+        log(format!("begin_data {mode} {}", pd as usize));
+    }
+    extern "C" fn vertex_data(v: *mut c_void, _pd: *mut c_void) {
+        // SAFETY: every vertex datum in these tests is a [f64; 3].
+        let p = unsafe { *(v as *const [f64; 3]) };
+        log(format!("v {} {}", p[0], p[1]));
+    }
+    extern "C" fn end_data(pd: *mut c_void) {
+        log(format!("end {}", pd as usize));
+    }
+    extern "C" fn error_data(e: u32, pd: *mut c_void) {
+        log(format!("error {e} {}", pd as usize));
+    }
+    extern "C" fn flag_data(f: u8, _pd: *mut c_void) {
+        log(format!("flag {f}"));
+    }
+    extern "C" fn combine_data(
+        c: *const f64,
+        d: *const *mut c_void,
+        w: *const f32,
+        out: *mut *mut c_void,
+        pd: *mut c_void,
+    ) {
+        // SAFETY: the tessellator passes 3 coordinates, 4 data pointers and 4 weights.
+        let (c, d, w) = unsafe {
+            (
+                std::ptr::read(c as *const [f64; 3]),
+                std::ptr::read(d as *const [*mut c_void; 4]),
+                std::ptr::read(w as *const [f32; 4]),
+            )
+        };
+        assert!(d.iter().all(|p| !p.is_null()));
+        log(format!("combine {} {} {w:?} {}", c[0], c[1], pd as usize));
+        // Leaked: a few bytes per test run.
+        let ptr = Box::into_raw(Box::new(c));
+        // SAFETY: `out` is the writable result slot.
+        unsafe { *out = ptr.cast() };
+    }
+
+    fn contour(t: *mut GLUtesselator, pts: &mut [[f64; 3]]) {
+        // SAFETY: `t` is live; each point outlives the polygon.
+        unsafe {
+            gluTessBeginContour(t);
+            for p in pts.iter_mut() {
+                let ptr: *mut [f64; 3] = p;
+                gluTessVertex(t, ptr.cast_const().cast(), ptr.cast());
+            }
+            gluTessEndContour(t);
+        }
+    }
+
+    fn set(t: *mut GLUtesselator, which: u32, f: Generic) {
+        // SAFETY: `t` is live and `f` has the signature GLU documents for `which`.
+        unsafe { gluTessCallback(t, which, Some(f)) };
+    }
+
+    #[test]
+    fn callbacks_polygon_data_and_errors() {
+        let t = gluNewTess();
+        // SAFETY (all transmutes): restoring the generic pointer type C callers use.
+        unsafe {
+            set(
+                t,
+                tess::GLU_TESS_BEGIN,
+                std::mem::transmute::<extern "C" fn(u32), Generic>(begin),
+            );
+            set(
+                t,
+                tess::GLU_TESS_BEGIN_DATA,
+                std::mem::transmute::<extern "C" fn(u32, *mut c_void), Generic>(begin_data),
+            );
+            set(
+                t,
+                tess::GLU_TESS_VERTEX_DATA,
+                std::mem::transmute::<extern "C" fn(*mut c_void, *mut c_void), Generic>(
+                    vertex_data,
+                ),
+            );
+            set(
+                t,
+                tess::GLU_TESS_END_DATA,
+                std::mem::transmute::<extern "C" fn(*mut c_void), Generic>(end_data),
+            );
+            set(
+                t,
+                tess::GLU_TESS_ERROR_DATA,
+                std::mem::transmute::<extern "C" fn(u32, *mut c_void), Generic>(error_data),
+            );
+            set(
+                t,
+                tess::GLU_TESS_EDGE_FLAG_DATA,
+                std::mem::transmute::<extern "C" fn(u8, *mut c_void), Generic>(flag_data),
+            );
+            set(
+                t,
+                tess::GLU_TESS_COMBINE_DATA,
+                std::mem::transmute::<CombineDataFn, Generic>(combine_data),
+            );
+        }
+        let mut bow = [
+            [0.0, 0.0, 0.0],
+            [2.0, 2.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 2.0, 0.0],
+        ];
+        // SAFETY: `t` is live until gluDeleteTess.
+        unsafe { gluTessBeginPolygon(t, 7 as *mut c_void) };
+        contour(t, &mut bow);
+        unsafe { gluTessEndPolygon(t) };
+        let l = take();
+        // The _DATA form wins over the plain one; the crossing is combined first.
+        assert_eq!(l[0], "combine 1 1 [0.25, 0.25, 0.25, 0.25] 7");
+        assert_eq!(l[1], "begin_data 4 7");
+        assert_eq!(l.last().unwrap(), "end 7");
+        assert_eq!(l.iter().filter(|s| s.starts_with("v ")).count(), 6);
+        assert!(l.iter().any(|s| s == "v 1 1"));
+        assert!(l[2].starts_with("flag "));
+
+        // A vertex outside any polygon: both begins supplied, reported with null data.
+        let mut tri = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        unsafe {
+            for p in tri.iter_mut() {
+                let ptr: *mut [f64; 3] = p;
+                gluTessVertex(t, ptr.cast_const().cast(), ptr.cast());
+            }
+            gluTessEndPolygon(t);
+        }
+        let l = take();
+        assert_eq!(
+            l[..3],
+            ["error 100151 0", "error 100152 0", "error 100154 0"]
+        );
+        assert_eq!(l[3], "begin_data 4 0");
+
+        // Without a combine callback a crossing is fatal: an error and no output.
+        unsafe {
+            gluTessCallback(t, tess::GLU_TESS_COMBINE_DATA, None);
+            gluTessBeginPolygon(t, 9 as *mut c_void);
+        }
+        contour(t, &mut bow);
+        unsafe { gluTessEndPolygon(t) };
+        assert_eq!(take(), ["error 100156 9"]);
+
+        // Properties and an unknown callback.
+        let mut v = 0.0;
+        unsafe {
+            gluTessProperty(
+                t,
+                tess::GLU_TESS_WINDING_RULE,
+                f64::from(tess::GLU_TESS_WINDING_POSITIVE),
+            );
+            gluGetTessProperty(t, tess::GLU_TESS_WINDING_RULE, &mut v);
+            gluTessCallback(t, 1, None);
+            gluTessBeginPolygon(t, 3 as *mut c_void);
+            gluTessBeginContour(t);
+            gluDeleteTess(t);
+        }
+        assert_eq!(v, f64::from(tess::GLU_TESS_WINDING_POSITIVE));
+        assert_eq!(
+            take(),
+            ["error 100900 0", "error 100154 3", "error 100153 3"]
+        );
+    }
+
+    #[test]
+    fn old_interface_and_boundary_loops() {
+        let t = gluNewTess();
+        unsafe {
+            set(
+                t,
+                tess::GLU_TESS_BEGIN,
+                std::mem::transmute::<extern "C" fn(u32), Generic>(begin),
+            );
+            set(
+                t,
+                tess::GLU_TESS_VERTEX_DATA,
+                std::mem::transmute::<extern "C" fn(*mut c_void, *mut c_void), Generic>(
+                    vertex_data,
+                ),
+            );
+            set(
+                t,
+                tess::GLU_TESS_END_DATA,
+                std::mem::transmute::<extern "C" fn(*mut c_void), Generic>(end_data),
+            );
+            gluTessProperty(t, tess::GLU_TESS_BOUNDARY_ONLY, 1.0);
+        }
+        let mut outer = [
+            [0.0, 0.0, 0.0],
+            [4.0, 0.0, 0.0],
+            [4.0, 4.0, 0.0],
+            [0.0, 4.0, 0.0],
+        ];
+        let mut hole = [
+            [1.0, 1.0, 0.0],
+            [1.0, 3.0, 0.0],
+            [3.0, 3.0, 0.0],
+            [3.0, 1.0, 0.0],
+        ];
+        unsafe {
+            gluBeginPolygon(t);
+            for p in outer.iter_mut() {
+                let ptr: *mut [f64; 3] = p;
+                gluTessVertex(t, ptr.cast_const().cast(), ptr.cast());
+            }
+            gluNextContour(t, 100120);
+            for p in hole.iter_mut() {
+                let ptr: *mut [f64; 3] = p;
+                gluTessVertex(t, ptr.cast_const().cast(), ptr.cast());
+            }
+            gluEndPolygon(t);
+            gluDeleteTess(t);
+        }
+        let l = take();
+        assert_eq!(l.iter().filter(|s| *s == "begin 2").count(), 2);
+        assert_eq!(l.iter().filter(|s| *s == "end 0").count(), 2);
+        assert_eq!(l.iter().filter(|s| s.starts_with("v ")).count(), 8);
+    }
+}

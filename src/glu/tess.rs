@@ -8,10 +8,12 @@
 //!
 //! 1. the polygon normal is the one given with gluTessNormal, else computed (Newell's method,
 //!    oriented so that the polygon's total signed area is positive), and the vertices are
-//!    projected onto the coordinate plane most perpendicular to it ([`geometry`]);
-//! 2. all edge intersections are computed and the edges split there, giving a planar
-//!    arrangement whose edges carry the net number of contour edges running along them
-//!    ([`arrangement`]); each crossing becomes a new vertex, made by the combine callback;
+//!    projected onto the coordinate plane most perpendicular to it and snapped to a fine
+//!    integer grid, on which every geometric test is exact ([`geometry`]);
+//! 2. the contours are snap rounded into a planar arrangement, split at every vertex lying
+//!    on an edge and at every crossing, whose edges carry the net number of contour edges
+//!    running along them ([`arrangement`]); each crossing becomes a new vertex, made by the
+//!    combine callback;
 //! 3. a sweep over the arrangement gives the winding number of the regions on both sides of
 //!    every edge ([`sweep::windings`]); the winding rule decides which regions are interior,
 //!    and the edges between an interior and an exterior region are the polygon's boundary;
@@ -243,6 +245,9 @@ pub struct Tessellator {
     state: State,
     pub rule: WindingRule,
     pub boundary_only: bool,
+    /// GLU_TESS_TOLERANCE: kept and reported. Feature merging is optional (section 5.3);
+    /// vertices merge only when they fall on one cell of the snapping grid, 2^-40 of the
+    /// polygon's size.
     pub tolerance: f64,
     pub normal: [f64; 3],
     contours: Vec<Vec<InputVertex>>,

@@ -6,7 +6,7 @@
 //! every diagonal, trace the interior regions: exterior boundaries counter-clockwise, holes
 //! clockwise.
 
-use super::geometry::P2;
+use super::geometry::{angle_cmp, P2};
 use super::sweep::BoundaryEdge;
 
 /// One corner of a traced region: the vertex, and whether the edge to the next corner is an
@@ -63,13 +63,13 @@ pub fn interior_cycles(
     for (h, e) in half.iter().enumerate() {
         out[e.from].push(h);
     }
-    let angle = |h: usize| {
+    let dir = |h: usize| {
         let (a, b) = (pos[half[h].from], pos[half[h].to]);
-        (b[1] - a[1]).atan2(b[0] - a[0])
+        [b[0] - a[0], b[1] - a[1]]
     };
     let mut slot = vec![0usize; half.len()];
     for list in &mut out {
-        list.sort_by(|&x, &y| angle(x).total_cmp(&angle(y)));
+        list.sort_by(|&x, &y| angle_cmp(dir(x), dir(y)));
         for (i, &h) in list.iter().enumerate() {
             slot[h] = i;
         }

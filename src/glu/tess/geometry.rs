@@ -1,26 +1,56 @@
 //! Plane geometry for the tessellator: the polygon normal, the projection onto a coordinate
-//! plane, and the 2D predicates the sweeps use (GLU 1.3 section 5.4, gluTessNormal).
+//! plane, and the exact 2D predicates the sweeps use (GLU 1.3 section 5.4, gluTessNormal).
+//!
+//! Projected positions are integers on a grid of 2^[`GRID_BITS`] steps across the polygon's
+//! bounding box ([`super::arrangement`] snaps them), so that every predicate below is exact
+//! (i128 arithmetic): the arrangement, the sweeps and the triangulation then agree on every
+//! orientation, whatever the degeneracies of the input.
 
 use super::InputVertex;
+use std::cmp::Ordering;
 
-/// A projected vertex: (s, t) coordinates in the polygon's plane.
-pub type P2 = [f64; 2];
+/// Grid steps across the bounding box: features closer than 2^-40 of the polygon's size
+/// merge.
+pub const GRID_BITS: i32 = 40;
 
-/// Twice the signed area of triangle (a, b, c): positive when c is left of a→b.
-pub fn orient(a: P2, b: P2, c: P2) -> f64 {
-    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+/// A projected vertex: (s, t) grid coordinates in the polygon's plane.
+pub type P2 = [i64; 2];
+
+/// Twice the signed area of triangle (a, b, c): positive when c is left of a→b. Exact.
+pub fn orient(a: P2, b: P2, c: P2) -> i128 {
+    let d = |p: P2, q: P2| [i128::from(q[0] - p[0]), i128::from(q[1] - p[1])];
+    let (u, v) = (d(a, b), d(a, c));
+    u[0] * v[1] - u[1] * v[0]
+}
+
+/// The dot product of b - a and c - a. Exact.
+pub fn dot(a: P2, b: P2, c: P2) -> i128 {
+    let d = |p: P2, q: P2| [i128::from(q[0] - p[0]), i128::from(q[1] - p[1])];
+    let (u, v) = (d(a, b), d(a, c));
+    u[0] * v[0] + u[1] * v[1]
 }
 
 /// The sweep order: by t, then by s. Every edge runs "up" from its lower to its higher end
 /// in this order, which is a sweep by a line tilted infinitesimally from horizontal, so no
 /// edge is parallel to the sweep line.
 pub fn below(a: P2, b: P2) -> bool {
-    a[1] < b[1] || (a[1] == b[1] && a[0] < b[0])
+    sweep_cmp(a, b) == Ordering::Less
 }
 
 /// The sweep order as an `Ordering`.
-pub fn sweep_cmp(a: P2, b: P2) -> std::cmp::Ordering {
-    a[1].total_cmp(&b[1]).then(a[0].total_cmp(&b[0]))
+pub fn sweep_cmp(a: P2, b: P2) -> Ordering {
+    a[1].cmp(&b[1]).then(a[0].cmp(&b[0]))
+}
+
+/// Counter-clockwise order of directions from one vertex, starting at +s (east): first the
+/// directions going up in the sweep order (angles in [0, pi)), then the others; within each
+/// half by the exact cross product. A total order on distinct directions.
+pub fn angle_cmp(d1: P2, d2: P2) -> Ordering {
+    let half = |d: P2| u8::from(!(d[1] > 0 || (d[1] == 0 && d[0] > 0)));
+    half(d1).cmp(&half(d2)).then_with(|| {
+        let c = orient([0, 0], d1, d2);
+        0.cmp(&c)
+    })
 }
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {

@@ -7,32 +7,17 @@
 use super::faces::Corner;
 use super::geometry::{orient, sweep_cmp, P2};
 
-/// Whether `orient(a, b, c)` is at the level of rounding error for the triangle's size
-/// (corners collinear up to rounding, as crossings computed on one line are).
-fn flat(a: P2, b: P2, c: P2) -> bool {
-    let d2 = |x: P2, y: P2| (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2);
-    let size = d2(a, b).max(d2(b, c)).max(d2(c, a));
-    let area = orient(a, b, c);
-    area.abs() <= 1e-14 * size || area.is_nan()
-}
-
 /// Whether the chain `a`, `b`, `c` (in counter-clockwise order along the region boundary)
-/// turns left at `b`, so that the diagonal a–c is inside. For corners collinear up to
-/// rounding the sign means nothing: a straight continuation is not a left turn, and a chain
-/// that doubles back (which a monotone chain can only do by rounding) is taken as one, its
-/// diagonal running along the line of a–b.
+/// turns left at `b`, so that the diagonal a–c is inside. Exact; collinear corners are not
+/// a left turn.
 fn left_turn(a: P2, b: P2, c: P2) -> bool {
-    if flat(a, b, c) {
-        (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]) < 0.0
-    } else {
-        orient(a, b, c) > 0.0
-    }
+    orient(a, b, c) > 0
 }
 
 /// The triangles of the monotone region `cycle` (corners counter-clockwise), each as three
 /// (vertex, edge flag) pairs, counter-clockwise; the edge flag is true when the edge from
-/// that vertex to the next one is on the polygon boundary. Triangles of zero area are left
-/// out, as are slivers of collinear corners unless they carry a boundary edge.
+/// that vertex to the next one is on the polygon boundary. Triangles of zero area (collinear
+/// corners) are left out.
 pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
     let n = cycle.len();
     let mut tris = Vec::new();
@@ -63,13 +48,10 @@ pub fn triangulate(pos: &[P2], cycle: &[Corner]) -> Vec<[(usize, bool); 3]> {
     };
     let mut emit = |a: usize, b: usize, c: usize| {
         let area = orient(p(a), p(b), p(c));
-        // A sliver (collinear corners up to rounding) covers nothing; it is kept only to
-        // carry a boundary edge's flag.
-        let carries_boundary = boundary(a, b) || boundary(b, c) || boundary(c, a);
-        if area == 0.0 || area.is_nan() || (flat(p(a), p(b), p(c)) && !carries_boundary) {
+        if area == 0 {
             return;
         }
-        let (b, c) = if area > 0.0 { (b, c) } else { (c, b) };
+        let (b, c) = if area > 0 { (b, c) } else { (c, b) };
         tris.push([
             (cycle[a].vertex, boundary(a, b)),
             (cycle[b].vertex, boundary(b, c)),
@@ -125,46 +107,66 @@ mod tests {
             .collect()
     }
 
-    fn area(pos: &[P2], tris: &[[(usize, bool); 3]]) -> f64 {
+    /// Twice the total area.
+    fn area2(pos: &[P2], tris: &[[(usize, bool); 3]]) -> i128 {
         tris.iter()
-            .map(|t| 0.5 * orient(pos[t[0].0], pos[t[1].0], pos[t[2].0]))
+            .map(|t| orient(pos[t[0].0], pos[t[1].0], pos[t[2].0]))
             .sum()
     }
 
     #[test]
     fn square_and_monotone_zigzag() {
-        let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let sq = [[0, 0], [2, 0], [2, 2], [0, 2]];
         let t = triangulate(&sq, &corners(4));
         assert_eq!(t.len(), 2);
-        assert_eq!(area(&sq, &t), 1.0);
+        assert_eq!(area2(&sq, &t), 8);
         // A y-monotone polygon with reflex corners on both chains.
         let zig = [
-            [0.0, 0.0],
-            [2.0, 1.0],
-            [1.5, 2.0],
-            [2.5, 3.0],
-            [1.0, 5.0],
-            [0.5, 3.5],
-            [-0.5, 2.5],
-            [0.2, 1.5],
+            [0, 0],
+            [20, 10],
+            [15, 20],
+            [25, 30],
+            [10, 50],
+            [5, 35],
+            [-5, 25],
+            [2, 15],
         ];
         let t = triangulate(&zig, &corners(zig.len()));
         assert_eq!(t.len(), zig.len() - 2);
-        let expected: f64 = (0..zig.len())
-            .map(|i| {
-                let (a, b) = (zig[i], zig[(i + 1) % zig.len()]);
-                0.5 * (a[0] * b[1] - b[0] * a[1])
-            })
+        let expected: i128 = (0..zig.len())
+            .map(|i| orient([0, 0], zig[i], zig[(i + 1) % zig.len()]))
             .sum();
-        assert!((area(&zig, &t) - expected).abs() < 1e-12);
+        assert_eq!(area2(&zig, &t), expected);
         assert!(t
             .iter()
-            .all(|tr| orient(zig[tr[0].0], zig[tr[1].0], zig[tr[2].0]) > 0.0));
+            .all(|tr| orient(zig[tr[0].0], zig[tr[1].0], zig[tr[2].0]) > 0));
+    }
+
+    #[test]
+    fn collinear_corners_make_no_slivers() {
+        // A square with extra corners along its bottom and left sides.
+        let p = [
+            [0, 0],
+            [1, 0],
+            [2, 0],
+            [3, 0],
+            [3, 3],
+            [0, 3],
+            [0, 2],
+            [0, 1],
+        ];
+        let t = triangulate(&p, &corners(p.len()));
+        assert_eq!(area2(&p, &t), 18);
+        assert!(t
+            .iter()
+            .all(|tr| orient(p[tr[0].0], p[tr[1].0], p[tr[2].0]) > 0));
+        let flagged = t.iter().flatten().filter(|c| c.1).count();
+        assert_eq!(flagged, p.len());
     }
 
     #[test]
     fn edge_flags_mark_boundary_only() {
-        let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let sq = [[0, 0], [1, 0], [1, 1], [0, 1]];
         let t = triangulate(&sq, &corners(4));
         // 4 boundary edges, 1 internal diagonal seen from both triangles.
         let flags: Vec<bool> = t.iter().flatten().map(|c| c.1).collect();

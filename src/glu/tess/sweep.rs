@@ -16,7 +16,7 @@
 //!   up to the next vertex seen in that gap.
 
 use super::arrangement::WeightedEdge;
-use super::geometry::{orient, sweep_cmp, P2};
+use super::geometry::{angle_cmp, orient, sweep_cmp, P2};
 
 /// A boundary edge from `lo` to `hi` (`lo` below `hi`): the interior is on the left of the
 /// edge when it runs up (`up`), else on the left when it runs down.
@@ -41,13 +41,13 @@ fn upward_edges(pos: &[P2], ends: &[(usize, usize)]) -> Vec<Vec<usize>> {
     for (e, &(lo, _)) in ends.iter().enumerate() {
         up[lo].push(e);
     }
-    let angle = |e: usize| {
+    let dir = |e: usize| {
         let (lo, hi) = ends[e];
-        (pos[hi][1] - pos[lo][1]).atan2(pos[hi][0] - pos[lo][0])
+        [pos[hi][0] - pos[lo][0], pos[hi][1] - pos[lo][1]]
     };
     for list in &mut up {
-        // West first: decreasing angle in [0, pi).
-        list.sort_by(|&a, &b| angle(b).total_cmp(&angle(a)));
+        // West first: the reverse of counter-clockwise order within the upper half.
+        list.sort_by(|&a, &b| angle_cmp(dir(b), dir(a)));
     }
     up
 }
@@ -58,7 +58,7 @@ fn locate(pos: &[P2], ends: &[(usize, usize)], status: &[usize], v: usize) -> us
         .iter()
         .position(|&e| {
             let (lo, hi) = ends[e];
-            orient(pos[lo], pos[hi], pos[v]) > 0.0
+            orient(pos[lo], pos[hi], pos[v]) > 0
         })
         .unwrap_or(status.len())
 }

@@ -62,8 +62,13 @@ fn triangles(contours: &[Vec<InputVertex>], out: &Output) -> Vec<[[f64; 2]; 3]> 
     tris
 }
 
+/// Twice the signed area of triangle (a, b, c) in input coordinates.
+fn orient2(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+}
+
 fn signed_area(t: &[[f64; 2]; 3]) -> f64 {
-    0.5 * geometry::orient(t[0], t[1], t[2])
+    0.5 * orient2(t[0], t[1], t[2])
 }
 
 /// Total signed area (z-up) of the output triangles, checking they all face +z or all -z.
@@ -496,9 +501,9 @@ fn winding_at(contours: &[Vec<[f64; 2]>], p: [f64; 2]) -> i32 {
     for c in contours {
         for i in 0..c.len() {
             let (a, b) = (c[i], c[(i + 1) % c.len()]);
-            if a[1] <= p[1] && b[1] > p[1] && geometry::orient(a, b, p) > 0.0 {
+            if a[1] <= p[1] && b[1] > p[1] && orient2(a, b, p) > 0.0 {
                 w += 1;
-            } else if a[1] > p[1] && b[1] <= p[1] && geometry::orient(a, b, p) < 0.0 {
+            } else if a[1] > p[1] && b[1] <= p[1] && orient2(a, b, p) < 0.0 {
                 w -= 1;
             }
         }
@@ -508,9 +513,9 @@ fn winding_at(contours: &[Vec<[f64; 2]>], p: [f64; 2]) -> i32 {
 
 fn in_triangle(t: &[[f64; 2]; 3], p: [f64; 2]) -> bool {
     let o = [
-        geometry::orient(t[0], t[1], p),
-        geometry::orient(t[1], t[2], p),
-        geometry::orient(t[2], t[0], p),
+        orient2(t[0], t[1], p),
+        orient2(t[1], t[2], p),
+        orient2(t[2], t[0], p),
     ];
     o.iter().all(|&x| x > 0.0) || o.iter().all(|&x| x < 0.0)
 }
@@ -558,9 +563,12 @@ fn random_polygons_cover_exactly_the_interior() {
             let out = tessellate(&c, &o);
             let tris = triangles(&c, &out);
             for t in &tris {
+                // Triangles are made on the snapped grid: a sliver may come out with a
+                // rounding-level negative area in input coordinates.
                 assert!(
-                    signed_area(t) * sign as f64 > 0.0,
-                    "case {case} {rule:?}: clockwise triangle"
+                    signed_area(t) * sign as f64 > -1e-9,
+                    "case {case} {rule:?}: clockwise triangle {}",
+                    signed_area(t)
                 );
             }
             // The boundary loops enclose the same signed area, and the flagged triangle
@@ -621,76 +629,68 @@ fn random_polygons_cover_exactly_the_interior() {
     }
 }
 
+/// Near-degenerate input: vertices on coarse grids (many collinear edges, shared vertices,
+/// overlapping edges, crossings on one line), grids perturbed below the snapping step,
+/// regular polygons' vertices, and free points; every rule, checked by sampling.
 #[test]
-fn zz_stress() {
+fn degenerate_random_polygons_cover_exactly_the_interior() {
     let mut rng = Lcg(99);
-    let rules = [WindingRule::Odd, WindingRule::NonZero, WindingRule::Positive, WindingRule::Negative, WindingRule::AbsGeqTwo];
-    let mut bad = 0;
-    for case in 0..20000 {
-        let kind = case % 4;
+    let rules = [
+        WindingRule::Odd,
+        WindingRule::NonZero,
+        WindingRule::Positive,
+        WindingRule::Negative,
+        WindingRule::AbsGeqTwo,
+    ];
+    for case in 0..3000 {
+        let kind = case % 6;
         let ncontours = 1 + (rng.next() * 3.0) as usize;
-        let pts: Vec<Vec<[f64; 2]>> = (0..ncontours).map(|_| {
-            let n = 2 + (rng.next() * 12.0) as usize;
-            (0..n).map(|_| {
-                let (x, y) = (rng.next(), rng.next());
-                match kind {
-                    0 => [(x * 3.0).floor(), (y * 3.0).floor()],
-                    1 => [(x * 4.0).floor() + 1e-12 * (rng.next() - 0.5), (y * 4.0).floor() + 1e-12 * (rng.next() - 0.5)],
-                    2 => { let a = (x * 8.0).floor() * std::f64::consts::TAU / 8.0; [a.cos() * 0.1, a.sin() * 0.1] }
-                    _ => [(x * 10.0).floor() * 0.1, (y * 10.0).floor() * 0.1],
-                }
-            }).collect()
-        }).collect();
+        let pts: Vec<Vec<[f64; 2]>> = (0..ncontours)
+            .map(|_| {
+                let n = 2 + (rng.next() * 16.0) as usize;
+                (0..n)
+                    .map(|_| {
+                        let (x, y) = (rng.next(), rng.next());
+                        let jitter = |rng: &mut Lcg| 1e-12 * (rng.next() - 0.5);
+                        match kind {
+                            0 => [(x * 3.0).floor(), (y * 3.0).floor()],
+                            1 => [
+                                (x * 4.0).floor() + jitter(&mut rng),
+                                (y * 4.0).floor() + jitter(&mut rng),
+                            ],
+                            2 => {
+                                let a = (x * 8.0).floor() * std::f64::consts::TAU / 8.0;
+                                [0.1 * a.cos(), 0.1 * a.sin()]
+                            }
+                            3 => [(x * 10.0).floor() * 0.1, (y * 10.0).floor() * 0.1],
+                            4 => {
+                                let a = (x * 12.0).floor() * std::f64::consts::TAU / 12.0;
+                                let r = 1.0 + (y * 2.0).floor();
+                                [1.5 + r * a.cos(), 1.5 + r * a.sin()]
+                            }
+                            _ => [x * 3.0, y * 3.0],
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
         let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
         let c = polygon(&refs);
         for rule in rules {
             let mut o = opts(rule);
             o.normal = [0.0, 0.0, 1.0];
-            let out = tessellate(&c, &o);
-            let tris = triangles(&c, &out);
+            let tris = triangles(&c, &tessellate(&c, &o));
             o.boundary_only = true;
             let _ = tessellate(&c, &o);
             for _ in 0..20 {
                 let p = [rng.next() * 4.0 - 0.5, rng.next() * 4.0 - 0.5];
                 let inside = rule.inside(winding_at(&pts, p));
                 let covered = tris.iter().filter(|t| in_triangle(t, p)).count();
-                if covered > 1 || inside != (covered == 1) {
-                    bad += 1;
-                    if bad < 5 { eprintln!("case {case} kind {kind} {rule:?} p {p:?} covered {covered} inside {inside}\n{pts:?}"); }
-                }
+                assert!(
+                    covered <= 1 && inside == (covered == 1),
+                    "case {case} {rule:?}: {p:?} covered {covered} times, inside {inside}\n{pts:?}"
+                );
             }
         }
     }
-    eprintln!("bad {bad}");
-}
-
-fn zz_debug_case(pts: Vec<Vec<[f64; 2]>>, rule: WindingRule) {
-    let refs: Vec<&[[f64; 2]]> = pts.iter().map(|c| c.as_slice()).collect();
-    let c = polygon(&refs);
-    let g = arrangement::build(&c, (0, 1));
-    for (i, p) in g.pos.iter().enumerate() {
-        eprintln!("v{i} {p:?} {:?}", g.vref[i]);
-    }
-    let w = sweep::windings(&g.pos, &g.edges);
-    for (e, w) in g.edges.iter().zip(&w) {
-        eprintln!("e {}-{} w{} left {:?}", e.lo, e.hi, e.w, w);
-    }
-    let boundary: Vec<sweep::BoundaryEdge> = g.edges.iter().zip(&w).filter_map(|(e, w)| {
-        let a = rule.inside(w[0]);
-        let b = rule.inside(w[1]);
-        (a != b).then_some(sweep::BoundaryEdge { lo: e.lo, hi: e.hi, up: a })
-    }).collect();
-    eprintln!("boundary {:?}", boundary.iter().map(|b| (b.lo, b.hi, b.up)).collect::<Vec<_>>());
-    let d = sweep::regularize(&g.pos, &boundary);
-    eprintln!("diagonals {d:?}");
-    for cy in faces::interior_cycles(&g.pos, &boundary, &d) {
-        eprintln!("cycle {:?}", cy.iter().map(|c| c.vertex).collect::<Vec<_>>());
-        eprintln!("  tris {:?}", monotone::triangulate(&g.pos, &cy).iter().map(|t| [t[0].0, t[1].0, t[2].0]).collect::<Vec<_>>());
-    }
-}
-
-#[test]
-fn zz_case() {
-    let pts: Vec<Vec<[f64; 2]>> = vec![vec![[1.0, 2.0], [0.0, 0.0], [2.0, 2.0], [0.0, 1.0], [2.0, 0.0]], vec![[1.0, 2.0], [1.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0], [0.0, 0.0], [2.0, 0.0], [0.0, 1.0], [1.0, 2.0], [1.0, 2.0], [0.0, 2.0], [2.0, 1.0]], vec![[1.0, 0.0], [1.0, 1.0], [0.0, 0.0], [2.0, 2.0], [1.0, 0.0], [2.0, 1.0], [1.0, 0.0], [0.0, 1.0], [2.0, 1.0], [2.0, 2.0], [0.0, 1.0], [1.0, 0.0]]];
-    zz_debug_case(pts, WindingRule::NonZero);
 }
