@@ -171,6 +171,9 @@ GLAPI GLint GLAPIENTRY gluUnProject4 (GLdouble winX, GLdouble winY, GLdouble win
 
 /* Strings (GLU 1.3 chapters 2 and 3). */
 GLAPI const GLubyte * GLAPIENTRY gluErrorString (GLenum error);
+
+/* Mipmaps (GLU 1.3 section 3.1) */
+GLAPI GLint GLAPIENTRY gluBuild2DMipmaps (GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *data);
 GLAPI const GLubyte * GLAPIENTRY gluGetString (GLenum name);
 GLAPI GLboolean GLAPIENTRY gluCheckExtension (const GLubyte *extName, const GLubyte *extString);
 
