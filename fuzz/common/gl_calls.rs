@@ -338,7 +338,8 @@ const MAX_STRIDE: i32 = 96;
 const MAX_ARRAY_OFFSET: usize = 4096;
 // The furthest byte a draw can read: offset, element MAX_INDEX at the largest
 // stride (an implicit stride is at most 60 bytes), and one element of 4 doubles.
-const _: () = assert!(MAX_ARRAY_OFFSET + MAX_INDEX as usize * MAX_STRIDE as usize + 32 <= ARRAY_BYTES);
+const _: () =
+    assert!(MAX_ARRAY_OFFSET + MAX_INDEX as usize * MAX_STRIDE as usize + 32 <= ARRAY_BYTES);
 /// Source bytes for bitmaps and stipples, and the limit of what a read may need.
 const SOURCE_BYTES: usize = 1 << 16;
 /// Largest glReadPixels destination the decoder allocates.
@@ -435,6 +436,12 @@ struct Run {
 
 /// What went wrong, with the call number.
 pub type Failure = String;
+
+/// `GL_LITE_FUZZ_TRACE=1` prints every decoded operation (for triaging an input).
+fn trace() -> bool {
+    static TRACE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *TRACE.get_or_init(|| std::env::var_os("GL_LITE_FUZZ_TRACE").is_some_and(|v| v != "0"))
+}
 
 fn valid_error(e: u32) -> bool {
     e == GL_NO_ERROR || (0x0500..=0x0505).contains(&e)
@@ -563,6 +570,9 @@ impl Run {
 
     fn step(&mut self, b: &mut Bytes) -> Result<(), Failure> {
         let op = b.u8() % 72;
+        if trace() {
+            eprintln!("gl_calls: call {} op {op} at byte {}", self.calls, b.pos);
+        }
         match op {
             0 => {
                 let mode = if b.u8() < 200 {

@@ -175,7 +175,10 @@ impl Context {
             f.blend_color = s.fragment.blend_color;
             f.clear_color = s.fragment.clear_color;
             f.color_mask = s.fragment.color_mask;
-            restore_caps(self, &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP]);
+            restore_caps(
+                self,
+                &[GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP],
+            );
         }
         if has(HINT_BIT) {
             self.set_hints(s.hints.clone());
@@ -226,18 +229,24 @@ mod tests {
     fn push_pop_round_trips_the_groups_in_the_mask() {
         let mut c = Context::new(8, 8, 24);
         c.set_enabled(Cap::Lighting, true).unwrap();
-        c.push_attrib(ENABLE_BIT | LIGHTING_BIT | DEPTH_BUFFER_BIT).unwrap();
+        c.push_attrib(ENABLE_BIT | LIGHTING_BIT | DEPTH_BUFFER_BIT)
+            .unwrap();
         c.set_enabled(Cap::Lighting, false).unwrap();
         c.set_enabled(Cap::Other(0x0BE2), true).unwrap(); // GL_BLEND
         c.light(0, LightParam::SpotCutoff(45.0)).unwrap();
-        c.material(Face::Front, MaterialParam::Shininess(90.0)).unwrap();
+        c.material(Face::Front, MaterialParam::Shininess(90.0))
+            .unwrap();
         c.fragment.depth_func = CompareFunc::Greater;
         c.raster.polygon_mode_front = PolygonMode::Line; // POLYGON_BIT: not saved
         c.pop_attrib().unwrap();
         assert!(c.lighting().enabled);
         assert!(!c.is_enabled(Cap::Other(0x0BE2)));
         assert_eq!(c.lighting().lights[0].spot_cutoff, 180.0);
-        assert_eq!(c.lighting().materials.front.shininess, 0.0, "the spec restores materials");
+        assert_eq!(
+            c.lighting().materials.front.shininess,
+            0.0,
+            "the spec restores materials"
+        );
         assert_eq!(c.fragment.depth_func, CompareFunc::Less);
         assert_eq!(c.raster.polygon_mode_front, PolygonMode::Line);
     }

@@ -244,7 +244,14 @@ impl Context {
                 blend_equation: BlendEquation::Add,
                 blend_color: Vec4::ZERO,
                 scissor: [0, 0, width, height],
-                fog: FogState { mode: FogMode::Exp, density: 1.0, start: 0.0, end: 1.0, color: Vec4::ZERO, index: 0.0 },
+                fog: FogState {
+                    mode: FogMode::Exp,
+                    density: 1.0,
+                    start: 0.0,
+                    end: 1.0,
+                    color: Vec4::ZERO,
+                    index: 0.0,
+                },
             },
             clip_planes: [Vec4::ZERO; MAX_CLIP_PLANES],
             clip_enabled: 0,
@@ -642,7 +649,8 @@ impl Context {
                 Some(comp) => comp.current,
                 None => self.current,
             };
-            self.batch.push(p, c.normal, c.color, c.texcoord, c.edge_flag);
+            self.batch
+                .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
         }
     }
 
@@ -688,7 +696,12 @@ impl Context {
         if self.is_enabled(Cap::Other(0x0C11)) {
             // GL_SCISSOR_TEST limits glClear too (section 4.2.3).
             let s = self.fragment.scissor;
-            rect = rect.intersect(&Rect { x0: s[0], y0: s[1], x1: s[0].saturating_add(s[2]), y1: s[1].saturating_add(s[3]) });
+            rect = rect.intersect(&Rect {
+                x0: s[0],
+                y0: s[1],
+                x1: s[0].saturating_add(s[2]),
+                y1: s[1].saturating_add(s[3]),
+            });
         }
         if color {
             let c = crate::raster::fragment::to_rgba8(self.fragment.clear_color);

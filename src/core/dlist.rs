@@ -45,8 +45,12 @@ pub struct KnownFrom {
 }
 
 impl KnownFrom {
-    pub const NONE: KnownFrom =
-        KnownFrom { color: usize::MAX, normal: usize::MAX, texcoord: usize::MAX, edge_flag: usize::MAX };
+    pub const NONE: KnownFrom = KnownFrom {
+        color: usize::MAX,
+        normal: usize::MAX,
+        texcoord: usize::MAX,
+        edge_flag: usize::MAX,
+    };
 }
 
 /// A batch compiled into a list.
@@ -214,7 +218,9 @@ impl Context {
 
     /// True when commands must be executed now (not compiling, or compile-and-execute).
     pub fn executes(&self) -> bool {
-        self.compiling.as_ref().is_none_or(|c| c.mode == ListMode::CompileAndExecute)
+        self.compiling
+            .as_ref()
+            .is_none_or(|c| c.mode == ListMode::CompileAndExecute)
     }
 
     /// Records `cmd` if a list is being compiled, and runs it unless the mode is `GL_COMPILE`.
@@ -270,7 +276,9 @@ impl Context {
         if self.lists.depth >= MAX_LIST_NESTING {
             return Ok(());
         }
-        let Some(mut items) = self.lists.take(id) else { return Ok(()) };
+        let Some(mut items) = self.lists.take(id) else {
+            return Ok(());
+        };
         self.lists.depth += 1;
         for item in items.iter_mut() {
             let r = match item {
@@ -364,8 +372,10 @@ mod tests {
         let mut c = ctx();
         c.new_list(1, ListMode::Compile).unwrap();
         c.submit(|c| c.set_enabled(Cap::Lighting, true)).unwrap();
-        c.submit(|c| c.light(0, LightParam::Diffuse(glam::Vec4::new(1.0, 0.0, 0.0, 1.0)))).unwrap();
-        c.material_command(Face::Front, MaterialParam::Shininess(7.0)).unwrap();
+        c.submit(|c| c.light(0, LightParam::Diffuse(glam::Vec4::new(1.0, 0.0, 0.0, 1.0))))
+            .unwrap();
+        c.material_command(Face::Front, MaterialParam::Shininess(7.0))
+            .unwrap();
         assert!(!c.lighting().enabled, "GL_COMPILE must not execute");
         assert_eq!(c.lighting().materials.front.shininess, 0.0);
         c.end_list().unwrap();
@@ -406,7 +416,10 @@ mod tests {
             ListItem::Batch(b) => {
                 assert_eq!(b.batch.len(), 3);
                 assert_eq!(b.known_from.color, 1, "vertex 0 had no colour of its own");
-                assert_eq!(b.final_current.color, Some(glam::Vec4::new(0.0, 1.0, 0.0, 1.0)));
+                assert_eq!(
+                    b.final_current.color,
+                    Some(glam::Vec4::new(0.0, 1.0, 0.0, 1.0))
+                );
             }
             _ => panic!("expected a recorded batch"),
         }
@@ -415,7 +428,10 @@ mod tests {
         c.call_list(3).unwrap();
         // The list's glColor stays current afterwards.
         assert_eq!(c.current.color, glam::Vec4::new(0.0, 1.0, 0.0, 1.0));
-        assert!(c.fb.color.iter().any(|p| p[0] > 0), "vertex 0 took the red current at execution");
+        assert!(
+            c.fb.color.iter().any(|p| p[0] > 0),
+            "vertex 0 took the red current at execution"
+        );
     }
 
     #[test]
@@ -436,6 +452,9 @@ mod tests {
         assert_eq!(c.new_list(0, ListMode::Compile), Err(GlError::InvalidValue));
         assert_eq!(c.end_list(), Err(GlError::InvalidOperation));
         c.new_list(1, ListMode::Compile).unwrap();
-        assert_eq!(c.new_list(2, ListMode::Compile), Err(GlError::InvalidOperation));
+        assert_eq!(
+            c.new_list(2, ListMode::Compile),
+            Err(GlError::InvalidOperation)
+        );
     }
 }

@@ -215,7 +215,10 @@ const GL_TEXTURE_GEN_S: u32 = 0x0C60;
 
 /// Whether texturing applies to this batch (an enabled, complete texture).
 fn texturing(ctx: &Context) -> bool {
-    let (e1, e2) = (ctx.is_enabled(Cap::Other(GL_TEXTURE_1D)), ctx.is_enabled(Cap::Other(GL_TEXTURE_2D)));
+    let (e1, e2) = (
+        ctx.is_enabled(Cap::Other(GL_TEXTURE_1D)),
+        ctx.is_enabled(Cap::Other(GL_TEXTURE_2D)),
+    );
     (e1 || e2) && ctx.textures.active_sampler(e1, e2).is_some()
 }
 
@@ -226,7 +229,8 @@ fn texture_coordinates(ctx: &Context, pipe: &mut PipelineBuffers) {
     if !texturing(ctx) {
         return;
     }
-    let gen: [bool; 4] = std::array::from_fn(|k| ctx.is_enabled(Cap::Other(GL_TEXTURE_GEN_S + k as u32)));
+    let gen: [bool; 4] =
+        std::array::from_fn(|k| ctx.is_enabled(Cap::Other(GL_TEXTURE_GEN_S + k as u32)));
     let tm = *ctx.texture.top();
     let identity = tm == glam::Mat4::IDENTITY;
     let any_gen = gen.iter().any(|g| *g);
@@ -236,12 +240,15 @@ fn texture_coordinates(ctx: &Context, pipe: &mut PipelineBuffers) {
         let inv = inverse_or_identity(ctx.modelview.top());
         let m = Mat3::from_mat4(inv).transpose();
         pipe.normals.clear();
-        pipe.normals.extend(b.normals.iter().map(|n| normalize_or_zero(m * *n)));
+        pipe.normals
+            .extend(b.normals.iter().map(|n| normalize_or_zero(m * *n)));
     }
     for i in 0..b.len() {
         let mut t = b.texcoords[i];
         if any_gen {
-            t = ctx.textures.texgen(b.positions[i], pipe.eye[i], pipe.normals[i], t, gen);
+            t = ctx
+                .textures
+                .texgen(b.positions[i], pipe.eye[i], pipe.normals[i], t, gen);
         }
         if !identity {
             t = tm * t;
@@ -339,7 +346,9 @@ fn fragment_ops(ctx: &Context, lit: bool) -> FragmentOps {
             end: f.fog.end,
             color: f.fog.color,
         }),
-        alpha_test: ctx.is_enabled(Cap::Other(GL_ALPHA_TEST)).then_some((f.alpha_func, f.alpha_ref)),
+        alpha_test: ctx
+            .is_enabled(Cap::Other(GL_ALPHA_TEST))
+            .then_some((f.alpha_func, f.alpha_ref)),
         blend: ctx.is_enabled(Cap::Other(GL_BLEND)).then_some(Blend {
             src: f.blend_src,
             dst: f.blend_dst,
@@ -351,7 +360,13 @@ fn fragment_ops(ctx: &Context, lit: bool) -> FragmentOps {
     }
 }
 
-fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &mut Vec<Win>, codes: &mut Vec<u16>) {
+fn rasterize(
+    ctx: &mut Context,
+    pipe: &PipelineBuffers,
+    prim: Primitive,
+    pre: &mut Vec<Win>,
+    codes: &mut Vec<u16>,
+) {
     let vp = &ctx.viewport;
     let planes = ClipPlanes {
         guard_x: (GUARD_BAND_PIXELS / (vp.width.max(1) as f32 * 0.5)).max(1.0),
@@ -359,7 +374,11 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
         user_mask: ctx.clip_enabled,
     };
     // Points and lines are clipped to the exact view volume (as Mesa's draw module does).
-    let exact = ClipPlanes { guard_x: 1.0, guard_y: 1.0, user_mask: ctx.clip_enabled };
+    let exact = ClipPlanes {
+        guard_x: 1.0,
+        guard_y: 1.0,
+        user_mask: ctx.clip_enabled,
+    };
     let map = WindowMap::new(ctx);
     let lit = ctx.lighting().enabled;
     let two_side = lit && ctx.lighting().model.two_side;
@@ -367,14 +386,21 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
     let mut rect = ctx.viewport_rect();
     if ctx.is_enabled(Cap::Other(GL_SCISSOR_TEST)) {
         let sc = ctx.fragment.scissor;
-        let r = Rect { x0: sc[0], y0: sc[1], x1: sc[0].saturating_add(sc[2]), y1: sc[1].saturating_add(sc[3]) };
+        let r = Rect {
+            x0: sc[0],
+            y0: sc[1],
+            x1: sc[0].saturating_add(sc[2]),
+            y1: sc[1].saturating_add(sc[3]),
+        };
         rect = rect.intersect(&r);
     }
     let fog_on = ops.fog.is_some();
     let stipple_lines = ctx.is_enabled(Cap::Other(GL_LINE_STIPPLE));
     let mut line_stipple = LineStipple::new(ctx.raster.line_stipple.0, ctx.raster.line_stipple.1);
     let mut tri_ops = ops;
-    tri_ops.stipple = ctx.is_enabled(Cap::Other(GL_POLYGON_STIPPLE)).then_some(ctx.raster.polygon_stipple);
+    tri_ops.stipple = ctx
+        .is_enabled(Cap::Other(GL_POLYGON_STIPPLE))
+        .then_some(ctx.raster.polygon_stipple);
     if ctx.is_enabled(Cap::Other(GL_POLYGON_OFFSET_FILL)) {
         tri_ops.offset = Some((ctx.raster.offset_factor, ctx.raster.offset_units));
     }
@@ -384,7 +410,10 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
     let tex = if pipe.texcoords.is_empty() {
         None
     } else {
-        let (e1, e2) = (ctx.is_enabled(Cap::Other(GL_TEXTURE_1D)), ctx.is_enabled(Cap::Other(GL_TEXTURE_2D)));
+        let (e1, e2) = (
+            ctx.is_enabled(Cap::Other(GL_TEXTURE_1D)),
+            ctx.is_enabled(Cap::Other(GL_TEXTURE_2D)),
+        );
         ctx.textures.active_sampler(e1, e2).map(|sampler| TexStage {
             sampler,
             mode: ctx.textures.env.mode,
@@ -400,7 +429,11 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
             || raster.polygon_mode_front != PolygonMode::Fill
             || raster.polygon_mode_back != PolygonMode::Fill
             || (0..batch.len()).any(|i| {
-                let v = ClipVertex { clip: pipe.clip[i], attrs: [Vec4::ZERO; NUM_ATTRS], dist: dist(i) };
+                let v = ClipVertex {
+                    clip: pipe.clip[i],
+                    attrs: [Vec4::ZERO; NUM_ATTRS],
+                    dist: dist(i),
+                };
                 exact.outcode(&v) != 0
             });
         if needs_pipeline {
@@ -431,139 +464,198 @@ fn rasterize(ctx: &mut Context, pipe: &PipelineBuffers, prim: Primitive, pre: &m
     };
     let to_win = |v: &ClipVertex| {
         let (pos, inv_w) = map.map(v.clip);
-        Win { pos, inv_w, attrs: v.attrs }
+        Win {
+            pos,
+            inv_w,
+            attrs: v.attrs,
+        }
     };
     pre.clear();
     codes.clear();
-    if matches!(prim, Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop) {
+    if matches!(
+        prim,
+        Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
+    ) {
         // Lines and points use their own clipping; nothing to precompute.
     } else {
         for i in 0..batch.len() {
             let v = clip_vertex(i);
-            let code = if v.clip.is_finite() { planes.outcode(&v) } else { u16::MAX };
+            let code = if v.clip.is_finite() {
+                planes.outcode(&v)
+            } else {
+                u16::MAX
+            };
             codes.push(code);
-            pre.push(if code == 0 { to_win(&v) } else { Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: v.attrs } });
+            pre.push(if code == 0 {
+                to_win(&v)
+            } else {
+                Win {
+                    pos: Vec3::ZERO,
+                    inv_w: 0.0,
+                    attrs: v.attrs,
+                }
+            });
         }
     }
-    let mut poly = Polygon { verts: [clip_vertex(0); MAX_POLY], edges: [false; MAX_POLY], len: 0 };
-    let mut wins = [Win { pos: Vec3::ZERO, inv_w: 0.0, attrs: [Vec4::ZERO; NUM_ATTRS] }; MAX_POLY];
+    let mut poly = Polygon {
+        verts: [clip_vertex(0); MAX_POLY],
+        edges: [false; MAX_POLY],
+        len: 0,
+    };
+    let mut wins = [Win {
+        pos: Vec3::ZERO,
+        inv_w: 0.0,
+        attrs: [Vec4::ZERO; NUM_ATTRS],
+    }; MAX_POLY];
     // An indexed batch (glDrawElements) lists each vertex once and assembles
     // primitives through its index stream.
     let indices = batch.indices.as_deref();
     let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
     let count = indices.map_or(batch.len(), |v| v.len());
-    assemble(prim, count, split, |k| batch.edge_flags[ix(k)], |a| match a {
-        Assembled::Point(i) => {
-            let i = ix(i);
-            let v = clip_vertex(i);
-            if !v.clip.is_finite() || exact.outcode(&v) != 0 {
-                return;
-            }
-            draw_point(fb, &ops, rect, &to_win(&v).for_face(false), raster.point_size);
-        }
-        Assembled::Line(i, j, p) => {
-            let (i0, j0) = (i, j);
-            let (i, j, p) = (ix(i), ix(j), ix(p));
-            // GL_LINES restarts the stipple pattern at every segment; strips and loops continue it.
-            let restart = prim == Primitive::Lines || (i0 == 0 && j0 == 1);
-            if restart {
-                line_stipple.counter = 0;
-            }
-            let (a, b) = (clip_vertex(i), clip_vertex(j));
-            if !a.clip.is_finite() || !b.clip.is_finite() {
-                return;
-            }
-            let Some((a, b)) = clip_line(&exact, &a, &b) else { return };
-            let shading = if flat {
-                Shading::Flat { color: pipe.front[p].primary, spec: pipe.front[p].secondary }
-            } else {
-                Shading::Smooth
-            };
-            let (wa, wb) = (to_win(&a).for_face(false), to_win(&b).for_face(false));
-            let st = stipple_lines.then_some(&mut line_stipple);
-            draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
-        }
-        Assembled::Triangle(t, p, edges) => {
-            let (t, p) = ([ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
-            let len = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
-                // Fast path: inside the view volume (and guard band), already mapped.
-                for k in 0..3 {
-                    wins[k] = pre[t[k]];
-                    poly.edges[k] = edges & (1 << k) != 0;
-                }
-                3
-            } else {
-                let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
-                if v.iter().any(|v| !v.clip.is_finite()) {
+    assemble(
+        prim,
+        count,
+        split,
+        |k| batch.edge_flags[ix(k)],
+        |a| match a {
+            Assembled::Point(i) => {
+                let i = ix(i);
+                let v = clip_vertex(i);
+                if !v.clip.is_finite() || exact.outcode(&v) != 0 {
                     return;
                 }
-                if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
+                draw_point(
+                    fb,
+                    &ops,
+                    rect,
+                    &to_win(&v).for_face(false),
+                    raster.point_size,
+                );
+            }
+            Assembled::Line(i, j, p) => {
+                let (i0, j0) = (i, j);
+                let (i, j, p) = (ix(i), ix(j), ix(p));
+                // GL_LINES restarts the stipple pattern at every segment; strips and loops continue it.
+                let restart = prim == Primitive::Lines || (i0 == 0 && j0 == 1);
+                if restart {
+                    line_stipple.counter = 0;
+                }
+                let (a, b) = (clip_vertex(i), clip_vertex(j));
+                if !a.clip.is_finite() || !b.clip.is_finite() {
                     return;
                 }
-                for (w, v) in wins.iter_mut().zip(poly.vertices()) {
-                    *w = to_win(v);
-                }
-                poly.len
-            };
-            // Facing in window space (section 3.5.1): the sign of the polygon's area.
-            let mut area = 0.0f32;
-            for k in 0..len {
-                let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
-                area += a.x * b.y - b.x * a.y;
-            }
-            if area == 0.0 || !area.is_finite() {
-                return;
-            }
-            let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
-            if raster.cull_enabled {
-                let culled = match raster.cull_face {
-                    Face::Front => front,
-                    Face::Back => !front,
-                    Face::FrontAndBack => true,
+                let Some((a, b)) = clip_line(&exact, &a, &b) else {
+                    return;
                 };
-                if culled {
+                let shading = if flat {
+                    Shading::Flat {
+                        color: pipe.front[p].primary,
+                        spec: pipe.front[p].secondary,
+                    }
+                } else {
+                    Shading::Smooth
+                };
+                let (wa, wb) = (to_win(&a).for_face(false), to_win(&b).for_face(false));
+                let st = stipple_lines.then_some(&mut line_stipple);
+                draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
+            }
+            Assembled::Triangle(t, p, edges) => {
+                let (t, p) = ([ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
+                let len = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
+                    // Fast path: inside the view volume (and guard band), already mapped.
+                    for k in 0..3 {
+                        wins[k] = pre[t[k]];
+                        poly.edges[k] = edges & (1 << k) != 0;
+                    }
+                    3
+                } else {
+                    let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
+                    if v.iter().any(|v| !v.clip.is_finite()) {
+                        return;
+                    }
+                    if !clip_triangle(&planes, [&v[0], &v[1], &v[2]], edges, &mut poly) {
+                        return;
+                    }
+                    for (w, v) in wins.iter_mut().zip(poly.vertices()) {
+                        *w = to_win(v);
+                    }
+                    poly.len
+                };
+                // Facing in window space (section 3.5.1): the sign of the polygon's area.
+                let mut area = 0.0f32;
+                for k in 0..len {
+                    let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
+                    area += a.x * b.y - b.x * a.y;
+                }
+                if area == 0.0 || !area.is_finite() {
                     return;
                 }
-            }
-            let back = two_side && !front;
-            let shading = if flat {
-                let c = if back { pipe.back[p] } else { pipe.front[p] };
-                Shading::Flat { color: c.primary, spec: c.secondary }
-            } else {
-                Shading::Smooth
-            };
-            let mode = if front { raster.polygon_mode_front } else { raster.polygon_mode_back };
-            match mode {
-                PolygonMode::Fill => {
-                    let w0 = wins[0].for_face(back);
-                    for k in 1..len - 1 {
-                        let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
-                        draw_textured_triangle(fb, &tri_ops, rect, [&w0, &w1, &w2], shading, tex.as_ref());
+                let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
+                if raster.cull_enabled {
+                    let culled = match raster.cull_face {
+                        Face::Front => front,
+                        Face::Back => !front,
+                        Face::FrontAndBack => true,
+                    };
+                    if culled {
+                        return;
                     }
                 }
-                PolygonMode::Line => {
-                    for k in 0..len {
-                        if poly.edges[k] {
-                            let (a, b) = (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
-                            line_stipple.counter = 0;
-                            let st = stipple_lines.then_some(&mut line_stipple);
-                            draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading, st);
+                let back = two_side && !front;
+                let shading = if flat {
+                    let c = if back { pipe.back[p] } else { pipe.front[p] };
+                    Shading::Flat {
+                        color: c.primary,
+                        spec: c.secondary,
+                    }
+                } else {
+                    Shading::Smooth
+                };
+                let mode = if front {
+                    raster.polygon_mode_front
+                } else {
+                    raster.polygon_mode_back
+                };
+                match mode {
+                    PolygonMode::Fill => {
+                        let w0 = wins[0].for_face(back);
+                        for k in 1..len - 1 {
+                            let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
+                            draw_textured_triangle(
+                                fb,
+                                &tri_ops,
+                                rect,
+                                [&w0, &w1, &w2],
+                                shading,
+                                tex.as_ref(),
+                            );
                         }
                     }
-                }
-                PolygonMode::Point => {
-                    for (k, win) in wins.iter().enumerate().take(len) {
-                        if poly.edges[k] {
-                            let mut w = win.for_face(back);
-                            if let Shading::Flat { color, spec } = shading {
-                                w.color = color;
-                                w.spec = spec;
+                    PolygonMode::Line => {
+                        for k in 0..len {
+                            if poly.edges[k] {
+                                let (a, b) =
+                                    (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
+                                line_stipple.counter = 0;
+                                let st = stipple_lines.then_some(&mut line_stipple);
+                                draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading, st);
                             }
-                            draw_point(fb, &ops, rect, &w, raster.point_size);
+                        }
+                    }
+                    PolygonMode::Point => {
+                        for (k, win) in wins.iter().enumerate().take(len) {
+                            if poly.edges[k] {
+                                let mut w = win.for_face(back);
+                                if let Shading::Flat { color, spec } = shading {
+                                    w.color = color;
+                                    w.spec = spec;
+                                }
+                                draw_point(fb, &ops, rect, &w, raster.point_size);
+                            }
                         }
                     }
                 }
             }
-        }
-    });
+        },
+    );
 }

@@ -23,7 +23,12 @@ pub struct RasterPos {
 
 impl Default for RasterPos {
     fn default() -> Self {
-        RasterPos { valid: true, win: Vec3::ZERO, color: Vec4::ONE, texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0) }
+        RasterPos {
+            valid: true,
+            win: Vec3::ZERO,
+            color: Vec4::ONE,
+            texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+        }
     }
 }
 
@@ -37,10 +42,18 @@ impl Context {
         let l = self.lighting();
         let color = if l.enabled {
             let n = Mat3::from_mat4(inverse_or_identity(&mv)).transpose() * self.current.normal;
-            let n = if self.normalize { normalize_or_zero(n) } else { n };
+            let n = if self.normalize {
+                normalize_or_zero(n)
+            } else {
+                n
+            };
             let mut m = l.materials;
             if l.color_material.enabled {
-                m.apply_color(l.color_material.face, l.color_material.mode, self.current.color);
+                m.apply_color(
+                    l.color_material.face,
+                    l.color_material.mode,
+                    self.current.color,
+                );
             }
             let c = general::light_vertex(&l.lights, &l.model, &m.front, eye, n);
             (c.primary + Vec4::new(c.secondary.x, c.secondary.y, c.secondary.z, 0.0)).min(Vec4::ONE)
@@ -55,7 +68,12 @@ impl Context {
             ndc.y * v.height as f32 * 0.5 + v.y as f32 + v.height as f32 * 0.5,
             ndc.z * (v.far - v.near) * 0.5 + (v.far + v.near) * 0.5,
         );
-        self.raster_pos = RasterPos { valid: inside && win.is_finite(), win, color, texcoord: self.current.texcoord };
+        self.raster_pos = RasterPos {
+            valid: inside && win.is_finite(),
+            win,
+            color,
+            texcoord: self.current.texcoord,
+        };
     }
 
     /// `glWindowPos`-style direct placement (used by `glBitmap`'s move).
@@ -66,13 +84,23 @@ impl Context {
 
     /// `glBitmap`: `rows[j][i]` is bit i of row j (row 0 at the bottom).
     #[allow(clippy::too_many_arguments)]
-    pub fn bitmap(&mut self, w: usize, h: usize, xorig: f32, yorig: f32, xmove: f32, ymove: f32, rows: &[Vec<bool>]) {
+    pub fn bitmap(
+        &mut self,
+        w: usize,
+        h: usize,
+        xorig: f32,
+        yorig: f32,
+        xmove: f32,
+        ymove: f32,
+        rows: &[Vec<bool>],
+    ) {
         if self.raster_pos.valid {
             let rp = self.raster_pos;
             let x0 = (rp.win.x - xorig).floor() as i32;
             let y0 = (rp.win.y - yorig).floor() as i32;
             let ops = FragmentOps {
-                depth_func: (self.fragment.depth_test && self.fb.has_depth()).then_some(self.fragment.depth_func),
+                depth_func: (self.fragment.depth_test && self.fb.has_depth())
+                    .then_some(self.fragment.depth_func),
                 depth_write: self.fragment.depth_mask,
                 color_mask: self.fragment.color_mask,
                 ..FragmentOps::simple(None)
@@ -85,7 +113,14 @@ impl Context {
                     if !bit || x < bounds.x0 || y < bounds.y0 || x >= bounds.x1 || y >= bounds.y1 {
                         continue;
                     }
-                    let f = Fragment { x, y, z: rp.win.z, color: rp.color, spec: Vec4::ZERO, fog: 0.0 };
+                    let f = Fragment {
+                        x,
+                        y,
+                        z: rp.win.z,
+                        color: rp.color,
+                        spec: Vec4::ZERO,
+                        fog: 0.0,
+                    };
                     ops.write(&mut self.fb, y as usize * fbw + x as usize, &f);
                 }
             }

@@ -92,7 +92,10 @@ pub(crate) fn outside<R: Default>(
 /// display list being defined (section 5.4); `GL_INVALID_OPERATION` between
 /// `glBegin` and `glEnd`. Its arguments are decoded already, so `f` owns them.
 #[inline]
-pub(crate) fn command(name: &str, f: impl Fn(&mut Context) -> Result<(), GlError> + Send + 'static) {
+pub(crate) fn command(
+    name: &str,
+    f: impl Fn(&mut Context) -> Result<(), GlError> + Send + 'static,
+) {
     with_os(name, |os| {
         if os.gl.in_begin_end() {
             return Err(GlError::InvalidOperation);

@@ -178,7 +178,10 @@ fn create(
 /// `OSMesaCreateContext(format, sharelist)`: 24 bits of depth and 8 of stencil, as Mesa.
 #[no_mangle]
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| create(format, 24, 8, 0, sharelist))).unwrap_or(std::ptr::null_mut())
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        create(format, 24, 8, 0, sharelist)
+    }))
+    .unwrap_or(std::ptr::null_mut())
 }
 
 #[no_mangle]
@@ -192,7 +195,7 @@ pub extern "C" fn OSMesaCreateContextExt(
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         create(format, depth_bits, stencil_bits, accum_bits, sharelist)
     }))
-        .unwrap_or(std::ptr::null_mut())
+    .unwrap_or(std::ptr::null_mut())
 }
 
 /// `OSMesaCreateContextAttribs`: a zero-terminated list of (attribute, value) pairs.

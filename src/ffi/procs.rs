@@ -69,7 +69,9 @@ pub fn lookup(name: &[u8]) -> Option<unsafe extern "C" fn()> {
 /// # Safety
 /// `name` must be null or a NUL-terminated string.
 #[no_mangle]
-pub unsafe extern "C" fn glXGetProcAddress(name: *const libc::c_uchar) -> Option<unsafe extern "C" fn()> {
+pub unsafe extern "C" fn glXGetProcAddress(
+    name: *const libc::c_uchar,
+) -> Option<unsafe extern "C" fn()> {
     if name.is_null() {
         return None;
     }
@@ -83,7 +85,9 @@ pub unsafe extern "C" fn glXGetProcAddress(name: *const libc::c_uchar) -> Option
 /// # Safety
 /// `name` must be null or a NUL-terminated string.
 #[no_mangle]
-pub unsafe extern "C" fn glXGetProcAddressARB(name: *const libc::c_uchar) -> Option<unsafe extern "C" fn()> {
+pub unsafe extern "C" fn glXGetProcAddressARB(
+    name: *const libc::c_uchar,
+) -> Option<unsafe extern "C" fn()> {
     // SAFETY: forwarded caller contract.
     unsafe { glXGetProcAddress(name) }
 }

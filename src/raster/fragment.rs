@@ -102,7 +102,13 @@ pub struct LineStipple {
 
 impl LineStipple {
     pub fn new(factor: i32, pattern: u16) -> Self {
-        LineStipple { factor: factor.clamp(1, 256), pattern, counter: 0, origin: 0, dir: 1 }
+        LineStipple {
+            factor: factor.clamp(1, 256),
+            pattern,
+            counter: 0,
+            origin: 0,
+            dir: 1,
+        }
     }
 
     /// Whether the fragment at major-axis pixel `m` of the current segment is drawn.
@@ -123,7 +129,12 @@ pub fn to_unorm8(c: f32) -> u8 {
 
 #[inline]
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    [to_unorm8(c.x), to_unorm8(c.y), to_unorm8(c.z), to_unorm8(c.w)]
+    [
+        to_unorm8(c.x),
+        to_unorm8(c.y),
+        to_unorm8(c.z),
+        to_unorm8(c.w),
+    ]
 }
 
 /// One fragment's interpolated values.
@@ -323,11 +334,23 @@ mod tests {
 
     #[test]
     fn linear_fog_factor_runs_from_one_to_zero() {
-        let f = Fog { mode: FogMode::Linear, density: 1.0, start: 1.0, end: 3.0, color: Vec4::ZERO };
+        let f = Fog {
+            mode: FogMode::Linear,
+            density: 1.0,
+            start: 1.0,
+            end: 3.0,
+            color: Vec4::ZERO,
+        };
         assert_eq!(f.factor(1.0), 1.0);
         assert_eq!(f.factor(2.0), 0.5);
         assert_eq!(f.factor(9.0), 0.0);
-        let e = Fog { mode: FogMode::Exp2, density: 0.5, start: 0.0, end: 1.0, color: Vec4::ZERO };
+        let e = Fog {
+            mode: FogMode::Exp2,
+            density: 0.5,
+            start: 0.0,
+            end: 1.0,
+            color: Vec4::ZERO,
+        };
         assert!((e.factor(2.0) - (-1.0f32).exp()).abs() < 1e-6);
     }
 }

@@ -231,7 +231,14 @@ pub fn draw_line(
                     continue;
                 }
             }
-            let frag = Fragment { x: gx, y: gy, z, color, spec, fog };
+            let frag = Fragment {
+                x: gx,
+                y: gy,
+                z,
+                color,
+                spec,
+                fog,
+            };
             ops.write(fb, gy as usize * w + gx as usize, &frag);
         }
     }
@@ -242,7 +249,16 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32) -> WinVertex {
-        WinVertex { x, y, z: 0.0, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO, fog: 0.0, tex: Vec4::ZERO }
+        WinVertex {
+            x,
+            y,
+            z: 0.0,
+            inv_w: 1.0,
+            color: Vec4::ONE,
+            spec: Vec4::ZERO,
+            fog: 0.0,
+            tex: Vec4::ZERO,
+        }
     }
 
     const OPS: FragmentOps = FragmentOps::simple(None);

@@ -40,7 +40,14 @@ pub fn draw_point(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, p: &WinVe
             if gx < clip.x0 as i64 || gx >= clip.x1 as i64 || gx < 0 || gx >= fb.width as i64 {
                 continue;
             }
-            let frag = Fragment { x: gx as i32, y: gy as i32, z: p.z, color: p.color, spec: p.spec, fog: p.fog };
+            let frag = Fragment {
+                x: gx as i32,
+                y: gy as i32,
+                z: p.z,
+                color: p.color,
+                spec: p.spec,
+                fog: p.fog,
+            };
             ops.write(fb, gy as usize * fw + gx as usize, &frag);
         }
     }
@@ -55,7 +62,16 @@ mod tests {
 
     fn lit(x: f32, y: f32, size: f32) -> Vec<usize> {
         let mut fb = Framebuffer::new(8, 8, 0);
-        let p = WinVertex { x, y, z: 0.0, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO, fog: 0.0, tex: Vec4::ZERO };
+        let p = WinVertex {
+            x,
+            y,
+            z: 0.0,
+            inv_w: 1.0,
+            color: Vec4::ONE,
+            spec: Vec4::ZERO,
+            fog: 0.0,
+            tex: Vec4::ZERO,
+        };
         let r = fb.bounds();
         draw_point(&mut fb, &OPS, r, &p, size);
         (0..64).filter(|i| fb.color[*i][0] != 0).collect()

@@ -36,7 +36,10 @@ struct Plane<T> {
 
 impl<T> Plane<T>
 where
-    T: Copy + std::ops::Sub<Output = T> + std::ops::Mul<f32, Output = T> + std::ops::Add<Output = T>,
+    T: Copy
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<f32, Output = T>
+        + std::ops::Add<Output = T>,
 {
     fn new(a: [T; 3], d: &Deltas) -> Self {
         let (a01, a20) = (a[0] - a[1], a[2] - a[0]);
@@ -71,7 +74,15 @@ impl Deltas {
         let (x2, y2) = (v[2].x, height - v[2].y);
         let (dx01, dy01, dx20, dy20) = (x0 - x1, y0 - y1, x2 - x0, y2 - y0);
         let det = dx01 * dy20 - dx20 * dy01;
-        Deltas { x0, y0, dx01, dy01, dx20, dy20, inv: if det != 0.0 { 1.0 / det } else { 0.0 } }
+        Deltas {
+            x0,
+            y0,
+            dx01,
+            dy01,
+            dx20,
+            dy20,
+            inv: if det != 0.0 { 1.0 / det } else { 0.0 },
+        }
     }
 }
 
@@ -101,7 +112,13 @@ impl Edge {
 
 /// Rasterizes a triangle into `fb` within `clip`. Winding does not matter here:
 /// facing and culling were decided upstream.
-pub fn draw_triangle(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, v: [&WinVertex; 3], shading: Shading) {
+pub fn draw_triangle(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    clip: Rect,
+    v: [&WinVertex; 3],
+    shading: Shading,
+) {
     draw_textured_triangle(fb, ops, clip, v, shading, None)
 }
 
@@ -152,9 +169,25 @@ pub fn draw_textured_triangle(
         let m = zplane.dx.abs().max(zplane.dy.abs());
         zplane.a0 += m * factor + units * fb.depth_resolution();
     }
-    let texp = tex.map(|_| Plane::new([v[0].tex * v[0].inv_w, v[1].tex * v[1].inv_w, v[2].tex * v[2].inv_w], &d));
+    let texp = tex.map(|_| {
+        Plane::new(
+            [
+                v[0].tex * v[0].inv_w,
+                v[1].tex * v[1].inv_w,
+                v[2].tex * v[2].inv_w,
+            ],
+            &d,
+        )
+    });
     let fogp = ops.fog.is_some().then(|| {
-        Plane::new([v[0].fog * v[0].inv_w, v[1].fog * v[1].inv_w, v[2].fog * v[2].inv_w], &d)
+        Plane::new(
+            [
+                v[0].fog * v[0].inv_w,
+                v[1].fog * v[1].inv_w,
+                v[2].fog * v[2].inv_w,
+            ],
+            &d,
+        )
     });
     let qp = Plane::new([v[0].inv_w, v[1].inv_w, v[2].inv_w], &d);
     let (cp, sp) = match shading {
@@ -255,11 +288,24 @@ pub fn draw_textured_triangle(
                             1.0
                         };
                         let texel = t.sampler.sample_rho2(s, tt, rho2);
-                        crate::core::texture::tex_env(t.mode, t.sampler.base_format(), color, texel, t.env_color)
+                        crate::core::texture::tex_env(
+                            t.mode,
+                            t.sampler.base_format(),
+                            color,
+                            texel,
+                            t.env_color,
+                        )
                     }
                     _ => color,
                 };
-                let frag = Fragment { x: px, y: py, z, color, spec, fog };
+                let frag = Fragment {
+                    x: px,
+                    y: py,
+                    z,
+                    color,
+                    spec,
+                    fog,
+                };
                 if early {
                     ops.write_color(fb, idx, &frag);
                 } else {
@@ -275,7 +321,16 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32) -> WinVertex {
-        WinVertex { x, y, z: 0.5, inv_w: 1.0, color: Vec4::ONE, spec: Vec4::ZERO, fog: 0.0, tex: Vec4::ZERO }
+        WinVertex {
+            x,
+            y,
+            z: 0.5,
+            inv_w: 1.0,
+            color: Vec4::ONE,
+            spec: Vec4::ZERO,
+            fog: 0.0,
+            tex: Vec4::ZERO,
+        }
     }
 
     const OPS: FragmentOps = FragmentOps::simple(None);
@@ -286,13 +341,7 @@ mod tests {
         for t in tris {
             let mut fb = Framebuffer::new(size, size, 0);
             let r = fb.bounds();
-            draw_triangle(
-                &mut fb,
-                &OPS,
-                r,
-                [&t[0], &t[1], &t[2]],
-                Shading::Smooth,
-            );
+            draw_triangle(&mut fb, &OPS, r, [&t[0], &t[1], &t[2]], Shading::Smooth);
             for (i, p) in fb.color.iter().enumerate() {
                 if p[0] != 0 {
                     counts[i] += 1;

@@ -14,7 +14,9 @@
 //! path multiplies by exactly 1 or adds as exactly 0.
 
 use super::general::{eye_point, finish};
-use super::{attenuation, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light, LitColor};
+use super::{
+    attenuation, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light, LitColor,
+};
 use crate::core::light::{LightingState, Material};
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};

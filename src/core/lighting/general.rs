@@ -11,7 +11,8 @@
 //! ambient term is scaled by attenuation and spot.
 
 use super::{
-    attenuation, clamp01, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light, LitColor,
+    attenuation, clamp01, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light,
+    LitColor,
 };
 use crate::core::light::{Light, LightModel, Material};
 use glam::{Vec3, Vec4};

@@ -14,9 +14,18 @@ fn black() -> Vec4 {
 
 /// A material with every term zero, and one white light with every term zero.
 fn zero_state() -> LightingState {
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.model.ambient = black();
-    s.materials.front = Material { ambient: black(), diffuse: black(), specular: black(), emission: black(), shininess: 0.0 };
+    s.materials.front = Material {
+        ambient: black(),
+        diffuse: black(),
+        specular: black(),
+        emission: black(),
+        shininess: 0.0,
+    };
     s.materials.back = s.materials.front;
     let mut l = Light::new(0);
     l.enabled = true;
@@ -40,7 +49,11 @@ fn emission_alone_is_the_colour() {
     let mut s = zero_state();
     s.materials.front.emission = Vec4::new(0.25, 0.5, 0.75, 1.0);
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
-    assert!(close(c.primary, Vec4::new(0.25, 0.5, 0.75, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(0.25, 0.5, 0.75, 1.0)),
+        "{:?}",
+        c.primary
+    );
 }
 
 #[test]
@@ -50,7 +63,11 @@ fn global_ambient_scales_material_ambient() {
     s.materials.front.ambient = Vec4::new(0.4, 0.2, 1.0, 1.0);
     s.materials.front.diffuse.w = 0.6;
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
-    assert!(close(c.primary, Vec4::new(0.2, 0.1, 0.5, 0.6)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(0.2, 0.1, 0.5, 0.6)),
+        "{:?}",
+        c.primary
+    );
 }
 
 #[test]
@@ -59,7 +76,11 @@ fn light_ambient_is_independent_of_the_normal() {
     s.lights[0].ambient = Vec4::new(0.5, 0.25, 1.0, 1.0);
     s.materials.front.ambient = Vec4::new(0.8, 0.8, 0.8, 1.0);
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), -Vec3::Z);
-    assert!(close(c.primary, Vec4::new(0.4, 0.2, 0.8, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(0.4, 0.2, 0.8, 1.0)),
+        "{:?}",
+        c.primary
+    );
 }
 
 #[test]
@@ -71,7 +92,11 @@ fn diffuse_is_lambert_cosine_and_zero_from_behind() {
     s.lights[0].position = Vec4::new(0.0, 1.0, 1.0, 0.0);
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
     let k = std::f32::consts::FRAC_1_SQRT_2;
-    assert!(close(c.primary, Vec4::new(k, 0.5 * k, 0.25 * k, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(k, 0.5 * k, 0.25 * k, 1.0)),
+        "{:?}",
+        c.primary
+    );
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), -Vec3::Z);
     assert!(close(c.primary, Vec4::new(0.0, 0.0, 0.0, 1.0)));
 }
@@ -86,7 +111,11 @@ fn specular_infinite_viewer_uses_half_vector_with_z() {
     s.lights[0].position = Vec4::new(1.0, 0.0, 1.0, 0.0);
     let c = eval(&s, Vec3::new(3.0, 0.0, -5.0), Vec3::Z);
     let e = (22.5f32.to_radians().cos()).powi(2);
-    assert!(close(c.primary, Vec4::new(e, e, e, 1.0)), "{:?} vs {e}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(e, e, e, 1.0)),
+        "{:?} vs {e}",
+        c.primary
+    );
 }
 
 #[test]
@@ -101,10 +130,17 @@ fn specular_local_viewer_uses_direction_to_the_eye() {
     let c = eval(&s, Vec3::new(1.0, 0.0, -1.0), Vec3::Z);
     let h = (Vec3::Z + Vec3::new(-1.0, 0.0, 1.0).normalize()).normalize();
     let e = h.z;
-    assert!(close(c.primary, Vec4::new(e, e, e, 1.0)), "{:?} vs {e}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(e, e, e, 1.0)),
+        "{:?} vs {e}",
+        c.primary
+    );
     // With the infinite viewer the same vertex gets the full highlight.
     s.model.local_viewer = false;
-    assert!(close(eval(&s, Vec3::new(1.0, 0.0, -1.0), Vec3::Z).primary, Vec4::new(1.0, 1.0, 1.0, 1.0)));
+    assert!(close(
+        eval(&s, Vec3::new(1.0, 0.0, -1.0), Vec3::Z).primary,
+        Vec4::new(1.0, 1.0, 1.0, 1.0)
+    ));
 }
 
 #[test]
@@ -114,7 +150,11 @@ fn shininess_zero_gives_full_specular_wherever_lit() {
     s.materials.front.specular = Vec4::new(0.5, 0.5, 0.5, 1.0);
     s.lights[0].position = Vec4::new(1.0, 0.0, 0.01, 0.0);
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
-    assert!(close(c.primary, Vec4::new(0.5, 0.5, 0.5, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(0.5, 0.5, 0.5, 1.0)),
+        "{:?}",
+        c.primary
+    );
     // Unlit side: nothing, even with 0^0.
     let c = eval(&s, Vec3::new(0.0, 0.0, -5.0), -Vec3::Z);
     assert!(close(c.primary, Vec4::new(0.0, 0.0, 0.0, 1.0)));
@@ -138,7 +178,11 @@ fn spot_inside_cone_scales_by_cos_to_the_exponent() {
     let p = Vec3::new(30f32.to_radians().sin(), 0.0, -30f32.to_radians().cos());
     let c = eval(&s, p, -p);
     let e = 30f32.to_radians().cos().powi(2);
-    assert!(close(c.primary, Vec4::new(e, e, e, 1.0)), "{:?} vs {e}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(e, e, e, 1.0)),
+        "{:?} vs {e}",
+        c.primary
+    );
 }
 
 #[test]
@@ -146,7 +190,11 @@ fn spot_light_outside_cutoff_contributes_nothing() {
     let s = spot_state(20.0, 0.0);
     let p = Vec3::new(30f32.to_radians().sin(), 0.0, -30f32.to_radians().cos());
     let c = eval(&s, p, -p);
-    assert!(close(c.primary, Vec4::new(0.0, 0.0, 0.0, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(0.0, 0.0, 0.0, 1.0)),
+        "{:?}",
+        c.primary
+    );
 }
 
 #[test]
@@ -156,7 +204,11 @@ fn spot_exactly_on_the_cone_gets_nothing() {
     s.lights[0].ambient = Vec4::ONE;
     s.materials.front.ambient = Vec4::ONE;
     let c = eval(&s, Vec3::new(1.0, 0.0, 0.0), -Vec3::X);
-    assert!(close(c.primary, Vec4::new(0.0, 0.0, 0.0, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(0.0, 0.0, 0.0, 1.0)),
+        "{:?}",
+        c.primary
+    );
 }
 
 #[test]
@@ -170,10 +222,18 @@ fn attenuation_applies_to_positional_lights_only_and_scales_ambient() {
     s.lights[0].quadratic_attenuation = 0.25;
     // d = 2: 1 / (1 + 1 + 1) = 1/3.
     let c = eval(&s, Vec3::new(0.0, 0.0, -2.0), Vec3::Z);
-    assert!(close(c.primary, Vec4::new(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 1.0)),
+        "{:?}",
+        c.primary
+    );
     s.lights[0].position = Vec4::new(0.0, 0.0, 1.0, 0.0);
     let c = eval(&s, Vec3::new(0.0, 0.0, -2.0), Vec3::Z);
-    assert!(close(c.primary, Vec4::new(1.0, 1.0, 1.0, 1.0)), "{:?}", c.primary);
+    assert!(
+        close(c.primary, Vec4::new(1.0, 1.0, 1.0, 1.0)),
+        "{:?}",
+        c.primary
+    );
 }
 
 #[test]
@@ -198,14 +258,37 @@ fn two_sided_back_face_uses_negated_normal_and_back_material() {
     s.materials.front.diffuse = Vec4::new(1.0, 0.0, 0.0, 1.0);
     s.materials.back.diffuse = Vec4::new(0.0, 1.0, 0.0, 1.0);
     let compiled = CompiledLighting::compile(&s);
-    let mut out = [LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO }];
+    let mut out = [LitColor {
+        primary: Vec4::ZERO,
+        secondary: Vec4::ZERO,
+    }];
     // Normal pointing away from the light (+z light): front unlit, back lit green.
     let n = [-Vec3::Z];
     let eye = [Vec4::new(0.0, 0.0, -3.0, 1.0)];
     let colors = [Vec4::ONE];
-    compiled.run(&s.materials.back, true, &eye, &n, &colors, &mut Scratch::default(), &mut out);
-    assert!(close(out[0].primary, Vec4::new(0.0, 1.0, 0.0, 1.0)), "{:?}", out[0].primary);
-    compiled.run(&s.materials.front, false, &eye, &n, &colors, &mut Scratch::default(), &mut out);
+    compiled.run(
+        &s.materials.back,
+        true,
+        &eye,
+        &n,
+        &colors,
+        &mut Scratch::default(),
+        &mut out,
+    );
+    assert!(
+        close(out[0].primary, Vec4::new(0.0, 1.0, 0.0, 1.0)),
+        "{:?}",
+        out[0].primary
+    );
+    compiled.run(
+        &s.materials.front,
+        false,
+        &eye,
+        &n,
+        &colors,
+        &mut Scratch::default(),
+        &mut out,
+    );
     assert!(close(out[0].primary, Vec4::new(0.0, 0.0, 0.0, 1.0)));
 }
 
@@ -217,7 +300,11 @@ fn separate_specular_moves_the_highlight_to_the_secondary_colour() {
     s.materials.front.specular = Vec4::new(0.25, 0.25, 0.25, 1.0);
     s.materials.front.diffuse = Vec4::ONE;
     let single = eval(&s, Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
-    assert!(close(single.primary, Vec4::new(0.75, 0.75, 0.75, 1.0)), "{:?}", single.primary);
+    assert!(
+        close(single.primary, Vec4::new(0.75, 0.75, 0.75, 1.0)),
+        "{:?}",
+        single.primary
+    );
     assert_eq!(single.secondary, Vec4::ZERO);
     s.model.separate_specular = true;
     let sep = eval(&s, Vec3::new(0.0, 0.0, -5.0), Vec3::Z);
@@ -252,17 +339,34 @@ fn each_color_material_mode_replaces_its_terms() {
         s.color_material.face = Face::Front;
         s.color_material.mode = mode;
         let compiled = CompiledLighting::compile(&s);
-        let mut out = [LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO }];
+        let mut out = [LitColor {
+            primary: Vec4::ZERO,
+            secondary: Vec4::ZERO,
+        }];
         let eye = [Vec4::new(0.0, 0.0, -3.0, 1.0)];
-        compiled.run(&s.materials.front, false, &eye, &[Vec3::Z], &[color], &mut Scratch::default(), &mut out);
+        compiled.run(
+            &s.materials.front,
+            false,
+            &eye,
+            &[Vec3::Z],
+            &[color],
+            &mut Scratch::default(),
+            &mut out,
+        );
         // n = +z, light along +z: N.L = 1, N.H = 1, shininess 0.
         let rgb = color.truncate();
         let (expect_rgb, alpha) = match mode {
-            ColorMaterialMode::Emission | ColorMaterialMode::Ambient | ColorMaterialMode::Specular => (rgb, 1.0),
+            ColorMaterialMode::Emission
+            | ColorMaterialMode::Ambient
+            | ColorMaterialMode::Specular => (rgb, 1.0),
             ColorMaterialMode::Diffuse => (rgb, color.w),
             ColorMaterialMode::AmbientAndDiffuse => ((rgb * 2.0).min(Vec3::ONE), color.w),
         };
-        assert!(close(out[0].primary, expect_rgb.extend(alpha)), "{mode:?}: {:?}", out[0].primary);
+        assert!(
+            close(out[0].primary, expect_rgb.extend(alpha)),
+            "{mode:?}: {:?}",
+            out[0].primary
+        );
     }
 }
 
@@ -279,7 +383,8 @@ fn normalize_and_rescale_under_uniform_scale() {
         c.set_enabled(Cap::Normalize, normalize).unwrap();
         c.set_enabled(Cap::RescaleNormal, rescale).unwrap();
         c.lighting_mut().model.ambient = black();
-        c.light(0, LightParam::Position(Vec4::new(0.0, 0.0, 1.0, 0.0))).unwrap();
+        c.light(0, LightParam::Position(Vec4::new(0.0, 0.0, 1.0, 0.0)))
+            .unwrap();
         c.mult_matrix(glam::Mat4::from_scale(Vec3::splat(2.0)));
         c.set_normal(Vec3::Z);
         c.begin(Primitive::Triangles).unwrap();
@@ -320,7 +425,10 @@ impl Rng {
 }
 
 fn random_state(rng: &mut Rng) -> LightingState {
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.model = LightModel {
         ambient: rng.color(),
         local_viewer: rng.chance(0.5),
@@ -333,7 +441,11 @@ fn random_state(rng: &mut Rng) -> LightingState {
             diffuse: rng.color(),
             specular: rng.color(),
             emission: rng.color() * 0.3,
-            shininess: if rng.chance(0.2) { 0.0 } else { rng.range(0.0, 128.0) },
+            shininess: if rng.chance(0.2) {
+                0.0
+            } else {
+                rng.range(0.0, 128.0)
+            },
         };
     }
     for (i, l) in s.lights.iter_mut().enumerate() {
@@ -342,10 +454,18 @@ fn random_state(rng: &mut Rng) -> LightingState {
         l.ambient = rng.color() * 0.3;
         l.diffuse = rng.color();
         l.specular = rng.color();
-        let w = if rng.chance(0.5) { 0.0 } else { rng.range(0.5, 2.0) };
+        let w = if rng.chance(0.5) {
+            0.0
+        } else {
+            rng.range(0.5, 2.0)
+        };
         l.position = rng.vec3(5.0).extend(w);
         if rng.chance(0.4) {
-            l.spot_cutoff = if rng.chance(0.2) { 90.0 } else { rng.range(0.0, 90.0) };
+            l.spot_cutoff = if rng.chance(0.2) {
+                90.0
+            } else {
+                rng.range(0.0, 90.0)
+            };
             l.spot_exponent = rng.range(0.0, 128.0);
             l.spot_direction = rng.vec3(1.0);
         }
@@ -357,7 +477,8 @@ fn random_state(rng: &mut Rng) -> LightingState {
     }
     if rng.chance(0.4) {
         s.color_material.enabled = true;
-        s.color_material.face = [Face::Front, Face::Back, Face::FrontAndBack][(rng.next() * 3.0) as usize % 3];
+        s.color_material.face =
+            [Face::Front, Face::Back, Face::FrontAndBack][(rng.next() * 3.0) as usize % 3];
         s.color_material.mode = [
             ColorMaterialMode::Emission,
             ColorMaterialMode::Ambient,
@@ -376,14 +497,27 @@ fn compiled_lighting_equals_general_on_random_states_bit_for_bit() {
         let s = random_state(&mut rng);
         let compiled = CompiledLighting::compile(&s);
         let n = 16;
-        let eye: Vec<Vec4> = (0..n).map(|_| (rng.vec3(4.0) - Vec3::Z * 5.0).extend(1.0)).collect();
-        let normals: Vec<Vec3> =
-            (0..n).map(|k| if k == 3 { Vec3::ZERO } else { rng.vec3(1.5) }).collect();
+        let eye: Vec<Vec4> = (0..n)
+            .map(|_| (rng.vec3(4.0) - Vec3::Z * 5.0).extend(1.0))
+            .collect();
+        let normals: Vec<Vec3> = (0..n)
+            .map(|k| if k == 3 { Vec3::ZERO } else { rng.vec3(1.5) })
+            .collect();
         let colors: Vec<Vec4> = (0..n).map(|_| rng.color()).collect();
         let mut scratch = Scratch::default();
         for back in [false, true] {
-            let mat = if back { &s.materials.back } else { &s.materials.front };
-            let mut out = vec![LitColor { primary: Vec4::ZERO, secondary: Vec4::ZERO }; n];
+            let mat = if back {
+                &s.materials.back
+            } else {
+                &s.materials.front
+            };
+            let mut out = vec![
+                LitColor {
+                    primary: Vec4::ZERO,
+                    secondary: Vec4::ZERO
+                };
+                n
+            ];
             compiled.run(mat, back, &eye, &normals, &colors, &mut scratch, &mut out);
             for k in 0..n {
                 let mut m = s.materials;
@@ -393,8 +527,14 @@ fn compiled_lighting_equals_general_on_random_states_bit_for_bit() {
                 let mm = if back { &m.back } else { &m.front };
                 let nn = if back { -normals[k] } else { normals[k] };
                 let g = light_vertex(&s.lights, &s.model, mm, eye[k], nn);
-                assert_eq!(out[k].primary.to_array().map(f32::to_bits), g.primary.to_array().map(f32::to_bits));
-                assert_eq!(out[k].secondary.to_array().map(f32::to_bits), g.secondary.to_array().map(f32::to_bits));
+                assert_eq!(
+                    out[k].primary.to_array().map(f32::to_bits),
+                    g.primary.to_array().map(f32::to_bits)
+                );
+                assert_eq!(
+                    out[k].secondary.to_array().map(f32::to_bits),
+                    g.secondary.to_array().map(f32::to_bits)
+                );
             }
         }
     }

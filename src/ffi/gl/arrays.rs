@@ -32,7 +32,13 @@ pub struct ClientArray {
 
 impl ClientArray {
     const fn new(size: i32, ty: GLenum) -> Self {
-        ClientArray { enabled: false, size, ty, stride: 0, ptr: std::ptr::null() }
+        ClientArray {
+            enabled: false,
+            size,
+            ty,
+            stride: 0,
+            ptr: std::ptr::null(),
+        }
     }
 
     fn elem_bytes(&self) -> usize {
@@ -66,27 +72,51 @@ impl ClientArray {
                 match self.ty {
                     GL_BYTE => {
                         let v = *(base.add(k) as *const i8);
-                        if normalized { v.unit() } else { v as f32 }
+                        if normalized {
+                            v.unit()
+                        } else {
+                            v as f32
+                        }
                     }
                     GL_UNSIGNED_BYTE => {
                         let v = *base.add(k);
-                        if normalized { v.unit() } else { v as f32 }
+                        if normalized {
+                            v.unit()
+                        } else {
+                            v as f32
+                        }
                     }
                     GL_SHORT => {
                         let v = (base.add(2 * k) as *const i16).read_unaligned();
-                        if normalized { v.unit() } else { v as f32 }
+                        if normalized {
+                            v.unit()
+                        } else {
+                            v as f32
+                        }
                     }
                     GL_UNSIGNED_SHORT => {
                         let v = (base.add(2 * k) as *const u16).read_unaligned();
-                        if normalized { v.unit() } else { v as f32 }
+                        if normalized {
+                            v.unit()
+                        } else {
+                            v as f32
+                        }
                     }
                     GL_INT => {
                         let v = (base.add(4 * k) as *const i32).read_unaligned();
-                        if normalized { v.unit() } else { v as f32 }
+                        if normalized {
+                            v.unit()
+                        } else {
+                            v as f32
+                        }
                     }
                     GL_UNSIGNED_INT => {
                         let v = (base.add(4 * k) as *const u32).read_unaligned();
-                        if normalized { v.unit() } else { v as f32 }
+                        if normalized {
+                            v.unit()
+                        } else {
+                            v as f32
+                        }
                     }
                     GL_DOUBLE => (base.add(8 * k) as *const f64).read_unaligned() as f32,
                     _ => (base.add(4 * k) as *const f32).read_unaligned(),
@@ -149,7 +179,13 @@ impl ClientArrays {
     /// Enabled arrays must have a pointer; a null one is `GL_INVALID_OPERATION` here
     /// (real drivers would read address 0).
     fn check(&self) -> Result<(), GlError> {
-        for a in [&self.vertex, &self.normal, &self.color, &self.texcoord, &self.edge_flag] {
+        for a in [
+            &self.vertex,
+            &self.normal,
+            &self.color,
+            &self.texcoord,
+            &self.edge_flag,
+        ] {
             if a.enabled && a.ptr.is_null() {
                 return Err(GlError::InvalidOperation);
             }
@@ -168,24 +204,45 @@ impl ClientArrays {
                 c.edge_flag_command(*self.edge_flag.ptr.add(i * self.edge_flag.step()) != 0);
             }
             if self.texcoord.enabled {
-                c.texcoord_command(Vec4::from_array(self.texcoord.read(i, false, [0.0, 0.0, 0.0, 1.0])));
+                c.texcoord_command(Vec4::from_array(self.texcoord.read(
+                    i,
+                    false,
+                    [0.0, 0.0, 0.0, 1.0],
+                )));
             }
             if self.color.enabled {
-                c.color_command(Vec4::from_array(self.color.read(i, true, [0.0, 0.0, 0.0, 1.0])));
+                c.color_command(Vec4::from_array(self.color.read(
+                    i,
+                    true,
+                    [0.0, 0.0, 0.0, 1.0],
+                )));
             }
             if self.normal.enabled {
                 let n = self.normal.read(i, true, [0.0; 4]);
                 c.normal_command(Vec3::new(n[0], n[1], n[2]));
             }
             if self.vertex.enabled {
-                c.vertex(Vec4::from_array(self.vertex.read(i, false, [0.0, 0.0, 0.0, 1.0])));
+                c.vertex(Vec4::from_array(self.vertex.read(
+                    i,
+                    false,
+                    [0.0, 0.0, 0.0, 1.0],
+                )));
             }
         }
     }
 }
 
 #[allow(clippy::too_many_arguments)]
-fn set_pointer(name: &str, which: GLenum, size: i32, ty: GLenum, stride: i32, ptr: *const GLvoid, sizes: &[i32], types: &[GLenum]) {
+fn set_pointer(
+    name: &str,
+    which: GLenum,
+    size: i32,
+    ty: GLenum,
+    stride: i32,
+    ptr: *const GLvoid,
+    sizes: &[i32],
+    types: &[GLenum],
+) {
     with_os(name, |os| {
         if !sizes.contains(&size) || stride < 0 {
             return Err(GlError::InvalidValue);
@@ -204,12 +261,30 @@ fn set_pointer(name: &str, which: GLenum, size: i32, ty: GLenum, stride: i32, pt
 
 #[no_mangle]
 pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    set_pointer("glVertexPointer", GL_VERTEX_ARRAY, size, ty, stride, ptr, &[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE])
+    set_pointer(
+        "glVertexPointer",
+        GL_VERTEX_ARRAY,
+        size,
+        ty,
+        stride,
+        ptr,
+        &[2, 3, 4],
+        &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
+    )
 }
 
 #[no_mangle]
 pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    set_pointer("glNormalPointer", GL_NORMAL_ARRAY, 3, ty, stride, ptr, &[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE])
+    set_pointer(
+        "glNormalPointer",
+        GL_NORMAL_ARRAY,
+        3,
+        ty,
+        stride,
+        ptr,
+        &[3],
+        &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
+    )
 }
 
 #[no_mangle]
@@ -224,23 +299,59 @@ pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: 
         GL_FLOAT,
         GL_DOUBLE,
     ];
-    set_pointer("glColorPointer", GL_COLOR_ARRAY, size, ty, stride, ptr, &[3, 4], &types)
+    set_pointer(
+        "glColorPointer",
+        GL_COLOR_ARRAY,
+        size,
+        ty,
+        stride,
+        ptr,
+        &[3, 4],
+        &types,
+    )
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    set_pointer("glTexCoordPointer", GL_TEXTURE_COORD_ARRAY, size, ty, stride, ptr, &[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE])
+    set_pointer(
+        "glTexCoordPointer",
+        GL_TEXTURE_COORD_ARRAY,
+        size,
+        ty,
+        stride,
+        ptr,
+        &[1, 2, 3, 4],
+        &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
+    )
 }
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
-    set_pointer("glEdgeFlagPointer", GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, ptr, &[1], &[GL_UNSIGNED_BYTE])
+    set_pointer(
+        "glEdgeFlagPointer",
+        GL_EDGE_FLAG_ARRAY,
+        1,
+        GL_UNSIGNED_BYTE,
+        stride,
+        ptr,
+        &[1],
+        &[GL_UNSIGNED_BYTE],
+    )
 }
 
 /// Colour-index arrays are accepted (RGBA mode never reads them).
 #[no_mangle]
 pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    set_pointer("glIndexPointer", GL_INDEX_ARRAY, 1, ty, stride, ptr, &[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE])
+    set_pointer(
+        "glIndexPointer",
+        GL_INDEX_ARRAY,
+        1,
+        ty,
+        stride,
+        ptr,
+        &[1],
+        &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
+    )
 }
 
 fn client_state(name: &str, cap: GLenum, on: bool) {
@@ -312,14 +423,19 @@ fn draw(name: &str, mode: GLenum, count: i32, indexed: bool, indices: impl Fn(us
             let cur = c.current;
             let n = count as usize;
             let (lo, hi) = if indexed {
-                (0..n).map(&indices).fold((usize::MAX, 0), |(lo, hi), i| (lo.min(i), hi.max(i)))
+                (0..n)
+                    .map(&indices)
+                    .fold((usize::MAX, 0), |(lo, hi), i| (lo.min(i), hi.max(i)))
             } else {
                 (0, 0)
             };
             // Index only when the referenced range is compact enough to be worth it.
             let use_indices = indexed && hi - lo < 4 * n + 64;
-            let fetch: Box<dyn Iterator<Item = usize>> =
-                if use_indices { Box::new(lo..=hi) } else { Box::new((0..n).map(&indices)) };
+            let fetch: Box<dyn Iterator<Item = usize>> = if use_indices {
+                Box::new(lo..=hi)
+            } else {
+                Box::new((0..n).map(&indices))
+            };
             if use_indices {
                 c.batch.indices = Some((0..n).map(|k| (indices(k) - lo) as u32).collect());
             }
@@ -389,7 +505,12 @@ unsafe fn index_at(indices: *const u8, ty: GLenum, k: usize) -> usize {
 /// # Safety
 /// `indices` must hold `count` indices of type `ty`, each covered by the enabled arrays.
 #[no_mangle]
-pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const GLvoid) {
+pub unsafe extern "C" fn glDrawElements(
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const GLvoid,
+) {
     if !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
         outside("glDrawElements", |_| Err::<(), _>(GlError::InvalidEnum));
         return;
@@ -400,7 +521,9 @@ pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum
     }
     let p = indices as *const u8;
     // SAFETY: indices holds count indices of type ty per the caller's contract.
-    draw("glDrawElements", mode, count, true, |k| unsafe { index_at(p, ty, k) })
+    draw("glDrawElements", mode, count, true, |k| unsafe {
+        index_at(p, ty, k)
+    })
 }
 
 /// # Safety
@@ -415,7 +538,9 @@ pub unsafe extern "C" fn glDrawRangeElements(
     indices: *const GLvoid,
 ) {
     if end < start {
-        outside("glDrawRangeElements", |_| Err::<(), _>(GlError::InvalidValue));
+        outside("glDrawRangeElements", |_| {
+            Err::<(), _>(GlError::InvalidValue)
+        });
         return;
     }
     // SAFETY: forwarded caller contract.
@@ -425,7 +550,12 @@ pub unsafe extern "C" fn glDrawRangeElements(
 /// # Safety
 /// `first` and `count` must hold `primcount` values, each range covered by the arrays.
 #[no_mangle]
-pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
+pub unsafe extern "C" fn glMultiDrawArrays(
+    mode: GLenum,
+    first: *const GLint,
+    count: *const GLsizei,
+    primcount: GLsizei,
+) {
     if primcount < 0 || (primcount > 0 && (first.is_null() || count.is_null())) {
         outside("glMultiDrawArrays", |_| Err::<(), _>(GlError::InvalidValue));
         return;
@@ -447,7 +577,9 @@ pub unsafe extern "C" fn glMultiDrawElements(
     primcount: GLsizei,
 ) {
     if primcount < 0 || (primcount > 0 && (count.is_null() || indices.is_null())) {
-        outside("glMultiDrawElements", |_| Err::<(), _>(GlError::InvalidValue));
+        outside("glMultiDrawElements", |_| {
+            Err::<(), _>(GlError::InvalidValue)
+        });
         return;
     }
     for i in 0..primcount.max(0) as usize {
@@ -461,7 +593,11 @@ pub unsafe extern "C" fn glMultiDrawElements(
 /// # Safety
 /// `pointer` is stored as the arrays' base; it is read only when drawing.
 #[no_mangle]
-pub unsafe extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+pub unsafe extern "C" fn glInterleavedArrays(
+    format: GLenum,
+    stride: GLsizei,
+    pointer: *const GLvoid,
+) {
     with_os("glInterleavedArrays", |os| {
         if stride < 0 {
             return Err(GlError::InvalidValue);
@@ -469,44 +605,72 @@ pub unsafe extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, po
         const F: usize = 4;
         // (texcoord size, color size, color is ubyte, normal, vertex size)
         let (et, ec, ub, en, v) = match format {
-            0x2A20 => (0, 0, false, false, 2),   // GL_V2F
-            0x2A21 => (0, 0, false, false, 3),   // GL_V3F
-            0x2A22 => (0, 4, true, false, 2),    // GL_C4UB_V2F
-            0x2A23 => (0, 4, true, false, 3),    // GL_C4UB_V3F
-            0x2A24 => (0, 3, false, false, 3),   // GL_C3F_V3F
-            0x2A25 => (0, 0, false, true, 3),    // GL_N3F_V3F
-            0x2A26 => (0, 4, false, true, 3),    // GL_C4F_N3F_V3F
-            0x2A27 => (2, 0, false, false, 3),   // GL_T2F_V3F
-            0x2A28 => (4, 0, false, false, 4),   // GL_T4F_V4F
-            0x2A29 => (2, 4, true, false, 3),    // GL_T2F_C4UB_V3F
-            0x2A2A => (2, 3, false, false, 3),   // GL_T2F_C3F_V3F
-            0x2A2B => (2, 0, false, true, 3),    // GL_T2F_N3F_V3F
-            0x2A2C => (2, 4, false, true, 3),    // GL_T2F_C4F_N3F_V3F
-            0x2A2D => (4, 4, false, true, 4),    // GL_T4F_C4F_N3F_V4F
+            0x2A20 => (0, 0, false, false, 2), // GL_V2F
+            0x2A21 => (0, 0, false, false, 3), // GL_V3F
+            0x2A22 => (0, 4, true, false, 2),  // GL_C4UB_V2F
+            0x2A23 => (0, 4, true, false, 3),  // GL_C4UB_V3F
+            0x2A24 => (0, 3, false, false, 3), // GL_C3F_V3F
+            0x2A25 => (0, 0, false, true, 3),  // GL_N3F_V3F
+            0x2A26 => (0, 4, false, true, 3),  // GL_C4F_N3F_V3F
+            0x2A27 => (2, 0, false, false, 3), // GL_T2F_V3F
+            0x2A28 => (4, 0, false, false, 4), // GL_T4F_V4F
+            0x2A29 => (2, 4, true, false, 3),  // GL_T2F_C4UB_V3F
+            0x2A2A => (2, 3, false, false, 3), // GL_T2F_C3F_V3F
+            0x2A2B => (2, 0, false, true, 3),  // GL_T2F_N3F_V3F
+            0x2A2C => (2, 4, false, true, 3),  // GL_T2F_C4F_N3F_V3F
+            0x2A2D => (4, 4, false, true, 4),  // GL_T4F_C4F_N3F_V4F
             _ => return Err(GlError::InvalidEnum),
         };
         let pc = et * F;
         let pn = pc + if ub { 4 } else { ec * F };
         let pv = pn + if en { 3 * F } else { 0 };
-        let s = if stride == 0 { (pv + v * F) as i32 } else { stride };
+        let s = if stride == 0 {
+            (pv + v * F) as i32
+        } else {
+            stride
+        };
         let base = pointer as *const u8;
         let a = &mut os.arrays;
         a.edge_flag.enabled = false;
         a.index.enabled = false;
         a.texcoord.enabled = et > 0;
         if et > 0 {
-            a.texcoord = ClientArray { enabled: true, size: et as i32, ty: GL_FLOAT, stride: s, ptr: base };
+            a.texcoord = ClientArray {
+                enabled: true,
+                size: et as i32,
+                ty: GL_FLOAT,
+                stride: s,
+                ptr: base,
+            };
         }
         a.color.enabled = ec > 0;
         if ec > 0 {
             let ty = if ub { GL_UNSIGNED_BYTE } else { GL_FLOAT };
-            a.color = ClientArray { enabled: true, size: ec as i32, ty, stride: s, ptr: base.wrapping_add(pc) };
+            a.color = ClientArray {
+                enabled: true,
+                size: ec as i32,
+                ty,
+                stride: s,
+                ptr: base.wrapping_add(pc),
+            };
         }
         a.normal.enabled = en;
         if en {
-            a.normal = ClientArray { enabled: true, size: 3, ty: GL_FLOAT, stride: s, ptr: base.wrapping_add(pn) };
+            a.normal = ClientArray {
+                enabled: true,
+                size: 3,
+                ty: GL_FLOAT,
+                stride: s,
+                ptr: base.wrapping_add(pn),
+            };
         }
-        a.vertex = ClientArray { enabled: true, size: v as i32, ty: GL_FLOAT, stride: s, ptr: base.wrapping_add(pv) };
+        a.vertex = ClientArray {
+            enabled: true,
+            size: v as i32,
+            ty: GL_FLOAT,
+            stride: s,
+            ptr: base.wrapping_add(pv),
+        };
         Ok(())
     })
 }
@@ -558,7 +722,12 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
         if os.client_stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
             return Err(GlError::StackOverflow);
         }
-        let saved = ClientAttribs { mask, arrays: os.arrays, pack: os.gl.pack, unpack: os.gl.unpack };
+        let saved = ClientAttribs {
+            mask,
+            arrays: os.arrays,
+            pack: os.gl.pack,
+            unpack: os.gl.unpack,
+        };
         os.client_stack.push(saved);
         Ok(())
     })
@@ -584,25 +753,50 @@ mod tests {
     use super::*;
 
     fn array(size: i32, ty: GLenum, stride: i32, data: &[u8]) -> ClientArray {
-        ClientArray { enabled: true, size, ty, stride, ptr: data.as_ptr() }
+        ClientArray {
+            enabled: true,
+            size,
+            ty,
+            stride,
+            ptr: data.as_ptr(),
+        }
     }
 
     #[test]
     fn fetches_every_component_type_packed_and_strided() {
         // Element 1 of each array holds (1, -2, 3) in the given type.
-        let f: Vec<u8> = [0.0f32, 0.0, 0.0, 1.0, -2.0, 3.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
-        let d: Vec<u8> = [0.0f64, 0.0, 0.0, 1.0, -2.0, 3.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
-        let s: Vec<u8> = [0i16, 0, 0, 1, -2, 3].iter().flat_map(|v| v.to_ne_bytes()).collect();
-        let i: Vec<u8> = [0i32, 0, 0, 1, -2, 3].iter().flat_map(|v| v.to_ne_bytes()).collect();
-        for (ty, data) in [(GL_FLOAT, &f), (GL_DOUBLE, &d), (GL_SHORT, &s), (GL_INT, &i)] {
+        let f: Vec<u8> = [0.0f32, 0.0, 0.0, 1.0, -2.0, 3.0]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let d: Vec<u8> = [0.0f64, 0.0, 0.0, 1.0, -2.0, 3.0]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let s: Vec<u8> = [0i16, 0, 0, 1, -2, 3]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let i: Vec<u8> = [0i32, 0, 0, 1, -2, 3]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        for (ty, data) in [
+            (GL_FLOAT, &f),
+            (GL_DOUBLE, &d),
+            (GL_SHORT, &s),
+            (GL_INT, &i),
+        ] {
             let a = array(3, ty, 0, data);
             // SAFETY: element 1 lies inside `data`.
             let v = unsafe { a.read(1, false, [0.0, 0.0, 0.0, 1.0]) };
             assert_eq!(v, [1.0, -2.0, 3.0, 1.0], "type {ty:#x}");
         }
         // Strided: 3 floats of payload then 1 float of padding per element.
-        let padded: Vec<u8> =
-            [9.0f32, 9.0, 9.0, 7.0, 1.0, -2.0, 3.0, 7.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let padded: Vec<u8> = [9.0f32, 9.0, 9.0, 7.0, 1.0, -2.0, 3.0, 7.0]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
         let a = array(3, GL_FLOAT, 16, &padded);
         // SAFETY: element 1 lies inside `padded`.
         assert_eq!(unsafe { a.read(1, false, [0.0; 4]) }, [1.0, -2.0, 3.0, 0.0]);

@@ -18,7 +18,12 @@ const GL_FOG_COORDINATE_SOURCE: GLenum = 0x8450;
 fn fog_len(pname: GLenum) -> Option<usize> {
     match pname {
         GL_FOG_COLOR => Some(4),
-        GL_FOG_INDEX | GL_FOG_DENSITY | GL_FOG_START | GL_FOG_END | GL_FOG_MODE | GL_FOG_COORDINATE_SOURCE => Some(1),
+        GL_FOG_INDEX
+        | GL_FOG_DENSITY
+        | GL_FOG_START
+        | GL_FOG_END
+        | GL_FOG_MODE
+        | GL_FOG_COORDINATE_SOURCE => Some(1),
         _ => None,
     }
 }
@@ -72,7 +77,11 @@ pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
 ///
 /// # Safety
 /// `p` must be null or hold the values `pname` takes.
-unsafe fn read_fog<T: Copy>(p: *const T, pname: GLenum, conv: impl Fn(T, bool) -> f32) -> Result<[f32; 4], GlError> {
+unsafe fn read_fog<T: Copy>(
+    p: *const T,
+    pname: GLenum,
+    conv: impl Fn(T, bool) -> f32,
+) -> Result<[f32; 4], GlError> {
     let n = fog_len(pname).ok_or(GlError::InvalidEnum)?;
     if p.is_null() {
         return Err(GlError::InvalidValue);
@@ -99,7 +108,13 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
 #[no_mangle]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    let v = unsafe { read_fog(params, pname, |x: GLint, color| if color { x.unit() } else { x as f32 }) };
+    let v = unsafe {
+        read_fog(
+            params,
+            pname,
+            |x: GLint, color| if color { x.unit() } else { x as f32 },
+        )
+    };
     set_fog("glFogiv", pname, v)
 }
 
@@ -174,9 +189,19 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 ///
 /// # Safety
 /// `p` must hold the bitmap the unpack state describes.
-pub(crate) unsafe fn unpack_bits(p: *const u8, w: usize, h: usize, store: &crate::core::context::PixelStore) -> Vec<Vec<bool>> {
-    let row_pixels = if store.row_length > 0 { store.row_length as usize } else { w };
-    let row_bytes = row_pixels.div_ceil(8).div_ceil(store.alignment as usize) * store.alignment as usize;
+pub(crate) unsafe fn unpack_bits(
+    p: *const u8,
+    w: usize,
+    h: usize,
+    store: &crate::core::context::PixelStore,
+) -> Vec<Vec<bool>> {
+    let row_pixels = if store.row_length > 0 {
+        store.row_length as usize
+    } else {
+        w
+    };
+    let row_bytes =
+        row_pixels.div_ceil(8).div_ceil(store.alignment as usize) * store.alignment as usize;
     let mut rows = Vec::with_capacity(h);
     for j in 0..h {
         let mut row = Vec::with_capacity(w);
@@ -185,7 +210,11 @@ pub(crate) unsafe fn unpack_bits(p: *const u8, w: usize, h: usize, store: &crate
             let at = (store.skip_rows as usize + j) * row_bytes + bit / 8;
             // SAFETY: the caller's bitmap holds h rows of row_bytes.
             let byte = unsafe { *p.add(at) };
-            let shift = if store.lsb_first { bit % 8 } else { 7 - bit % 8 };
+            let shift = if store.lsb_first {
+                bit % 8
+            } else {
+                7 - bit % 8
+            };
             row.push(byte >> shift & 1 == 1);
         }
         rows.push(row);
@@ -205,7 +234,10 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
         let bits = unsafe { unpack_bits(mask, 32, 32, &c.unpack) };
         let mut rows = [0u32; 32];
         for (j, r) in bits.iter().enumerate() {
-            rows[j] = r.iter().enumerate().fold(0u32, |acc, (i, &b)| acc | ((b as u32) << (31 - i)));
+            rows[j] = r
+                .iter()
+                .enumerate()
+                .fold(0u32, |acc, (i, &b)| acc | ((b as u32) << (31 - i)));
         }
         Ok(Some(rows))
     });

@@ -214,7 +214,9 @@ fn query_os(name: &str, pname: GLenum) -> Option<Values> {
             0x808A => Some(Values::int(os.arrays.texcoord.stride as i64)),
             0x808C => Some(Values::int(os.arrays.edge_flag.stride as i64)),
             0x0BB1 => Some(Values::int(os.client_stack.len() as i64)),
-            0x0D3B => Some(Values::int(super::arrays::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64)),
+            0x0D3B => Some(Values::int(
+                super::arrays::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64,
+            )),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
                 Some(Values::int(os.accum_bits as i64))
             }

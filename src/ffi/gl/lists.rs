@@ -78,7 +78,11 @@ unsafe fn decode_names(n: usize, type_: GLenum, lists: *const GLvoid) -> Result<
                 GL_UNSIGNED_INT => (p.add(4 * i) as *const u32).read_unaligned(),
                 GL_FLOAT => (p.add(4 * i) as *const f32).read_unaligned() as i64 as u32,
                 GL_2_BYTES => (*p.add(2 * i) as u32) << 8 | *p.add(2 * i + 1) as u32,
-                GL_3_BYTES => (*p.add(3 * i) as u32) << 16 | (*p.add(3 * i + 1) as u32) << 8 | *p.add(3 * i + 2) as u32,
+                GL_3_BYTES => {
+                    (*p.add(3 * i) as u32) << 16
+                        | (*p.add(3 * i + 1) as u32) << 8
+                        | *p.add(3 * i + 2) as u32
+                }
                 GL_4_BYTES => {
                     (*p.add(4 * i) as u32) << 24
                         | (*p.add(4 * i + 1) as u32) << 16

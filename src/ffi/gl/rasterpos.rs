@@ -87,7 +87,9 @@ pub unsafe extern "C" fn glBitmap(
             return Ok(Some(Vec::new()));
         }
         // SAFETY: forwarded caller contract.
-        Ok(Some(unsafe { unpack_bits(bitmap, width as usize, height as usize, &c.unpack) }))
+        Ok(Some(unsafe {
+            unpack_bits(bitmap, width as usize, height as usize, &c.unpack)
+        }))
     });
     if let Some(rows) = rows {
         let (w, h) = (width.max(0) as usize, height.max(0) as usize);

@@ -20,7 +20,9 @@ pub extern "C" fn glDisable(cap: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
-    let client = with_os("glIsEnabled", |os| Ok(os.arrays.get(cap).map(|a| a.enabled as GLboolean)));
+    let client = with_os("glIsEnabled", |os| {
+        Ok(os.arrays.get(cap).map(|a| a.enabled as GLboolean))
+    });
     if let Some(v) = client {
         return v;
     }
