@@ -12,6 +12,8 @@ Compiles every benches/scenes/*.c program twice (against gl_lite and against Mes
   instruction counts (Ir) and ratios; writes target/bench/callgrind.md and callgrind.csv.
 
 Environment: BENCH_RUNS (rounds, default 5), BENCH_TIMEOUT (seconds per run, default 120),
+BENCH_QUIET (percent, default 0 = off: before each timed run wait up to 30 s for the machine to be
+less busy than that, and redo a run during which other processes used more, at most twice),
 BENCH_SCENES (comma-separated scene names or letters, e.g. "a,d"), BENCH_FRAMES (frames per run for
 every frame-timed scene), BENCH_CALLGRIND_TIMEOUT (default 600), CC (default cc), GL_LITE_THREADS
 (passed through to the gl_lite runs; unset = the library's default).
@@ -192,6 +194,19 @@ def cpu_jiffies():
         return 0, 0
     idle = v[3] + v[4]
     return sum(v) - idle, sum(v)
+
+
+def wait_quiet(max_pct, max_wait_s):
+    """Waits until the machine's CPU is less than max_pct busy over half a second (nothing of
+    ours runs meanwhile), at most max_wait_s seconds. Returns the last busy percentage."""
+    deadline = time.monotonic() + max_wait_s
+    while True:
+        b0, t0 = cpu_jiffies()
+        time.sleep(0.5)
+        b1, t1 = cpu_jiffies()
+        pct = 100.0 * (b1 - b0) / (t1 - t0) if t1 > t0 else 0.0
+        if pct < max_pct or time.monotonic() >= deadline:
+            return pct
 
 
 def children_cpu_s():
@@ -517,6 +532,7 @@ def fmt_ratio(r):
 def benchmark():
     runs = env_int("BENCH_RUNS", 5)
     timeout = env_int("BENCH_TIMEOUT", 120)
+    quiet = env_int("BENCH_QUIET", 0)  # percent; 0 = do not wait for a quiet machine
     frames_override = os.environ.get("BENCH_FRAMES", "")
     scenes = selected_scenes()
     load_start = loadavg()
@@ -581,7 +597,13 @@ def benchmark():
                 if key in status:
                     log(f"{head} skipped: {status[key].cell()}")
                     continue
-                r = run_once(s, c, ["-", frames_of(s)], f"run{rnd + 1}", timeout)
+                for attempt in range(3 if quiet else 1):
+                    if quiet:
+                        wait_quiet(quiet, 30)
+                    r = run_once(s, c, ["-", frames_of(s)], f"run{rnd + 1}", timeout)
+                    if not r.ok or r.foreign_cpu_pct is None or r.foreign_cpu_pct < quiet:
+                        break
+                    log(f"{head} other load {r.foreign_cpu_pct:.0f} % >= BENCH_QUIET={quiet}: again")
                 if not r.ok:
                     status[key] = r
                     log(f"{head} {r.cell()}")

@@ -9,7 +9,8 @@
 # images against llvmpipe, then runs the scenes round-robin across the configurations and prints
 # median times, ratios and peak memory. Needs cargo, cc, python3, libosmesa6-dev (and valgrind for
 # --callgrind). Knobs (environment): BENCH_RUNS=5 rounds, BENCH_TIMEOUT=120 s per run,
-# BENCH_SCENES=a,d (subset), BENCH_FRAMES (frames per timed run), GL_LITE_THREADS (passed to
+# BENCH_SCENES=a,d (subset), BENCH_FRAMES (frames per timed run), BENCH_QUIET=25 (wait for and
+# redo runs disturbed by other processes above 25 % CPU), GL_LITE_THREADS (passed to
 # gl_lite), BENCH_CALLGRIND_TIMEOUT=600, CC. Benchmarks are not tests: nothing here runs under
 # cargo test. Scenes whose gl_lite build or run fails (a feature not implemented yet) show
 # "n/a (not implemented)".

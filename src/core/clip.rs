@@ -73,6 +73,26 @@ impl ClipPlanes {
         plane < 6 || self.user_mask & (1 << (plane - 6)) != 0
     }
 
+    /// Puts `v`, just interpolated onto `plane`, exactly on it: the coordinate the
+    /// plane bounds is set from `w`. Interpolating between two vertices far apart
+    /// (coordinates near 1e24 on either side of the guard band) cancels
+    /// catastrophically in that coordinate and can leave the new vertex anywhere
+    /// up to `|x| * 2^-24` away, far outside the plane it was clipped against; the
+    /// other coordinates and the attributes interpolate with a well-conditioned `t`.
+    #[inline]
+    fn snap(&self, plane: usize, v: &mut ClipVertex) {
+        let w = v.clip.w;
+        match plane {
+            0 => v.clip.z = -w,
+            1 => v.clip.z = w,
+            2 => v.clip.x = -self.guard_x * w,
+            3 => v.clip.x = self.guard_x * w,
+            4 => v.clip.y = -self.guard_y * w,
+            5 => v.clip.y = self.guard_y * w,
+            k => v.dist[k - 6] = 0.0,
+        }
+    }
+
     /// Bit mask of the planes `v` is outside of (NaN counts as outside).
     #[inline]
     pub fn outcode(&self, v: &ClipVertex) -> u16 {
@@ -149,11 +169,12 @@ pub fn clip_triangle(
             }
             if a_in != b_in {
                 // Interpolate from the inside vertex toward the outside one.
-                let v = if a_in {
+                let mut v = if a_in {
                     a.lerp(b, da / (da - db))
                 } else {
                     b.lerp(a, db / (db - da))
                 };
+                planes.snap(plane, &mut v);
                 // Entering the inside: the new vertex starts the remainder of the
                 // original edge; leaving: it starts an edge along the clip plane.
                 push(out, v, if a_in { false } else { tmp.edges[i] });
@@ -188,6 +209,8 @@ pub fn clip_line(
         return Some((*a, *b));
     }
     let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    // The planes that moved each end (to put the new ends exactly on them).
+    let (mut p0, mut p1) = (None, None);
     for plane in 0..NUM_PLANES {
         if (ca | cb) & (1 << plane) == 0 {
             continue;
@@ -199,16 +222,24 @@ pub fn clip_line(
         }
         let t = da / (da - db);
         if !(da >= 0.0) {
-            t0 = t0.max(t);
-        } else if !(db >= 0.0) {
-            t1 = t1.min(t);
+            if t > t0 {
+                (t0, p0) = (t, Some(plane));
+            }
+        } else if !(db >= 0.0) && t < t1 {
+            (t1, p1) = (t, Some(plane));
         }
         if t0 > t1 {
             return None;
         }
     }
-    let na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
-    let nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    let mut na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
+    let mut nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    if let Some(p) = p0.filter(|_| t0 > 0.0) {
+        planes.snap(p, &mut na);
+    }
+    if let Some(p) = p1.filter(|_| t1 < 1.0) {
+        planes.snap(p, &mut nb);
+    }
     Some((na, nb))
 }
 
@@ -295,6 +326,37 @@ mod tests {
             v(f32::NAN, 0.5, 0.0, 1.0),
         );
         assert!(!clip_triangle(&PLANES, [&a, &b, &c], 7, &mut p));
+    }
+
+    #[test]
+    fn far_apart_vertices_are_clipped_onto_the_guard_band() {
+        // Found by fuzzing: the x of the new vertices used to come out near -1.4e17,
+        // far outside the guard band, and a polygon-mode line over it never ended.
+        let planes = ClipPlanes {
+            guard_x: 1213.6296,
+            guard_y: 32768.0,
+            user_mask: 0,
+        };
+        let mut p = Polygon {
+            verts: [v(0.0, 0.0, 0.0, 1.0); MAX_POLY],
+            edges: [false; MAX_POLY],
+            len: 0,
+        };
+        let (a, b, c) = (
+            v(-1.421875e24, -1.0e-4, -1.7e-6, 2.000037),
+            v(1.875e24, 1.6e-5, -2.1e-6, 2.0000708),
+            v(8.4375e23, -1.96e-4, -5.7e-6, 1.9999975),
+        );
+        assert!(clip_triangle(&planes, [&a, &b, &c], 7, &mut p));
+        for cv in p.vertices() {
+            let bound = planes.guard_x * cv.clip.w;
+            assert!(cv.clip.x.abs() <= bound * (1.0 + 1e-6), "{:?} outside |x| <= {bound}", cv.clip);
+            assert!(cv.clip.y.abs() <= 1e-3, "{:?}", cv.clip);
+        }
+        let (na, nb) = clip_line(&planes, &a, &b).unwrap();
+        for cv in [na, nb] {
+            assert!(cv.clip.x.abs() <= planes.guard_x * cv.clip.w * (1.0 + 1e-6), "{:?}", cv.clip);
+        }
     }
 
     #[test]

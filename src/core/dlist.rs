@@ -95,8 +95,10 @@ pub struct Compiling {
 #[derive(Default)]
 pub struct DisplayLists {
     lists: HashMap<u32, Vec<ListItem>>,
-    /// Names handed out by `glGenLists` (and defined lists), so they are not reused.
-    reserved: std::collections::BTreeSet<u32>,
+    /// Names handed out by `glGenLists` (and defined lists), so they are not
+    /// reused: disjoint half-open ranges `start -> end`, kept sorted. Ranges keep
+    /// `glGenLists`/`glDeleteLists` of two billion names as cheap as of one.
+    reserved: std::collections::BTreeMap<u64, u64>,
     pub base: u32,
     pub depth: usize,
 }
@@ -112,21 +114,52 @@ impl DisplayLists {
         }
         let range = range as u64;
         let mut start: u64 = 1;
-        for &used in self.reserved.iter() {
-            if (used as u64) >= start + range {
+        for (&s, &e) in self.reserved.iter() {
+            if s >= start + range {
                 break;
             }
-            if used as u64 >= start {
-                start = used as u64 + 1;
-            }
+            start = start.max(e);
         }
         if start + range - 1 > u32::MAX as u64 {
             return Ok(0);
         }
-        for id in start..start + range {
-            self.reserved.insert(id as u32);
-        }
+        self.reserve(start, start + range);
         Ok(start as u32)
+    }
+
+    /// Marks `[s, e)` as used, merging with neighbouring ranges.
+    fn reserve(&mut self, mut s: u64, mut e: u64) {
+        let overlapping: Vec<(u64, u64)> = self
+            .reserved
+            .range(..=e)
+            .filter(|(&rs, &re)| re >= s && rs <= e)
+            .map(|(&rs, &re)| (rs, re))
+            .collect();
+        for (rs, re) in overlapping {
+            self.reserved.remove(&rs);
+            s = s.min(rs);
+            e = e.max(re);
+        }
+        self.reserved.insert(s, e);
+    }
+
+    /// Frees `[s, e)`, splitting ranges that straddle it.
+    fn unreserve(&mut self, s: u64, e: u64) {
+        let overlapping: Vec<(u64, u64)> = self
+            .reserved
+            .range(..e)
+            .filter(|(_, &re)| re > s)
+            .map(|(&rs, &re)| (rs, re))
+            .collect();
+        for (rs, re) in overlapping {
+            self.reserved.remove(&rs);
+            if rs < s {
+                self.reserved.insert(rs, s);
+            }
+            if re > e {
+                self.reserved.insert(e, re);
+            }
+        }
     }
 
     pub fn is_list(&self, id: u32) -> bool {
@@ -137,19 +170,15 @@ impl DisplayLists {
         if range < 0 {
             return Err(GlError::InvalidValue);
         }
-        for k in 0..range as u64 {
-            let id = first as u64 + k;
-            if id > u32::MAX as u64 {
-                break;
-            }
-            self.lists.remove(&(id as u32));
-            self.reserved.remove(&(id as u32));
-        }
+        let (s, e) = (first as u64, first as u64 + range as u64);
+        // Visit the defined lists, not every name of the range.
+        self.lists.retain(|&id, _| !((id as u64) >= s && (id as u64) < e));
+        self.unreserve(s, e);
         Ok(())
     }
 
     pub fn define(&mut self, id: u32, items: Vec<ListItem>) {
-        self.reserved.insert(id);
+        self.reserve(id as u64, id as u64 + 1);
         self.lists.insert(id, items);
     }
 
@@ -444,6 +473,20 @@ mod tests {
         c.call_list(5).unwrap();
         assert_eq!(c.take_error(), Some(GlError::StackUnderflow));
         assert_eq!(c.lists.depth, 0);
+    }
+
+    #[test]
+    fn huge_gen_and_delete_ranges_are_cheap_and_names_are_reused_after_delete() {
+        let mut c = ctx();
+        let a = c.lists.gen(i32::MAX).unwrap();
+        assert_eq!(a, 1);
+        assert_eq!(c.lists.gen(i32::MAX), Ok(1 << 31));
+        assert_eq!(c.lists.gen(2), Ok(0), "one name is left");
+        c.lists.delete(1, i32::MAX).unwrap();
+        assert_eq!(c.lists.gen(2), Ok(1));
+        c.lists.delete(2, 1).unwrap();
+        assert_eq!(c.lists.gen(1), Ok(2));
+        assert_eq!(c.lists.gen(1), Ok(3));
     }
 
     #[test]

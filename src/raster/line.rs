@@ -189,11 +189,17 @@ pub fn draw_line(
     let bx1 = (xs.iter().max().unwrap() + ONE - 1) >> 8;
     let by0 = (ys.iter().min().unwrap() + ONE) >> 8;
     let by1 = (ys.iter().max().unwrap() + ONE) >> 8;
+    // Only the pixels of the clip rectangle (rows run top down here): the segment
+    // may reach far beyond it, and its bounding box with it.
+    let fbh = fb.height;
+    let bx0 = bx0.max(clip.x0.max(0) as i64);
+    let bx1 = bx1.min(clip.x1.min(fb.width) as i64);
+    let by0 = by0.max((fbh - clip.y1.min(fbh)) as i64);
+    let by1 = by1.min((fbh - clip.y0.max(0)) as i64);
     // Attribute interpolation along the major axis, in GL window coordinates.
     let x_major = dx.abs() >= dy.abs();
     let (ma, mb) = if x_major { (a.x, b.x) } else { (a.y, b.y) };
     let inv_len = 1.0 / (mb - ma);
-    let fbh = fb.height;
     let w = fb.width as usize;
     for ry in by0..by1 {
         let gy = fbh - 1 - ry as i32;
@@ -292,5 +298,19 @@ mod tests {
     fn wide_line_is_width_pixels_thick() {
         let c = column_counts(wv(2.0, 8.0), wv(12.0, 8.0), 3.0);
         assert_eq!(c[5], 3);
+    }
+
+    #[test]
+    fn segment_far_beyond_the_clip_rectangle_only_visits_its_pixels() {
+        // Found by fuzzing: the loops ran over the whole bounding box, ~1e15 pixels here.
+        let start = std::time::Instant::now();
+        let mut fb = Framebuffer::new(27, 1, 0);
+        let r = fb.bounds();
+        let (a, b) = (wv(-9.727525e17, 0.49998748), wv(-5.7980568e10, 0.49998748));
+        draw_line(&mut fb, &OPS, r, &a, &b, 1.0, Shading::Smooth, None);
+        let (a, b) = (wv(-1.0e9, 0.5), wv(2.0e9, 0.5));
+        draw_line(&mut fb, &OPS, r, &a, &b, 255.0, Shading::Smooth, None);
+        assert!(start.elapsed() < std::time::Duration::from_secs(1), "{:?}", start.elapsed());
+        assert!(fb.color.iter().all(|p| p[0] != 0), "the long segment covers the row");
     }
 }

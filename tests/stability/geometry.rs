@@ -701,3 +701,27 @@ fn bitmap_far_outside_the_window_does_not_overflow() {
         "nothing drawn: the bitmap lies far outside"
     );
 }
+
+#[test]
+fn outlined_triangle_with_vertices_near_1e24_finishes_quickly() {
+    let _s = serial();
+    // Found by fuzzing: clipping such a triangle used to leave vertices near -1e17
+    // (catastrophic cancellation), and the outline's line loops then ran for hours.
+    let start = std::time::Instant::now();
+    let img = render_flat(27, || {
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glBegin(GL_TRIANGLES);
+        tri(
+            [-1.421875e24, -1.0e-4, 0.0, 2.0],
+            [1.875e24, 1.6e-5, 0.0, 2.0],
+            [8.4375e23, -1.96e-4, 0.0, 2.0],
+        );
+        glEnd();
+        glBegin(GL_LINES);
+        glVertex4f(-1e24, 0.1, 0.0, 1.0);
+        glVertex4f(1e24, 0.1, 0.0, 1.0);
+        glEnd();
+    });
+    assert!(start.elapsed() < std::time::Duration::from_secs(2), "took {:?}", start.elapsed());
+    img.assert_only(&[YELLOW], 0, "outline of a huge triangle");
+}
