@@ -37,19 +37,20 @@
 //! | behind the eye | cut at the near plane, as the same quad cut by hand | spec, Mesa | `geometry_behind_the_eye_*` |
 //! | one vertex at 1e30 | clipped to the viewport, exact region | Mesa | `vertex_at_1e30_*` |
 //! | every vertex near 1e30 / f32::MAX | valid colours only, deterministic (f32 clipping cannot place such edges exactly; Mesa's coverage is off too) | documented | `triangle_with_every_vertex_near_1e30_*` |
+//! | outlined (GL_LINE) triangle with vertices near +-1e24 | finishes at once, valid colours: clipped vertices are put exactly on the plane they were clipped against (fixed in src/core/clip.rs: they used to land ~1e17 outside, and the line loops, then over the whole bounding box, ran for hours; src/raster/line.rs now visits only the clip rectangle) | documented | `outlined_triangle_with_vertices_near_1e24_*` |
 //! | NaN / Inf in any vertex component | the primitives using that vertex are dropped, nothing else changes | Mesa | `nan_and_inf_vertices_*`, `nan_vertex_in_a_strip_*` |
 //! | NaN colour / NaN or Inf normal | colour component 0; N.L not > 0: ambient only | documented: Mesa stores a NaN colour as 0 or 1 depending on where it was set, and lights a NaN normal as ambient-only or white depending on the component; an infinite normal without GL_NORMALIZE Mesa saturates (N.L = inf), gl_lite's normal transform turns it into NaN (ambient only) | `nan_colour_and_normal_*` |
 //! | slivers | a fan of 2000 slivers covers its rectangle exactly (no holes, no spill); slivers below the 1/256 subpixel grid cover at most one row | llvmpipe rules | `fan_of_slivers_*`, `sliver_thinner_*` |
 //! | zero-area triangles, quads, polygons | no pixels | spec 3.5.1, Mesa | `zero_area_triangles_*` |
 //! | ten million vertices in one glBegin/glEnd | no crash, correct image; memory should stay bounded (peak growth < 64 MB): FAILS today, 1.6 GB (ignored; core bug) | issue 7 | `ten_million_vertices_*` |
 //! | display lists: name 0, bad mode, nesting, glEndList alone, negative counts and ranges, bad types, NULL names, self-calling lists | GL_INVALID_VALUE / ENUM / OPERATION, nothing changed; recursion stops at GL_MAX_LIST_NESTING | spec 5.4 | `display_list_*` |
-//! | glGenLists / glDeleteLists over huge ranges | constant time and memory: FAILS today for 2^31 - 1 (ignored; core bug); 2^20 is fast | documented | `gen_lists_with_a_huge_range_*`, `gen_and_delete_lists_over_*` |
+//! | glGenLists / glDeleteLists over huge ranges | constant time and memory, also for 2^31 - 1 (names are kept as ranges) | documented | `gen_lists_with_a_huge_range_*`, `gen_and_delete_lists_over_*` |
 //! | vertex arrays: bad sizes, strides, types, modes, counts, NULL indices, NULL enabled array, inside glBegin | GL_INVALID_VALUE / ENUM / OPERATION, nothing drawn or changed; valid arrays draw like immediate mode | spec 2.8, project rule | `vertex_array*`, `client_attrib_stack_*` |
 //! | 1x1 buffer, 1x1 viewport | only that pixel | spec | `one_by_one_*` |
 //! | maximum viewport (16384 = GL_MAX_VIEWPORT_DIMS) | exact colour ramp over a 16384-pixel row; larger sizes clamp; a buffer over 16384 is refused | spec, OSMesa | `maximum_viewport_*`, `oversized_viewport_*` |
 //! | viewport origin at +-2^31 | nothing drawn, no overflow | documented | `viewport_far_outside_*` |
 //! | glBitmap / glReadPixels at positions near i32::MAX | nothing drawn or read, no overflow: FAILS in debug builds (overflow panics; ignored there) | documented | `bitmap_far_outside_*`, `read_pixels_near_the_end_*` |
-//! | OSMESA_ROW_LENGTH below the width | rows overlap as Mesa writes them: FAILS today, the copy-out panics (ignored; ffi bug) | Mesa | `osmesa_row_length_below_the_width_*` |
+//! | OSMESA_ROW_LENGTH below the width | rows overlap as Mesa writes them | Mesa | `osmesa_row_length_below_the_width_*` |
 //! | matrix stack overflow / underflow | GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW, depth and top unchanged (32/32/10) | spec, Mesa | `matrix_stack_*`, `drawing_after_an_overflow_*` |
 //! | NULL pointer arguments | GL_INVALID_VALUE, nothing read or written; OSMesa calls return GL_FALSE | project rule | `null_pointers_*` |
 //! | invalid enums | GL_INVALID_ENUM, state unchanged, nothing written (also glLightf/glMaterialf with a vector pname, where Mesa raises nothing, and glReadPixels with a bad format, where Mesa raises GL_INVALID_OPERATION) | spec 2.5 | `invalid_enums_*`, `only_the_first_error_*` |

@@ -393,14 +393,6 @@ impl Ctx {
 
     /// Binds at `w` x `h` (both within the buffer).
     fn bind(&mut self, w: i32, h: i32) -> bool {
-        // Known bug, kept out of the way of the fuzzer until fixed: a row length
-        // below the width panics in the copy-out (tests/stability.rs,
-        // api::osmesa_row_length_below_the_width_overlaps_rows_like_mesa).
-        let w = if self.row_length > 0 {
-            w.min(self.row_length)
-        } else {
-            w
-        };
         self.w = w;
         // SAFETY: the buffer holds BUF_W * BUF_H pixels, at least w * h at any row length <= BUF_W.
         let ok =
@@ -1141,15 +1133,24 @@ impl Run {
                 names.check("glCallLists' names")?;
             }
             5 => {
-                // Small ranges only: a range near 2^31 takes minutes and gigabytes today
-                // (tests/stability.rs, lists_arrays::gen_lists_with_a_huge_range_*).
-                let range = b.u8() as i32 % 6 - 1;
+                let range = if b.u8() < 200 {
+                    b.u8() as i32 % 6 - 1
+                } else {
+                    b.i32()
+                };
                 let first = glGenLists(range);
                 if first != 0 && range <= 0 {
                     return Err(format!("glGenLists({range}) returned {first}"));
                 }
             }
-            6 => glDeleteLists(id, b.u8() as i32 % 8 - 1),
+            6 => glDeleteLists(
+                id,
+                if b.bool() {
+                    b.u8() as i32 % 8 - 1
+                } else {
+                    b.i32()
+                },
+            ),
             _ => {
                 let v = glIsList(id);
                 if v > 1 {
@@ -1281,20 +1282,15 @@ impl Run {
         match b.u8() % 4 {
             0 => {
                 let pname = b.pick(&[OSMESA_ROW_LENGTH, OSMESA_Y_UP, 0x1234]);
-                // Row lengths up to the buffer's 64 pixels only (a longer one needs a larger
-                // buffer), and not below the bound width (the known bug noted in `Ctx::bind`).
+                // Row lengths up to the buffer's 64 pixels only (a longer one needs a
+                // larger buffer; a shorter one than the width overlaps rows, as in Mesa).
                 let v = if pname == OSMESA_ROW_LENGTH {
                     b.small(BUF_W)
                 } else {
                     b.i32()
                 };
-                if pname != OSMESA_ROW_LENGTH || v < 0 {
+                if pname != OSMESA_ROW_LENGTH || v <= BUF_W {
                     OSMesaPixelStore(pname, v)
-                } else if let Some(c) = self.ctx() {
-                    if v <= BUF_W && (v == 0 || v >= c.w) {
-                        c.row_length = v;
-                        OSMesaPixelStore(pname, v)
-                    }
                 }
             }
             1 => {

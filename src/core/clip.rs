@@ -350,12 +350,20 @@ mod tests {
         assert!(clip_triangle(&planes, [&a, &b, &c], 7, &mut p));
         for cv in p.vertices() {
             let bound = planes.guard_x * cv.clip.w;
-            assert!(cv.clip.x.abs() <= bound * (1.0 + 1e-6), "{:?} outside |x| <= {bound}", cv.clip);
+            assert!(
+                cv.clip.x.abs() <= bound * (1.0 + 1e-6),
+                "{:?} outside |x| <= {bound}",
+                cv.clip
+            );
             assert!(cv.clip.y.abs() <= 1e-3, "{:?}", cv.clip);
         }
         let (na, nb) = clip_line(&planes, &a, &b).unwrap();
         for cv in [na, nb] {
-            assert!(cv.clip.x.abs() <= planes.guard_x * cv.clip.w * (1.0 + 1e-6), "{:?}", cv.clip);
+            assert!(
+                cv.clip.x.abs() <= planes.guard_x * cv.clip.w * (1.0 + 1e-6),
+                "{:?}",
+                cv.clip
+            );
         }
     }
 

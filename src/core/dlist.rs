@@ -172,7 +172,8 @@ impl DisplayLists {
         }
         let (s, e) = (first as u64, first as u64 + range as u64);
         // Visit the defined lists, not every name of the range.
-        self.lists.retain(|&id, _| !((id as u64) >= s && (id as u64) < e));
+        self.lists
+            .retain(|&id, _| !((id as u64) >= s && (id as u64) < e));
         self.unreserve(s, e);
         Ok(())
     }

@@ -86,7 +86,9 @@ impl OsContext {
         } else {
             self.width
         } as usize;
-        let total = row_len * self.height as usize * bpp;
+        // The written extent: rows start row_len apart and hold the width's pixels
+        // (rows overlap when OSMESA_ROW_LENGTH is below the width, as in Mesa).
+        let total = ((self.height as usize - 1) * row_len + self.width as usize) * bpp;
         // SAFETY: OSMesaMakeCurrent's contract: the client buffer holds at least
         // row_length (or width) * height pixels of this format and outlives the binding.
         let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer, total) };

@@ -310,7 +310,14 @@ mod tests {
         draw_line(&mut fb, &OPS, r, &a, &b, 1.0, Shading::Smooth, None);
         let (a, b) = (wv(-1.0e9, 0.5), wv(2.0e9, 0.5));
         draw_line(&mut fb, &OPS, r, &a, &b, 255.0, Shading::Smooth, None);
-        assert!(start.elapsed() < std::time::Duration::from_secs(1), "{:?}", start.elapsed());
-        assert!(fb.color.iter().all(|p| p[0] != 0), "the long segment covers the row");
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(1),
+            "{:?}",
+            start.elapsed()
+        );
+        assert!(
+            fb.color.iter().all(|p| p[0] != 0),
+            "the long segment covers the row"
+        );
     }
 }

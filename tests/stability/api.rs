@@ -660,10 +660,6 @@ fn destroying_the_current_context_leaves_no_context_current() {
 // ---- OSMesa row length ----
 
 #[test]
-#[ignore = "ffi bug (found by fuzzing): OSMESA_ROW_LENGTH below the width makes the copy-out in \
-            src/ffi/osmesa.rs (OsContext::copy_out) slice past row_length * height and panic; \
-            glFinish then delivers nothing. Fix: the written extent is ((h - 1) * row_length + w) \
-            pixels, as Mesa writes it"]
 fn osmesa_row_length_below_the_width_overlaps_rows_like_mesa() {
     let _s = serial();
     let t = Target::new(8, 4);

@@ -722,6 +722,10 @@ fn outlined_triangle_with_vertices_near_1e24_finishes_quickly() {
         glVertex4f(1e24, 0.1, 0.0, 1.0);
         glEnd();
     });
-    assert!(start.elapsed() < std::time::Duration::from_secs(2), "took {:?}", start.elapsed());
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(2),
+        "took {:?}",
+        start.elapsed()
+    );
     img.assert_only(&[YELLOW], 0, "outline of a huge triangle");
 }

@@ -153,11 +153,6 @@ fn gen_lists_with_a_huge_range_is_fast_and_bounded() {
 }
 
 #[test]
-#[ignore = "core bug: glGenLists/glDeleteLists (src/core/dlist.rs, DisplayLists::gen/delete) touch \
-            every name in the range one by one: glGenLists(2^31 - 1) inserts two billion names \
-            (tens of GB), glDeleteLists(1, 2^31 - 1) loops two billion times. Fix: keep reserved \
-            names as ranges and delete over the existing keys in the range (BTreeMap::range); \
-            refuse what cannot be held with GL_OUT_OF_MEMORY"]
 fn gen_and_delete_lists_over_the_whole_name_space_take_constant_time() {
     let _s = serial();
     let _t = Target::new(8, 8);
