@@ -353,9 +353,6 @@ struct Ctx {
     /// Mirror of the spec's begin/end state, or None when not known for sure
     /// (after commands compiled into a display list).
     in_begin: Option<bool>,
-    /// Width bound and `OSMESA_ROW_LENGTH` set (0: none).
-    w: i32,
-    row_length: i32,
 }
 
 impl Ctx {
@@ -386,14 +383,11 @@ impl Ctx {
             bytes_per_pixel: bpp,
             ty,
             in_begin: Some(false),
-            w: 0,
-            row_length: 0,
         }
     }
 
     /// Binds at `w` x `h` (both within the buffer).
     fn bind(&mut self, w: i32, h: i32) -> bool {
-        self.w = w;
         // SAFETY: the buffer holds BUF_W * BUF_H pixels, at least w * h at any row length <= BUF_W.
         let ok =
             unsafe { OSMesaMakeCurrent(self.ctx, self.buf.ptr() as *mut GLvoid, self.ty, w, h) };
