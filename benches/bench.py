@@ -777,8 +777,8 @@ def callgrind():
             shutil.rmtree(cache, ignore_errors=True)
         elif state == "warm":
             # The cold run may not have written all its shaders (see warm_shader_cache). Warm up
-            # under callgrind itself with a tiny workload until its Ir stops falling: the cache
-            # keys depend on the CPU valgrind presents.
+            # under callgrind itself until the Ir stops falling: the cache keys depend on the CPU
+            # valgrind presents.
             wprefix = cgdir / "warmup.out"
 
             def warm_ir():
@@ -787,10 +787,13 @@ def callgrind():
                     old.unlink()
                 return ir
 
-            n_warm = warm_shader_cache(s, c, ["-", "3", "1"], cache, timeout, warm_ir,
+            # The measured workload itself (at least 3 frames): a smaller one may need other
+            # shader variants (llvmpipe specializes on triangle sizes, among others).
+            wargs = ["-", str(max(3, int(s.callgrind_args[0])))] + s.callgrind_args[1:]
+            n_warm = warm_shader_cache(s, c, wargs, cache, timeout, warm_ir,
                                        wrapper=["valgrind", "--tool=callgrind",
                                                 "--callgrind-out-file=" + str(wprefix)])
-            log(f"{head} shader cache warm after {n_warm} small callgrind run(s)")
+            log(f"{head} shader cache warm after {n_warm} callgrind run(s) of {' '.join(wargs[1:])}")
         prefix = cgdir / f"{s.name}.{c.name}{'' if state == '-' else '.' + state}.out"
         for old in cgdir.glob(prefix.name + "*"):
             old.unlink()
@@ -828,7 +831,7 @@ def callgrind():
           "calling thread; its JIT-compiled code is counted). Total = whole process (start-up, all "
           "frames, tear-down); frame = the cheapest bench_frame() call (steady state); cold cache = "
           "llvmpipe with an empty shader cache (compiles its shaders with LLVM), warm = run again "
-          "after the cache has been filled (small runs under callgrind until their Ir stops "
+          "after the cache has been filled (runs under callgrind until their Ir stops "
           "falling; the cache keys depend on the CPU valgrind presents). Ratios are gl_lite / llvmpipe.", "",
           "| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     csv_rows = []

@@ -171,6 +171,22 @@ pub fn draw_line(
         xs = [px - half, qx - half, qx + half, px + half];
         ys = [py, qy, qy, py];
     }
+    let bx0 = (xs.iter().min().unwrap() + ONE - 1) >> 8;
+    let bx1 = (xs.iter().max().unwrap() + ONE - 1) >> 8;
+    let by0 = (ys.iter().min().unwrap() + ONE) >> 8;
+    let by1 = (ys.iter().max().unwrap() + ONE) >> 8;
+    // Only the pixels of the clip rectangle (rows run top down here): the segment
+    // may reach far beyond it, and its bounding box with it.
+    let fbh = fb.height;
+    let bx0 = bx0.max(clip.x0.max(0) as i64);
+    let bx1 = bx1.min(clip.x1.min(fb.width) as i64);
+    let by0 = by0.max((fbh - clip.y1.min(fbh)) as i64);
+    let by1 = by1.min((fbh - clip.y0.max(0)) as i64);
+    if bx0 >= bx1 || by0 >= by1 {
+        // Nothing to draw; also keeps the edge setup below away from segments far
+        // outside the window, whose fixed-point products would overflow i64.
+        return;
+    }
     // Edge functions: the corners run top-right (or top-left), so the inside is
     // where c + dcdy * Y - dcdx * X > 0. Ties are included on left edges and on
     // edges along the image's bottom (large Y), GL's bottom-left convention.
@@ -185,17 +201,6 @@ pub fn draw_line(
         }
         planes[i] = (dcdx, dcdy, c);
     }
-    let bx0 = (xs.iter().min().unwrap() + ONE - 1) >> 8;
-    let bx1 = (xs.iter().max().unwrap() + ONE - 1) >> 8;
-    let by0 = (ys.iter().min().unwrap() + ONE) >> 8;
-    let by1 = (ys.iter().max().unwrap() + ONE) >> 8;
-    // Only the pixels of the clip rectangle (rows run top down here): the segment
-    // may reach far beyond it, and its bounding box with it.
-    let fbh = fb.height;
-    let bx0 = bx0.max(clip.x0.max(0) as i64);
-    let bx1 = bx1.min(clip.x1.min(fb.width) as i64);
-    let by0 = by0.max((fbh - clip.y1.min(fbh)) as i64);
-    let by1 = by1.min((fbh - clip.y0.max(0)) as i64);
     // Attribute interpolation along the major axis, in GL window coordinates.
     let x_major = dx.abs() >= dy.abs();
     let (ma, mb) = if x_major { (a.x, b.x) } else { (a.y, b.y) };
@@ -319,5 +324,25 @@ mod tests {
             fb.color.iter().all(|p| p[0] != 0),
             "the long segment covers the row"
         );
+    }
+
+    #[test]
+    fn segment_near_the_end_of_the_int_range_is_skipped_without_overflow() {
+        // Found by fuzzing: a viewport at x = 2^31 - 1 puts the segment there, and
+        // the edge setup's fixed-point products overflowed i64 (debug builds panicked).
+        let mut fb = Framebuffer::new(16, 16, 0);
+        let r = fb.bounds();
+        // |dcdx * x - dcdy * y| = 2 * (34000 * 256) * (2.147e9 * 256) > i64::MAX.
+        let (a, b) = (
+            wv(2.147e9, 2.147e9),
+            wv(2.147e9 - 34000.0, 2.147e9 + 34000.0),
+        );
+        draw_line(&mut fb, &OPS, r, &a, &b, 255.0, Shading::Smooth, None);
+        let (a, b) = (
+            wv(-2.147e9, 2.147e9),
+            wv(-2.147e9 + 34000.0, 2.147e9 + 34000.0),
+        );
+        draw_line(&mut fb, &OPS, r, &a, &b, 7.0, Shading::Smooth, None);
+        assert!(fb.color.iter().all(|p| p[0] == 0));
     }
 }
