@@ -19,20 +19,27 @@
 mod gl_calls;
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 static PANICS: AtomicUsize = AtomicUsize::new(0);
 static LAST_PANIC: Mutex<String> = Mutex::new(String::new());
 static SERIAL: Mutex<()> = Mutex::new(());
+/// Set while an input runs: the hook then records panics instead of printing them.
+static IN_RUN: AtomicBool = AtomicBool::new(false);
 
 fn install_panic_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        std::panic::set_hook(Box::new(|info| {
-            PANICS.fetch_add(1, Ordering::SeqCst);
-            *LAST_PANIC.lock().unwrap_or_else(|e| e.into_inner()) = info.to_string();
+        let default = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_RUN.load(Ordering::SeqCst) {
+                PANICS.fetch_add(1, Ordering::SeqCst);
+                *LAST_PANIC.lock().unwrap_or_else(|e| e.into_inner()) = info.to_string();
+            } else {
+                default(info);
+            }
         }));
     });
 }
@@ -41,7 +48,9 @@ fn install_panic_hook() {
 fn check(data: &[u8]) -> Result<(), String> {
     install_panic_hook();
     let before = PANICS.load(Ordering::SeqCst);
+    IN_RUN.store(true, Ordering::SeqCst);
     let r = std::panic::catch_unwind(|| gl_calls::run(data));
+    IN_RUN.store(false, Ordering::SeqCst);
     let panics = PANICS.load(Ordering::SeqCst) - before;
     let last = LAST_PANIC.lock().unwrap_or_else(|e| e.into_inner()).clone();
     match r {

@@ -168,11 +168,14 @@ pub fn clip_triangle(
                 push(out, *a, tmp.edges[i]);
             }
             if a_in != b_in {
-                // Interpolate from the inside vertex toward the outside one.
-                let mut v = if a_in {
-                    a.lerp(b, da / (da - db))
+                // Interpolate from the inside vertex toward the outside one, unless
+                // the crossing is within rounding distance of the outside vertex.
+                let (inside, outside, di, d_o) = if a_in { (a, b, da, db) } else { (b, a, db, da) };
+                let rest = d_o / (d_o - di);
+                let mut v = if rest < FAR_END {
+                    outside.lerp(inside, rest)
                 } else {
-                    b.lerp(a, db / (db - da))
+                    inside.lerp(outside, di / (di - d_o))
                 };
                 planes.snap(plane, &mut v);
                 // Entering the inside: the new vertex starts the remainder of the
@@ -208,9 +211,14 @@ pub fn clip_line(
     if ca | cb == 0 {
         return Some((*a, *b));
     }
-    let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    // The planes that moved each end (to put the new ends exactly on them).
-    let (mut p0, mut p1) = (None, None);
+    // Each end moves towards the other to the deepest crossing of a plane it is
+    // outside of: `a` by the fraction `t` of the segment, `b` by `s`, each also
+    // kept as measured from the other end (`1 - t`, `1 - s`) straight from the
+    // distances, so that a crossing within rounding distance of the far end
+    // (where `t` rounds to 1 while the coordinates still differ by orders of
+    // magnitude) is still placed exactly.
+    let mut ea = End::default();
+    let mut eb = End::default();
     for plane in 0..NUM_PLANES {
         if (ca | cb) & (1 << plane) == 0 {
             continue;
@@ -220,27 +228,65 @@ pub fn clip_line(
         if !(da >= 0.0) && !(db >= 0.0) {
             return None;
         }
-        let t = da / (da - db);
         if !(da >= 0.0) {
-            if t > t0 {
-                (t0, p0) = (t, Some(plane));
-            }
-        } else if !(db >= 0.0) && t < t1 {
-            (t1, p1) = (t, Some(plane));
+            ea.deeper(da / (da - db), db / (db - da), plane);
+        } else if !(db >= 0.0) {
+            eb.deeper(db / (db - da), da / (da - db), plane);
         }
-        if t0 > t1 {
+        if ea.t + eb.t > 1.0 {
             return None;
         }
     }
-    let mut na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
-    let mut nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
-    if let Some(p) = p0.filter(|_| t0 > 0.0) {
+    let mut na = ea.point(a, b);
+    let mut nb = eb.point(b, a);
+    if let Some(p) = ea.plane {
         planes.snap(p, &mut na);
     }
-    if let Some(p) = p1.filter(|_| t1 < 1.0) {
+    if let Some(p) = eb.plane {
         planes.snap(p, &mut nb);
     }
     Some((na, nb))
+}
+
+/// How far one end of a clipped segment moves towards the other.
+#[derive(Default)]
+struct End {
+    /// Fraction of the segment, from this end.
+    t: f32,
+    /// The same crossing as a fraction from the other end (`1 - t`, computed directly).
+    rest: f32,
+    /// The plane that cut deepest, if any.
+    plane: Option<usize>,
+}
+
+/// Crossings closer than this fraction of the segment to the far end are
+/// interpolated from the far end: from this end they would cancel.
+const FAR_END: f32 = 1.0 / 1_048_576.0;
+
+impl End {
+    fn deeper(&mut self, t: f32, rest: f32, plane: usize) {
+        let deeper = if self.plane.is_some() && t >= 0.5 && self.t >= 0.5 {
+            rest < self.rest
+        } else {
+            t > self.t
+        };
+        if deeper || self.plane.is_none() {
+            *self = End {
+                t,
+                rest,
+                plane: Some(plane),
+            };
+        }
+    }
+
+    /// The moved end, from `this` towards `other`.
+    fn point(&self, this: &ClipVertex, other: &ClipVertex) -> ClipVertex {
+        match self.plane {
+            None => *this,
+            Some(_) if self.rest < FAR_END => other.lerp(this, self.rest),
+            Some(_) => this.lerp(other, self.t),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -364,6 +410,25 @@ mod tests {
                 "{:?}",
                 cv.clip
             );
+        }
+    }
+
+    #[test]
+    fn line_end_far_outside_next_to_a_far_inside_end_is_still_clipped() {
+        // Found by fuzzing: t = da / (da - db) rounded to exactly 1, the outside end
+        // was kept, and a line to window y ~ 1e30 reached the rasterizer.
+        let a = v(-1.0746314e-36, -0.3726249, 787.80743, 1.8896164e37);
+        let b = v(60.78453, 1535286.1, -3.1558706e22, 9.090137e-24);
+        let (na, nb) = clip_line(&PLANES, &a, &b).unwrap();
+        for cv in [na, nb] {
+            let c = cv.clip;
+            assert!(c.w > 0.0, "{c:?}");
+            for k in [c.x, c.y, c.z] {
+                assert!(
+                    k.abs() <= c.w * (1.0 + 1e-5),
+                    "{c:?} outside the view volume"
+                );
+            }
         }
     }
 
