@@ -93,6 +93,13 @@ impl ClipPlanes {
         }
     }
 
+    /// Inside the six volume planes up to a relative rounding tolerance (what
+    /// bounds the window position; user planes only cut within it).
+    fn nearly_inside(&self, v: &ClipVertex) -> bool {
+        let tol = (-1e-5 * v.clip.w.abs()).min(-1e-30);
+        (0..6).all(|p| self.distance(p, v) >= tol)
+    }
+
     /// Bit mask of the planes `v` is outside of (NaN counts as outside).
     #[inline]
     pub fn outcode(&self, v: &ClipVertex) -> u16 {
@@ -187,7 +194,9 @@ pub fn clip_triangle(
             return false;
         }
     }
-    true
+    // As for lines: a polygon whose new vertices f32 could not place (they would
+    // map to window positions near infinity) is dropped.
+    out.vertices().iter().all(|v| planes.nearly_inside(v))
 }
 
 fn push(p: &mut Polygon, v: ClipVertex, edge: bool) {
@@ -233,7 +242,7 @@ pub fn clip_line(
         } else if !(db >= 0.0) {
             eb.deeper(db / (db - da), da / (da - db), plane);
         }
-        if ea.t + eb.t > 1.0 {
+        if ea.passes(&eb) {
             return None;
         }
     }
@@ -244,6 +253,12 @@ pub fn clip_line(
     }
     if let Some(p) = eb.plane {
         planes.snap(p, &mut nb);
+    }
+    // Where f32 cannot place the crossings (coordinates spanning ~1e30 and more),
+    // an end may still be outside; such a segment is dropped rather than drawn
+    // towards a window position near infinity.
+    if !(planes.nearly_inside(&na) && planes.nearly_inside(&nb)) {
+        return None;
     }
     Some((na, nb))
 }
@@ -276,6 +291,19 @@ impl End {
                 rest,
                 plane: Some(plane),
             };
+        }
+    }
+
+    /// Whether this end, moved, passes `other` moved: the segment is then empty.
+    /// Compared on the side where the fractions are well-conditioned (`t + s > 1`
+    /// in exact arithmetic).
+    fn passes(&self, other: &End) -> bool {
+        if self.t >= 0.5 {
+            self.rest < other.t
+        } else if other.t >= 0.5 {
+            other.rest < self.t
+        } else {
+            false
         }
     }
 
@@ -428,6 +456,24 @@ mod tests {
                     k.abs() <= c.w * (1.0 + 1e-5),
                     "{c:?} outside the view volume"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn segment_outside_the_volume_by_a_hair_at_1e36_is_rejected() {
+        // Found by fuzzing: t + s rounded to 1 though the crossings had passed each
+        // other, and an end at window y ~ 1e10 went to the rasterizer.
+        let a = v(-439.18668, 2.8814367e36, -10.599519, 2.0301454e27);
+        let b = v(-8.4050887e-13, -1.6977038e-16, 354245080000.0, 8.265195e-39);
+        if let Some((na, nb)) = clip_line(&PLANES, &a, &b) {
+            for c in [na.clip, nb.clip] {
+                for k in [c.x, c.y, c.z] {
+                    assert!(
+                        k.abs() <= c.w * (1.0 + 1e-5),
+                        "{c:?} outside the view volume"
+                    );
+                }
             }
         }
     }

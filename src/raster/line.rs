@@ -86,7 +86,9 @@ pub fn draw_line(
         st.origin = ma.floor() as i32;
         st.dir = if mb >= ma { 1 } else { -1 };
         let seg = *st;
-        st.counter += (mb.floor() - ma.floor()).abs() as i64;
+        st.counter = st
+            .counter
+            .saturating_add((mb.floor() - ma.floor()).abs() as i64);
         seg
     });
     // Into the rasterizer's frame: y down, samples at integer positions.
