@@ -48,11 +48,33 @@ pub enum Cap {
     Other(u32),
 }
 
-/// Which lighting implementation draws (the reference one is for comparison).
+/// Which lighting method draws, chosen at context creation by `GL_LITE_LIGHTING`
+/// (see README, "Choosing a lighting method").
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LightingPath {
+    /// The default: per-vertex lighting specialized to the state (section 2.14.1),
+    /// bit-identical to `General`.
     Compiled,
+    /// The reference per-vertex implementation, every term evaluated (`general`).
     General,
+    /// Opt-in approximate per-vertex lighting (`approx`): shininess lookup table and
+    /// fast reciprocal square root, with a stated error bound.
+    Approx,
+    /// Opt-in per-fragment lighting with interpolated normals (`perpixel`).
+    PerPixel,
+}
+
+impl LightingPath {
+    /// Parses a `GL_LITE_LIGHTING` value; unknown values give `None`.
+    pub fn from_name(name: &str) -> Option<LightingPath> {
+        match name {
+            "compiled" | "default" | "" => Some(LightingPath::Compiled),
+            "general" => Some(LightingPath::General),
+            "approx" => Some(LightingPath::Approx),
+            "perpixel" => Some(LightingPath::PerPixel),
+            _ => None,
+        }
+    }
 }
 
 /// Current vertex attributes (section 2.7).

@@ -190,7 +190,8 @@ fn light_segment(
                 );
             }
         }
-        LightingPath::General => {
+        // Approx and PerPixel are being implemented; until then they light as General.
+        LightingPath::General | LightingPath::Approx | LightingPath::PerPixel => {
             let st = ctx.lighting();
             let cm = st.color_material;
             for i in 0..e - s {

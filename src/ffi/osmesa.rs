@@ -152,10 +152,15 @@ fn create(
         _ => 32,
     };
     let mut gl = Context::new(0, 0, depth_bits as u32);
-    // GL_LITE_LIGHTING=general selects the reference lighting implementation
-    // (for comparisons; the default state-specialized path gives the same colours).
-    if std::env::var("GL_LITE_LIGHTING").is_ok_and(|v| v == "general") {
-        gl.lighting_path = crate::core::context::LightingPath::General;
+    // GL_LITE_LIGHTING selects the lighting method (compiled, general, approx,
+    // perpixel); an unknown name keeps the default and says so once.
+    if let Ok(name) = std::env::var("GL_LITE_LIGHTING") {
+        match crate::core::context::LightingPath::from_name(&name) {
+            Some(path) => gl.lighting_path = path,
+            None => eprintln!(
+                "gl_lite: GL_LITE_LIGHTING={name:?} is not one of compiled, general, approx, perpixel; using compiled"
+            ),
+        }
     }
     let ctx = OsContext {
         gl,

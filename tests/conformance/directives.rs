@@ -5,6 +5,9 @@
 //! - `// TOLERANCE mean=<f> over2=<percent> coverage=<percent> : <reason>` replaces the default
 //!   tolerance of the llvmpipe pairs. Keys may be given in any order; a key left out keeps its
 //!   default. The reason after the colon is required: a line without one is a failure.
+//! - `// LINK -lNAME ...` adds libraries to the Mesa build of the program (read by
+//!   `process.rs`; e.g. `// LINK -lGLU`, since Mesa's libGLU is separate from libOSMesa while
+//!   gl_lite exports GLU itself).
 
 use crate::metrics::{Tolerance, DEFAULT_BACKGROUND};
 
