@@ -169,11 +169,14 @@ fn get_light(
     }
 }
 
-/// Float colour to integer by table 2.9's inverse: `((2^32 - 1) c - 1) / 2`.
+/// Float colour to integer for queries (section 6.1.2: the inverse of table 2.9's
+/// mapping of [-1, 1] onto the integer range). The spec's `((2^32 - 1) c - 1) / 2`
+/// leaves rounding open (it puts 0 at -0.5); Mesa computes `(2^31 - 1) c` truncated
+/// towards zero, which keeps 0 at 0 and ±1 at ±(2^31 - 1), and gl_lite answers as
+/// Mesa does.
 pub(crate) fn color_to_int(c: f32) -> GLint {
-    (((4294967295.0 * c as f64) - 1.0) / 2.0)
-        .round()
-        .clamp(i32::MIN as f64, i32::MAX as f64) as GLint
+    // `as` saturates and maps NaN to 0.
+    (2147483647.0 * c as f64) as GLint
 }
 
 /// Writes `n` values to `out`.
@@ -190,45 +193,57 @@ unsafe fn write_out<T: Copy>(out: *mut T, vals: &[T]) {
     }
 }
 
+/// A `glGetLight*`/`glGetMaterial*` entry point: a null `params` is
+/// `GL_INVALID_VALUE`; otherwise `get`'s values, converted by `conv`, are written.
+///
 /// # Safety
-/// `params` must be null or writable for the values `pname` returns.
-#[no_mangle]
-pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
-    let r = outside("glGetLightfv", |c| {
+/// `params` must be null or writable for the values `get` returns.
+unsafe fn answer<T: Copy>(
+    name: &str,
+    params: *mut T,
+    get: impl FnOnce(&mut crate::core::Context) -> Result<Option<([f32; 4], usize)>, GlError>,
+    conv: impl Fn(f32) -> T,
+) {
+    let r = outside(name, |c| {
         if params.is_null() {
             return Err(GlError::InvalidValue);
         }
-        get_light(light, pname)(c)
+        get(c)
     });
     if let Some((v, n)) = r {
+        let vals: Vec<T> = v[..n].iter().map(|&x| conv(x)).collect();
         // SAFETY: forwarded caller contract.
-        unsafe { write_out(params, &v[..n]) };
+        unsafe { write_out(params, &vals) };
+    }
+}
+
+/// Integer form of a queried value: colours with the `[-1, 1]` mapping
+/// (section 6.1.2), everything else rounded.
+fn int_of(pname: GLenum, x: f32) -> GLint {
+    if is_color(pname) {
+        color_to_int(x)
+    } else {
+        x.round() as GLint
     }
 }
 
 /// # Safety
 /// `params` must be null or writable for the values `pname` returns.
 #[no_mangle]
+pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetLightfv", params, get_light(light, pname), |v| v) }
+}
+
+/// # Safety
+/// `params` must be null or writable for the values `pname` returns.
+#[no_mangle]
 pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
-    let r = outside("glGetLightiv", |c| {
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        get_light(light, pname)(c)
-    });
-    if let Some((v, n)) = r {
-        let ints: Vec<GLint> = v[..n]
-            .iter()
-            .map(|&x| {
-                if is_color(pname) {
-                    color_to_int(x)
-                } else {
-                    x.round() as GLint
-                }
-            })
-            .collect();
-        // SAFETY: forwarded caller contract.
-        unsafe { write_out(params, &ints) };
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        answer("glGetLightiv", params, get_light(light, pname), |x| {
+            int_of(pname, x)
+        })
     }
 }
 
@@ -319,41 +334,19 @@ fn get_material(
 /// `params` must be null or writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
-    let r = outside("glGetMaterialfv", |c| {
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        get_material(face, pname)(c)
-    });
-    if let Some((v, n)) = r {
-        // SAFETY: forwarded caller contract.
-        unsafe { write_out(params, &v[..n]) };
-    }
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetMaterialfv", params, get_material(face, pname), |v| v) }
 }
 
 /// # Safety
 /// `params` must be null or writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
-    let r = outside("glGetMaterialiv", |c| {
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        get_material(face, pname)(c)
-    });
-    if let Some((v, n)) = r {
-        let ints: Vec<GLint> = v[..n]
-            .iter()
-            .map(|&x| {
-                if is_color(pname) {
-                    color_to_int(x)
-                } else {
-                    x.round() as GLint
-                }
-            })
-            .collect();
-        // SAFETY: forwarded caller contract.
-        unsafe { write_out(params, &ints) };
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        answer("glGetMaterialiv", params, get_material(face, pname), |x| {
+            int_of(pname, x)
+        })
     }
 }
 

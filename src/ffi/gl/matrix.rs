@@ -32,16 +32,27 @@ fn mat_from<T: Copy + Into<f64>>(m: [T; 16]) -> Mat4 {
     Mat4::from_cols_array(&m.map(|v| v.into() as f32))
 }
 
+/// `glLoadMatrix*` (`mult` false) and `glMultMatrix*` (true): a null pointer is
+/// `GL_INVALID_VALUE` when the command executes.
+fn load_or_mult(name: &str, m: Option<Mat4>, mult: bool) {
+    command(name, move |c| {
+        let m = m.ok_or(GlError::InvalidValue)?;
+        if mult {
+            c.mult_matrix(m)
+        } else {
+            c.load_matrix(m)
+        }
+        Ok(())
+    })
+}
+
 /// # Safety
 /// `m` must be null or point to 16 floats.
 #[no_mangle]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     // SAFETY: the caller passes 16 floats or null (null is GL_INVALID_VALUE).
     let m = unsafe { read_array::<_, 16>(m) };
-    command("glLoadMatrixf", move |c| {
-        c.load_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
-        Ok(())
-    })
+    load_or_mult("glLoadMatrixf", m.map(mat_from), false)
 }
 
 /// # Safety
@@ -50,10 +61,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: the caller passes 16 doubles or null.
     let m = unsafe { read_array::<_, 16>(m) };
-    command("glLoadMatrixd", move |c| {
-        c.load_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
-        Ok(())
-    })
+    load_or_mult("glLoadMatrixd", m.map(mat_from), false)
 }
 
 /// # Safety
@@ -62,10 +70,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     // SAFETY: the caller passes 16 floats or null.
     let m = unsafe { read_array::<_, 16>(m) };
-    command("glMultMatrixf", move |c| {
-        c.mult_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
-        Ok(())
-    })
+    load_or_mult("glMultMatrixf", m.map(mat_from), true)
 }
 
 /// # Safety
@@ -74,10 +79,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     // SAFETY: the caller passes 16 doubles or null.
     let m = unsafe { read_array::<_, 16>(m) };
-    command("glMultMatrixd", move |c| {
-        c.mult_matrix(mat_from(m.ok_or(GlError::InvalidValue)?));
-        Ok(())
-    })
+    load_or_mult("glMultMatrixd", m.map(mat_from), true)
 }
 
 fn translate(name: &str, x: f64, y: f64, z: f64) {

@@ -984,9 +984,10 @@ enum Query {
     Plane(Vec4),
 }
 
-/// Float to integer for colour queries (section 6.1.2; Mesa's `FLOAT_TO_INT`).
+/// Float to integer for colour queries (section 6.1.2), the conversion every
+/// other colour query uses.
 fn float_to_int_color(v: f32) -> i32 {
-    (v as f64 * 2147483647.0) as i32
+    super::light::color_to_int(v)
 }
 
 impl Query {
@@ -1020,6 +1021,56 @@ impl Query {
     }
 }
 
+/// The C types a query writes: integers with the integer conversions, floats and
+/// doubles as they are.
+trait QueryOut: Sized {
+    /// # Safety
+    /// `p` must be writable for the values `q` holds (1 or 4).
+    unsafe fn put(q: &Query, p: *mut Self);
+}
+
+impl QueryOut for GLint {
+    unsafe fn put(q: &Query, p: *mut Self) {
+        // SAFETY: forwarded caller contract.
+        unsafe { q.write_i(p) }
+    }
+}
+
+impl QueryOut for GLfloat {
+    unsafe fn put(q: &Query, p: *mut Self) {
+        // SAFETY: forwarded caller contract.
+        unsafe { q.write_f(p) }
+    }
+}
+
+impl QueryOut for GLdouble {
+    unsafe fn put(q: &Query, p: *mut Self) {
+        // SAFETY: forwarded caller contract.
+        unsafe { q.write_f(p) }
+    }
+}
+
+/// A `glGet*` entry point: runs `get` outside Begin/End and writes its answer to
+/// `params` (a null `params` is `GL_INVALID_VALUE`, after the enum checks).
+///
+/// # Safety
+/// `params` must be null or writable for the values the query returns.
+unsafe fn answer<T: QueryOut>(
+    name: &str,
+    params: *mut T,
+    get: impl FnOnce(&Context) -> Result<Query, GlError>,
+) {
+    outside(name, |c| {
+        let q = get(c)?;
+        if params.is_null() {
+            return Err(GlError::InvalidValue);
+        }
+        // SAFETY: forwarded caller contract.
+        unsafe { T::put(&q, params) };
+        Ok(())
+    })
+}
+
 fn get_tex_param(c: &Context, target: GLenum, pname: GLenum) -> Result<Query, GlError> {
     let p = c.textures.params(target_of(target)?);
     Ok(match pname {
@@ -1047,38 +1098,30 @@ fn get_tex_param(c: &Context, target: GLenum, pname: GLenum) -> Result<Query, Gl
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    outside("glGetTexParameteriv", |c| {
-        let mut q = get_tex_param(c, target, pname)?;
-        if pname == GL_TEXTURE_PRIORITY {
-            if let Query::Color(v) = q {
-                q = Query::Int(float_to_int_color(v.x));
-            }
-        }
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_i(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        answer("glGetTexParameteriv", params, |c| {
+            Ok(match (pname, get_tex_param(c, target, pname)?) {
+                (GL_TEXTURE_PRIORITY, Query::Color(v)) => Query::Int(float_to_int_color(v.x)),
+                (_, q) => q,
+            })
+        })
+    }
 }
 
 /// # Safety
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
-    outside("glGetTexParameterfv", |c| {
-        let mut q = get_tex_param(c, target, pname)?;
-        if let (GL_TEXTURE_PRIORITY, Query::Color(v)) = (pname, &q) {
-            q = Query::Float(v.x);
-        }
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_f(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        answer("glGetTexParameterfv", params, |c| {
+            Ok(match (pname, get_tex_param(c, target, pname)?) {
+                (GL_TEXTURE_PRIORITY, Query::Color(v)) => Query::Float(v.x),
+                (_, q) => q,
+            })
+        })
+    }
 }
 
 fn get_level_param(
@@ -1154,15 +1197,12 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(
     pname: GLenum,
     params: *mut GLint,
 ) {
-    outside("glGetTexLevelParameteriv", |c| {
-        let v = get_level_param(c, target, level, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { params.write_unaligned(v) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        answer("glGetTexLevelParameteriv", params, |c| {
+            Ok(Query::Int(get_level_param(c, target, level, pname)?))
+        })
+    }
 }
 
 /// # Safety
@@ -1174,15 +1214,12 @@ pub unsafe extern "C" fn glGetTexLevelParameterfv(
     pname: GLenum,
     params: *mut GLfloat,
 ) {
-    outside("glGetTexLevelParameterfv", |c| {
-        let v = get_level_param(c, target, level, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { params.write_unaligned(v as f32) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        answer("glGetTexLevelParameterfv", params, |c| {
+            Ok(Query::Int(get_level_param(c, target, level, pname)?))
+        })
+    }
 }
 
 /// Writes one component `f` in [0, 1] of type `ty` at `dst`.
@@ -1377,30 +1414,16 @@ fn get_tex_env(c: &Context, target: GLenum, pname: GLenum) -> Result<Query, GlEr
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    outside("glGetTexEnviv", |c| {
-        let q = get_tex_env(c, target, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_i(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetTexEnviv", params, |c| get_tex_env(c, target, pname)) }
 }
 
 /// # Safety
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
-    outside("glGetTexEnvfv", |c| {
-        let q = get_tex_env(c, target, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_f(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetTexEnvfv", params, |c| get_tex_env(c, target, pname)) }
 }
 
 // ---- coordinate generation (section 2.11.4) ----
@@ -1538,45 +1561,24 @@ fn get_tex_gen(c: &Context, coord: GLenum, pname: GLenum) -> Result<Query, GlErr
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
-    outside("glGetTexGeniv", |c| {
-        let q = get_tex_gen(c, coord, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_i(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetTexGeniv", params, |c| get_tex_gen(c, coord, pname)) }
 }
 
 /// # Safety
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
-    outside("glGetTexGenfv", |c| {
-        let q = get_tex_gen(c, coord, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_f(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetTexGenfv", params, |c| get_tex_gen(c, coord, pname)) }
 }
 
 /// # Safety
 /// `params` must be writable for the values `pname` returns.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
-    outside("glGetTexGendv", |c| {
-        let q = get_tex_gen(c, coord, pname)?;
-        if params.is_null() {
-            return Err(GlError::InvalidValue);
-        }
-        // SAFETY: forwarded caller contract.
-        unsafe { q.write_f(params) };
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe { answer("glGetTexGendv", params, |c| get_tex_gen(c, coord, pname)) }
 }
 
 // ---- gluBuild2DMipmaps (GLU 1.3, section 3.1) ----
