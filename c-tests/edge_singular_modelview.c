@@ -5,8 +5,10 @@
  * the round one (top left, culled so that only the front half shows);
  * scale(0, 0, 0) leaves nothing (top right); scale(1, 0, 1) with GL_NORMALIZE
  * flattens a torus (bottom left); scale(1, 1, 0) with GL_RESCALE_NORMAL
- * (bottom right).  (The same with a rotation around the scale is in
- * c-tests/pending/: gl_lite does not yet detect that matrix as singular.)
+ * (bottom right).  (The same with a rotation around the scale, singular only
+ * up to f32 rounding, is in c-tests/pending/edge_singular_rotated.c: gl_lite
+ * treats it as singular and uses the identity; Mesa inverts the rounding noise
+ * there, and its lit sphere comes out dark, so it is no reference.)
  */
 #include "edge_common.h"
 

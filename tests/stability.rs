@@ -29,9 +29,11 @@
 //! | grazing light, light turned by 1e-6 degrees | no pixel changes by more than 1 level (the spec's specular switch at N.L = 0 adds at most (N.H)^s; shininess 20 keeps that under half a level) | spec | `grazing_light_does_not_flicker_*` |
 //! | modelview scale(0, 0, 0) | geometry collapses: no pixels, no error | spec | `zero_scale_modelview_*` |
 //! | singular modelview (scale(1, 1, 0)) | normal matrix = identity | Mesa | `flattening_modelview_*` |
-//! | singular modelview with rotation | should be identity as well: FAILS today (ignored; core bug, see the test) | Mesa | `rotated_flattening_modelview_*` |
+//! | singular modelview up to rounding (R * scale(1, 1, 0) * R^-1, f32 det ~1e-8) | normal matrix = identity: singular when \|det\| <= 2^-20 times the product of the row lengths (scale-aware; src/core/matrix.rs `is_singular`) | documented: Mesa inverts the rounding noise (probed: normals far from unit length even under GL_NORMALIZE, a lit sphere turns dark) | `rotated_flattening_modelview_*`, lib `rounded_singular_matrix_is_singular` |
+//! | tiny but well-conditioned modelview (scale(1e-3), scale(1e-3, 2e-3, 1e-3)) | inverted exactly: normals grow by 1/scale (not the singular fallback) | spec 2.11.3 | `tiny_but_well_conditioned_*`, lib `tiny_but_well_conditioned_scales_invert` |
 //! | vertex with w near 0 (+-1e-30, denormal) | a point at infinity: clipped homogeneously, exact region | spec 2.12, Mesa | `vertex_with_w_near_zero_*` |
-//! | colour towards a vertex with w near 0 | should be perspective-correct to half a level (Mesa is): FAILS today, up to 27 levels off (ignored; raster bug) | Mesa | `colour_towards_a_vertex_with_w_near_zero_*` |
+//! | colour towards a vertex with w near 0 | perspective-correct to within a level, as in Mesa (fixed in src/raster/triangle.rs: where the vertices' 1/w differ by more than 16x, attributes interpolate through barycentric weights instead of f32 planes, which were up to 27 levels off) | Mesa | `colour_towards_a_vertex_with_w_near_zero_*` |
+//! | per-fragment lighting (`GL_LITE_LIGHTING=perpixel`) | the highlight Gouraud misses, to 1 level of the hand value; agrees with per-vertex lighting on a 128x128 sphere (max 6, mean < 0.15 levels), with constant normals (1 level, also two-sided, colour material, separate specular, texture, fog); flat shading, lines and points unchanged; zero normals, opposite normals, light at a fragment, w near 0: valid colours | documented (src/raster/shade.rs) | `perpixel::*` |
 //! | vertex (0, 0, 0, 0) | no point: its primitives draw nothing | Mesa | `vertex_with_all_coordinates_zero_*` |
 //! | all w < 0 | outside the view volume | spec 2.12, Mesa | `triangle_with_all_w_negative_*` |
 //! | behind the eye | cut at the near plane, as the same quad cut by hand | spec, Mesa | `geometry_behind_the_eye_*` |
@@ -42,28 +44,31 @@
 //! | NaN colour / NaN or Inf normal | colour component 0; N.L not > 0: ambient only | documented: Mesa stores a NaN colour as 0 or 1 depending on where it was set, and lights a NaN normal as ambient-only or white depending on the component; an infinite normal without GL_NORMALIZE Mesa saturates (N.L = inf), gl_lite's normal transform turns it into NaN (ambient only) | `nan_colour_and_normal_*` |
 //! | slivers | a fan of 2000 slivers covers its rectangle exactly (no holes, no spill); slivers below the 1/256 subpixel grid cover at most one row | llvmpipe rules | `fan_of_slivers_*`, `sliver_thinner_*` |
 //! | zero-area triangles, quads, polygons | no pixels | spec 3.5.1, Mesa | `zero_area_triangles_*` |
-//! | ten million vertices in one glBegin/glEnd | no crash, correct image; memory should stay bounded (peak growth < 64 MB): FAILS today, 1.6 GB (ignored; core bug) | issue 7 | `ten_million_vertices_*` |
-//! | display lists: name 0, bad mode, nesting, glEndList alone, negative counts and ranges, bad types, NULL names, self-calling lists | GL_INVALID_VALUE / ENUM / OPERATION, nothing changed; recursion stops at GL_MAX_LIST_NESTING | spec 5.4 | `display_list_*` |
+//! | ten million vertices in one glBegin/glEnd | no crash, correct image; drawn in chunks of 8192 vertices carrying what the primitive type shares (src/core/batch.rs): peak RSS grows by about 2 MB (bound 64 MB; 2.7 GB before chunking); chunked and one-piece renders byte-identical for all ten primitive types with flat shading, two-sided lighting, glMaterial inside, edge flags, stipple (lib `chunk_tests`) | issue 7 | `ten_million_vertices_*` |
+//! | display lists: name 0, bad mode, nesting, glEndList alone, negative counts and ranges, bad types, NULL names, self-calling lists | GL_INVALID_VALUE / ENUM / OPERATION, nothing changed; recursion stops at GL_MAX_LIST_NESTING | spec 5.4 | `display_list_*`, C `edge_lists_arrays` |
 //! | glGenLists / glDeleteLists over huge ranges | constant time and memory, also for 2^31 - 1 (names are kept as ranges) | documented | `gen_lists_with_a_huge_range_*`, `gen_and_delete_lists_over_*` |
-//! | vertex arrays: bad sizes, strides, types, modes, counts, NULL indices, NULL enabled array, inside glBegin | GL_INVALID_VALUE / ENUM / OPERATION, nothing drawn or changed; valid arrays draw like immediate mode | spec 2.8, project rule | `vertex_array*`, `client_attrib_stack_*` |
+//! | vertex arrays: bad sizes, strides, types, modes, counts, NULL indices, NULL enabled array, inside glBegin | GL_INVALID_VALUE / ENUM / OPERATION, nothing drawn or changed; valid arrays draw like immediate mode | spec 2.8, project rule | `vertex_array*`, `client_attrib_stack_*`, C `edge_lists_arrays` (not negative strides: Mesa 22.3 crashes on the next draw) |
 //! | 1x1 buffer, 1x1 viewport | only that pixel | spec | `one_by_one_*` |
 //! | maximum viewport (16384 = GL_MAX_VIEWPORT_DIMS) | exact colour ramp over a 16384-pixel row; larger sizes clamp; a buffer over 16384 is refused | spec, OSMesa | `maximum_viewport_*`, `oversized_viewport_*` |
 //! | viewport origin at +-2^31 | nothing drawn, no overflow | documented | `viewport_far_outside_*` |
-//! | glBitmap / glReadPixels at positions near i32::MAX | nothing drawn or read, no overflow: FAILS in debug builds (overflow panics; ignored there) | documented | `bitmap_far_outside_*`, `read_pixels_near_the_end_*` |
+//! | glBitmap / glReadPixels at positions or sizes near the ends of the int range | exactly the part inside the window drawn or read, no overflow in debug or release (spans clipped in i64: src/core/rasterpos.rs `visible_span`); a glReadPixels image larger than the address space (pack row length, skips or size near i32::MAX): GL_INVALID_VALUE, nothing written | documented | `bitmap_far_outside_*`, `bitmap_at_the_ends_*`, `read_pixels_near_the_end_*`, `read_pixels_at_extreme_*`, `read_pixels_whose_image_*`, lib `visible_span_*`, `pack_layout_*` |
 //! | OSMESA_ROW_LENGTH below the width | rows overlap as Mesa writes them | Mesa | `osmesa_row_length_below_the_width_*` |
 //! | matrix stack overflow / underflow | GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW, depth and top unchanged (32/32/10) | spec, Mesa | `matrix_stack_*`, `drawing_after_an_overflow_*` |
 //! | NULL pointer arguments | GL_INVALID_VALUE, nothing read or written; OSMesa calls return GL_FALSE | project rule | `null_pointers_*` |
 //! | invalid enums | GL_INVALID_ENUM, state unchanged, nothing written (also glLightf/glMaterialf with a vector pname, where Mesa raises nothing, and glReadPixels with a bad format, where Mesa raises GL_INVALID_OPERATION) | spec 2.5 | `invalid_enums_*`, `only_the_first_error_*` |
 //! | commands between glBegin and glEnd | GL_INVALID_OPERATION, state unchanged, the primitive still drawn; attributes and glMaterial allowed | spec 2.6.3, Mesa | `commands_not_allowed_*`, `attributes_and_material_*`, `end_without_begin_*` |
 //! | gl* with no current context | nothing happens, nothing written, glGetError 0 | Mesa, documented | `calls_without_a_current_context_*`, `destroying_the_current_context_*` |
-//! | two contexts in two threads | each image identical to the scene rendered alone | thread-local current context | `two_contexts_in_two_threads_*` |
+//! | two contexts in two threads | each image identical to the scene rendered alone | thread-local current context | `two_contexts_in_two_threads_*`, C `edge_two_threads` |
 //! | same scene twice | identical bytes (same and fresh context) | determinism | `the_same_scene_rendered_twice_*` |
+//! | 1, 2, 3 or 7 rasterizer threads | identical bytes (lit, blended, textured, tiny, scissored, stippled, fill+lines) | every pixel drawn by one band worker in primitive order | `every_scene_gives_the_same_bytes_on_1_2_3_and_7_threads` |
 //!
 //! Fuzzing (`fuzz/`, `tests/fuzz_replay.rs`) drives the same entry points with
 //! arbitrary calls and checks guard bytes, panics and error codes after each.
 
 #[path = "stability/api.rs"]
 mod api;
+#[path = "stability/bands.rs"]
+mod bands;
 #[path = "stability/geometry.rs"]
 mod geometry;
 #[path = "stability/lighting.rs"]
@@ -72,6 +77,8 @@ mod lighting;
 mod lists_arrays;
 #[path = "stability/memory.rs"]
 mod memory;
+#[path = "stability/perpixel.rs"]
+mod perpixel;
 #[path = "stability/scene.rs"]
 mod scene;
 #[path = "stability/target.rs"]

@@ -16,21 +16,27 @@ pub const MAX_CLIP_PLANES: usize = 6;
 /// Per-vertex interpolated attributes: front primary, front secondary, back
 /// primary, back secondary, texture coordinate, fog coordinate (in x).
 pub const NUM_ATTRS: usize = 6;
+/// [`NUM_ATTRS`] plus what per-fragment lighting interpolates (eye-space position,
+/// normal and its length, current colour: `raster::shade::LitVertex`). Only
+/// batches lit per fragment carry them; every clipping routine is generic over
+/// the attribute count, so other vertices stay as small as before.
+pub const NUM_LIT_ATTRS: usize = NUM_ATTRS + 3;
 
-/// A vertex as clipping sees it.
+/// A vertex as clipping sees it, with `N` attributes interpolated linearly in
+/// clip space (which is perspective-correct: section 2.12, equation 2.3).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ClipVertex {
+pub struct ClipVertex<const N: usize = NUM_ATTRS> {
     pub clip: Vec4,
-    pub attrs: [Vec4; NUM_ATTRS],
+    pub attrs: [Vec4; N],
     /// Signed distances to the enabled user planes (eye space; inside >= 0).
     pub dist: [f32; MAX_CLIP_PLANES],
 }
 
-impl ClipVertex {
-    fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
+impl<const N: usize> ClipVertex<N> {
+    fn lerp(&self, other: &ClipVertex<N>, t: f32) -> ClipVertex<N> {
         let mut out = *self;
         out.clip = self.clip + (other.clip - self.clip) * t;
-        for k in 0..NUM_ATTRS {
+        for k in 0..N {
             out.attrs[k] = self.attrs[k] + (other.attrs[k] - self.attrs[k]) * t;
         }
         for k in 0..MAX_CLIP_PLANES {
@@ -55,7 +61,7 @@ const NUM_PLANES: usize = 6 + MAX_CLIP_PLANES;
 
 impl ClipPlanes {
     #[inline]
-    fn distance(&self, plane: usize, v: &ClipVertex) -> f32 {
+    fn distance<const N: usize>(&self, plane: usize, v: &ClipVertex<N>) -> f32 {
         let c = v.clip;
         match plane {
             0 => c.z + c.w,
@@ -80,7 +86,7 @@ impl ClipPlanes {
     /// up to `|x| * 2^-24` away, far outside the plane it was clipped against; the
     /// other coordinates and the attributes interpolate with a well-conditioned `t`.
     #[inline]
-    fn snap(&self, plane: usize, v: &mut ClipVertex) {
+    fn snap<const N: usize>(&self, plane: usize, v: &mut ClipVertex<N>) {
         let w = v.clip.w;
         match plane {
             0 => v.clip.z = -w,
@@ -95,14 +101,14 @@ impl ClipPlanes {
 
     /// Inside the six volume planes up to a relative rounding tolerance (what
     /// bounds the window position; user planes only cut within it).
-    fn nearly_inside(&self, v: &ClipVertex) -> bool {
+    fn nearly_inside<const N: usize>(&self, v: &ClipVertex<N>) -> bool {
         let tol = (-1e-5 * v.clip.w.abs()).min(-1e-30);
         (0..6).all(|p| self.distance(p, v) >= tol)
     }
 
     /// Bit mask of the planes `v` is outside of (NaN counts as outside).
     #[inline]
-    pub fn outcode(&self, v: &ClipVertex) -> u16 {
+    pub fn outcode<const N: usize>(&self, v: &ClipVertex<N>) -> u16 {
         let mut code = 0;
         for p in 0..NUM_PLANES {
             if self.active(p) && !(self.distance(p, v) >= 0.0) {
@@ -118,14 +124,14 @@ pub const MAX_POLY: usize = 3 + NUM_PLANES;
 
 /// A clipped polygon. `edges[k]` is the edge flag of the edge from vertex k to k+1.
 #[derive(Clone, Debug)]
-pub struct Polygon {
-    pub verts: [ClipVertex; MAX_POLY],
+pub struct Polygon<const N: usize = NUM_ATTRS> {
+    pub verts: [ClipVertex<N>; MAX_POLY],
     pub edges: [bool; MAX_POLY],
     pub len: usize,
 }
 
-impl Polygon {
-    pub fn vertices(&self) -> &[ClipVertex] {
+impl<const N: usize> Polygon<N> {
+    pub fn vertices(&self) -> &[ClipVertex<N>] {
         &self.verts[..self.len]
     }
 }
@@ -133,11 +139,11 @@ impl Polygon {
 /// Clips a triangle (Sutherland-Hodgman over each active plane the triangle
 /// crosses). Returns `None` when nothing is left. `edge_flags` bit k is the flag of
 /// the edge from `tri[k]`; edges created along a clip plane are not boundary edges.
-pub fn clip_triangle(
+pub fn clip_triangle<const N: usize>(
     planes: &ClipPlanes,
-    tri: [&ClipVertex; 3],
+    tri: [&ClipVertex<N>; 3],
     edge_flags: u8,
-    out: &mut Polygon,
+    out: &mut Polygon<N>,
 ) -> bool {
     let codes = [
         planes.outcode(tri[0]),
@@ -199,7 +205,7 @@ pub fn clip_triangle(
     out.vertices().iter().all(|v| planes.nearly_inside(v))
 }
 
-fn push(p: &mut Polygon, v: ClipVertex, edge: bool) {
+fn push<const N: usize>(p: &mut Polygon<N>, v: ClipVertex<N>, edge: bool) {
     if p.len < MAX_POLY {
         p.verts[p.len] = v;
         p.edges[p.len] = edge;
@@ -208,11 +214,11 @@ fn push(p: &mut Polygon, v: ClipVertex, edge: bool) {
 }
 
 /// Clips a line segment; returns the (possibly shortened) endpoints.
-pub fn clip_line(
+pub fn clip_line<const N: usize>(
     planes: &ClipPlanes,
-    a: &ClipVertex,
-    b: &ClipVertex,
-) -> Option<(ClipVertex, ClipVertex)> {
+    a: &ClipVertex<N>,
+    b: &ClipVertex<N>,
+) -> Option<(ClipVertex<N>, ClipVertex<N>)> {
     let (ca, cb) = (planes.outcode(a), planes.outcode(b));
     if ca & cb != 0 {
         return None;
@@ -308,7 +314,7 @@ impl End {
     }
 
     /// The moved end, from `this` towards `other`.
-    fn point(&self, this: &ClipVertex, other: &ClipVertex) -> ClipVertex {
+    fn point<const N: usize>(&self, this: &ClipVertex<N>, other: &ClipVertex<N>) -> ClipVertex<N> {
         match self.plane {
             None => *this,
             Some(_) if self.rest < FAR_END => other.lerp(this, self.rest),

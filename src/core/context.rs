@@ -6,7 +6,9 @@
 //! (the compiled lighting routine) is marked stale by the commands that affect it
 //! and rebuilt at the next draw, as Mesa does: setting a light does no lighting work.
 
-use super::batch::{Batch, Open};
+use super::batch::{
+    material_state_events, Batch, Carry, FirstVertex, Open, BATCH_CHUNK, MIN_BATCH_CHUNK,
+};
 use super::clip::MAX_CLIP_PLANES;
 use super::dlist::{Compiling, DisplayLists, ListItem, ListMode, RecordedBatch};
 use super::error::{GlError, GlResult};
@@ -181,6 +183,9 @@ pub struct Context {
     pub viewport: Viewport,
     lighting: LightingState,
     pub(crate) compiled: Option<CompiledLighting>,
+    /// Bumped wherever `compiled` is marked stale: the approximate lighting path
+    /// (`ApproxCache::prepare_at`) rebuilds its reduced state when it changes.
+    pub(crate) lighting_generation: u64,
     pub lighting_path: LightingPath,
     pub normalize: bool,
     pub rescale_normal: bool,
@@ -199,6 +204,10 @@ pub struct Context {
     pub lists: DisplayLists,
     pub(crate) compiling: Option<Compiling>,
     pub(crate) batch: Batch,
+    /// Vertices a `glBegin`/`glEnd` collects before a chunk of it is drawn
+    /// (`src/core/batch.rs`; default `BATCH_CHUNK`, at least `MIN_BATCH_CHUNK`;
+    /// settable so that tests can cross many chunk boundaries).
+    pub batch_chunk: usize,
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
     pub fb: Framebuffer,
@@ -235,6 +244,7 @@ impl Context {
             },
             lighting: LightingState::default(),
             compiled: None,
+            lighting_generation: 0,
             lighting_path: LightingPath::Compiled,
             normalize: false,
             rescale_normal: false,
@@ -285,6 +295,7 @@ impl Context {
             lists: DisplayLists::default(),
             compiling: None,
             batch: Batch::default(),
+            batch_chunk: BATCH_CHUNK,
             pipe: PipelineBuffers::default(),
             scratch: Scratch::default(),
             fb: Framebuffer::new(width, height, depth_bits),
@@ -323,6 +334,7 @@ impl Context {
     /// Mutable lighting state; marks the compiled lighting stale.
     pub fn lighting_mut(&mut self) -> &mut LightingState {
         self.compiled = None;
+        self.lighting_generation = self.lighting_generation.wrapping_add(1);
         &mut self.lighting
     }
 
@@ -659,11 +671,13 @@ impl Context {
                 edge_flag: k(c.known.edge_flag.is_some()),
             };
         }
-        self.open = Some(Open { prim });
+        self.open = Some(Open::new(prim));
         Ok(())
     }
 
     /// `glVertex`: outside `glBegin`/`glEnd` it has no effect (the spec leaves it undefined).
+    /// A long primitive is drawn in chunks as it goes (`flush_chunk`), except
+    /// while a display list is compiled (the list keeps the whole batch).
     #[inline]
     pub fn vertex(&mut self, p: Vec4) {
         if self.open.is_some() {
@@ -671,9 +685,156 @@ impl Context {
                 Some(comp) => comp.current,
                 None => self.current,
             };
+            // Flushed before a vertex is added, never after: a chunk then always
+            // has a successor, and glEnd draws the end of the primitive (a
+            // polygon's closing edge) with at least one new vertex.
+            if self.batch.len() >= self.batch_chunk.max(MIN_BATCH_CHUNK) && self.compiling.is_none()
+            {
+                self.flush_chunk();
+            }
             self.batch
                 .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
         }
+    }
+
+    /// The common case of [`Context::vertex`], for the immediate-mode fast path
+    /// (`src/ffi/current.rs`): inside `glBegin`/`glEnd`, no display list being
+    /// compiled and the chunk not full, the vertex is appended with the current
+    /// attributes and true returned; nothing here can fail or panic. Otherwise
+    /// nothing happens and false is returned, for `vertex` to handle the call.
+    #[inline(always)]
+    pub fn vertex_fast(&mut self, p: Vec4) -> bool {
+        if self.open.is_none()
+            || self.compiling.is_some()
+            || self.batch.len() >= self.batch_chunk.max(MIN_BATCH_CHUNK)
+        {
+            return false;
+        }
+        let c = &self.current;
+        self.batch
+            .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
+        true
+    }
+
+    /// The common case of `glNormal`: no display list being compiled, so it only
+    /// sets the current normal (as [`Context::normal_command`] does then).
+    #[inline(always)]
+    pub fn normal_fast(&mut self, v: Vec3) -> bool {
+        if self.compiling.is_some() {
+            return false;
+        }
+        self.current.normal = v;
+        true
+    }
+
+    /// The common case of `glColor`: inside `glBegin`/`glEnd` (where the colour
+    /// material is applied per vertex, not tracked now) and not compiling a list.
+    #[inline(always)]
+    pub fn color_fast(&mut self, v: Vec4) -> bool {
+        if self.compiling.is_some() || self.open.is_none() {
+            return false;
+        }
+        self.current.color = v;
+        true
+    }
+
+    /// The common case of `glTexCoord`: not compiling a list.
+    #[inline(always)]
+    pub fn texcoord_fast(&mut self, v: Vec4) -> bool {
+        if self.compiling.is_some() {
+            return false;
+        }
+        self.current.texcoord = v;
+        true
+    }
+
+    /// Draws the vertices collected so far of the open primitive, if it may be
+    /// cut after the last one (see `src/core/batch.rs`), and keeps what the rest
+    /// of the primitive shares with them.
+    #[cold]
+    #[inline(never)]
+    fn flush_chunk(&mut self) {
+        let Some(mut open) = self.open else {
+            return;
+        };
+        let n = self.batch.len();
+        let Some(carry) = Carry::at(open.prim, n) else {
+            return;
+        };
+        let (keep, k) = carry.indices(n);
+        let keep = &keep[..k];
+        if open.prim == Primitive::LineLoop && open.first.is_none() {
+            // The closing segment, drawn at glEnd, needs vertex 0 as it was lit.
+            let mut materials = self.lighting.materials;
+            for (_, face, param) in self.batch.material_events.iter().filter(|e| e.0 == 0) {
+                materials.apply(*face, *param);
+            }
+            let (position, normal, color, texcoord, edge) = self.batch.vertex(0);
+            open.first = Some(FirstVertex {
+                position,
+                normal,
+                color,
+                texcoord,
+                edge,
+                materials,
+            });
+        }
+        // A polygon's closing edge (last vertex to vertex 0) is a diagonal until glEnd.
+        let polygon = open.prim == Primitive::Polygon;
+        let last_edge = self.batch.edge_flags[n - 1];
+        if polygon {
+            self.batch.edge_flags[n - 1] = false;
+        }
+        let draw_as = if open.prim == Primitive::LineLoop {
+            Primitive::LineStrip
+        } else {
+            open.prim
+        };
+        self.batch.stipple_resume = open.stipple;
+        super::pipeline::draw_batch(self, draw_as);
+        open.stipple = Some(self.batch.stipple_end);
+        self.batch.edge_flags[n - 1] = last_edge;
+        let carried = self.carry_materials(keep);
+        self.batch.retain_vertices(keep);
+        self.batch.material_events = carried;
+        if polygon {
+            // Vertex 0's edge (to vertex 1) was drawn with the first chunk.
+            self.batch.edge_flags[0] = false;
+        }
+        self.open = Some(open);
+    }
+
+    /// After a chunk is drawn: advances the materials to those of the first
+    /// carried vertex and returns the `glMaterial` events the carried vertices
+    /// `keep` (and the vertices still to come) need, renumbered for the next
+    /// chunk and written as full material states so that their number stays
+    /// bounded however many chunks pass.
+    fn carry_materials(&mut self, keep: &[usize]) -> Vec<(usize, Face, MaterialParam)> {
+        let events = std::mem::take(&mut self.batch.material_events);
+        let mut ev = events.iter().peekable();
+        let mut mats = self.lighting.materials;
+        let mut apply_upto = |limit: usize, mats: &mut super::light::Materials| {
+            let mut any = false;
+            while let Some((_, face, param)) = ev.next_if(|e| e.0 <= limit) {
+                mats.apply(*face, *param);
+                any = true;
+            }
+            any
+        };
+        let mut carried = Vec::new();
+        apply_upto(keep.first().copied().unwrap_or(usize::MAX), &mut mats);
+        self.lighting.materials = mats;
+        if !keep.is_empty() {
+            for (j, &k) in keep.iter().enumerate().skip(1) {
+                if apply_upto(k, &mut mats) {
+                    material_state_events(&mats, j, &mut carried);
+                }
+            }
+            if apply_upto(usize::MAX, &mut mats) {
+                material_state_events(&mats, keep.len(), &mut carried);
+            }
+        }
+        carried
     }
 
     pub fn end(&mut self) -> GlResult {
@@ -693,6 +854,29 @@ impl Context {
             if let Some(c) = &mut self.compiling {
                 c.items.push(ListItem::Batch(rb));
             }
+            return Ok(());
+        }
+        self.batch.stipple_resume = open.stipple;
+        if let Some(first) = open.first {
+            // A line loop drawn in chunks: the rest as a strip, closed by a segment
+            // back to the first vertex (its provoking vertex, as in table 2.2).
+            let mut end_state = self.lighting.materials;
+            for (_, face, param) in &self.batch.material_events {
+                end_state.apply(*face, *param);
+            }
+            let at = self.batch.len();
+            material_state_events(&first.materials, at, &mut self.batch.material_events);
+            self.batch.push(
+                first.position,
+                first.normal,
+                first.color,
+                first.texcoord,
+                first.edge,
+            );
+            super::pipeline::draw_batch(self, Primitive::LineStrip);
+            self.batch.material_events.clear();
+            self.lighting.materials = end_state;
+            self.track_current_color();
             return Ok(());
         }
         self.draw_current_batch(open.prim);
@@ -746,3 +930,7 @@ impl Context {
         .intersect(&self.fb.bounds())
     }
 }
+
+#[cfg(test)]
+#[path = "fast_path_tests.rs"]
+mod fast_path_tests;

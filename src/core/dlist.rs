@@ -162,8 +162,16 @@ impl DisplayLists {
         }
     }
 
+    /// `glIsList`: true for a defined list and for a name `glGenLists` reserved,
+    /// whose list is empty until defined (section 5.4, as Mesa 22.3 answers).
     pub fn is_list(&self, id: u32) -> bool {
+        let id64 = id as u64;
         self.lists.contains_key(&id)
+            || self
+                .reserved
+                .range(..=id64)
+                .next_back()
+                .is_some_and(|(_, &e)| id64 < e)
     }
 
     pub fn delete(&mut self, first: u32, range: i32) -> GlResult {
@@ -499,6 +507,44 @@ mod tests {
         assert_eq!(
             c.new_list(2, ListMode::Compile),
             Err(GlError::InvalidOperation)
+        );
+    }
+
+    #[test]
+    fn reserved_names_are_lists_until_deleted_and_can_be_defined() {
+        let mut c = ctx();
+        assert!(!c.lists.is_list(1), "nothing reserved yet");
+        let first = c.lists.gen(3).unwrap();
+        assert_eq!(first, 1);
+        // Section 5.4: each list glGenLists reserves is empty, but it is a list.
+        for id in 1..=3 {
+            assert!(c.lists.is_list(id), "reserved name {id}");
+        }
+        assert!(!c.lists.is_list(0));
+        assert!(!c.lists.is_list(4), "past the reserved range");
+        // Calling an empty reserved list does nothing and raises nothing.
+        c.call_list(2).unwrap();
+        // glNewList on a reserved name defines it.
+        c.new_list(2, ListMode::Compile).unwrap();
+        c.submit(|c| c.set_enabled(Cap::Lighting, true)).unwrap();
+        c.end_list().unwrap();
+        assert!(!c.lighting().enabled);
+        c.call_list(2).unwrap();
+        assert!(
+            c.lighting().enabled,
+            "the list defined on the reserved name runs"
+        );
+        // glDeleteLists frees defined and merely reserved names alike.
+        c.lists.delete(1, 2).unwrap();
+        assert!(!c.lists.is_list(1));
+        assert!(!c.lists.is_list(2));
+        assert!(c.lists.is_list(3), "outside the deleted range");
+        c.lists.delete(3, 1).unwrap();
+        assert!(!c.lists.is_list(3));
+        assert_eq!(
+            c.lists.gen(1).unwrap(),
+            1,
+            "freed names are handed out again"
         );
     }
 }

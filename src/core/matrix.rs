@@ -118,10 +118,62 @@ fn mat_from_f64_cols(m: [[f64; 4]; 4]) -> Mat4 {
     Mat4::from_cols_array(&cols)
 }
 
-/// Inverse used for normals and clip planes. A singular matrix gives the identity, as Mesa does.
+/// Largest ratio |det| / (product of the row lengths) that is taken as "no inverse".
+///
+/// The ratio is the determinant relative to Hadamard's bound: 1 for a matrix
+/// whose rows are orthogonal, whatever their lengths, and 0 for an exactly
+/// singular one; it does not change when rows are scaled, so
+/// `glScalef(1e-3, 1e-3, 1e-3)` (ratio 1) inverts normally. Rounding the entries
+/// of an exactly singular matrix to f32 (relative error ε = 2^-23 ≈ 1.2e-7 each)
+/// and evaluating its determinant leaves a ratio of a few ε: R * scale(1, 1, 0) *
+/// R^-1 built in f32 gives about 2e-8. 2^-20 ≈ 9.5e-7 (8 ε) separates the two.
+pub const SINGULAR_RATIO: f32 = 1.0 / (1u32 << 20) as f32;
+
+/// Whether `m` is singular up to f32 rounding (see [`SINGULAR_RATIO`]). An affine
+/// matrix (last row 0, 0, 0, 1) is judged by its upper 3x3, any other by all four rows.
+pub fn is_singular(m: &Mat4) -> bool {
+    // Dividing each row by its length first gives the ratio directly, without
+    // the determinant itself overflowing or underflowing for extreme scales.
+    fn unit<V: Copy + std::ops::Div<f32, Output = V>>(r: V, len: f32) -> Option<V> {
+        (len > 0.0 && len.is_finite()).then(|| r / len)
+    }
+    let ratio = if m.row(3) == glam::Vec4::W {
+        let m3 = glam::Mat3::from_mat4(*m);
+        let rows: Option<Vec<_>> = (0..3)
+            .map(|i| unit(m3.row(i), m3.row(i).length()))
+            .collect();
+        rows.map(|r| glam::Mat3::from_cols(r[0], r[1], r[2]).determinant())
+    } else {
+        let rows: Option<Vec<_>> = (0..4).map(|i| unit(m.row(i), m.row(i).length())).collect();
+        rows.map(|r| Mat4::from_cols(r[0], r[1], r[2], r[3]).determinant())
+    };
+    // (The determinant of the transpose is the same, so rows may go in as columns.)
+    match ratio {
+        Some(r) if r.is_finite() => r.abs() <= SINGULAR_RATIO,
+        _ => true,
+    }
+}
+
+/// Inverse used for normals (section 2.11.3) and clip planes (2.11.4). A singular
+/// matrix gives the identity, as Mesa does.
+///
+/// Which matrices count as singular: Mesa 22.3 (`math/m_matrix.c`) inverts an
+/// affine, non-angle-preserving modelview from the determinant of its upper 3x3
+/// and refuses it when `|det| < 1e-25`, an absolute threshold; a projective
+/// modelview it refuses only when the 4x4 determinant is exactly 0. That agrees
+/// with gl_lite for exactly singular matrices (scale(1, 1, 0): the identity) and
+/// for every reasonably conditioned one. For a matrix that is singular only up to
+/// rounding, R * scale(1, 1, 0) * R^-1 (determinant about 1e-8 in f32), Mesa
+/// inverts the rounding noise: probed through OSMesa llvmpipe, its normals then
+/// come out with lengths far from 1 even under `GL_NORMALIZE`, in directions that
+/// depend on the rounding (a lit sphere turns dark) — no behaviour to copy.
+/// gl_lite treats such a matrix as the singular matrix it represents
+/// ([`is_singular`]: |det| against the product of the row lengths, a
+/// scale-aware test) and uses the identity. The one departure the other way:
+/// badly scaled but well-conditioned matrices such as scale(1e-9, 1e-9, 1e-8)
+/// (det 1e-26), which Mesa refuses and gl_lite inverts.
 pub fn inverse_or_identity(m: &Mat4) -> Mat4 {
-    let det = m.determinant();
-    if det == 0.0 || !det.is_finite() {
+    if is_singular(m) {
         return Mat4::IDENTITY;
     }
     let inv = m.inverse();
@@ -162,5 +214,79 @@ mod tests {
     fn singular_inverse_is_identity() {
         let m = Mat4::from_scale(glam::Vec3::new(0.0, 1.0, 1.0));
         assert_eq!(inverse_or_identity(&m), Mat4::IDENTITY);
+    }
+
+    fn rotated_flattening() -> Mat4 {
+        rotate(30.0, 1.0, 1.0, 0.0)
+            * Mat4::from_scale(glam::Vec3::new(1.0, 1.0, 0.0))
+            * rotate(-30.0, 1.0, 1.0, 0.0)
+    }
+
+    #[test]
+    fn rounded_singular_matrix_is_singular() {
+        let m = rotated_flattening();
+        // Exactly singular, but f32 rounding leaves a nonzero determinant.
+        assert_ne!(m.determinant(), 0.0, "the test needs a rounded determinant");
+        assert!(is_singular(&m));
+        assert_eq!(inverse_or_identity(&m), Mat4::IDENTITY);
+        // The same with a translation, and with a projective last row.
+        let t = Mat4::from_translation(glam::Vec3::new(3.0, -2.0, 5.0)) * m;
+        assert_eq!(inverse_or_identity(&t), Mat4::IDENTITY);
+        let p = frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0) * m;
+        assert!(is_singular(&p));
+    }
+
+    fn assert_inverse(m: &Mat4, what: &str) {
+        let inv = inverse_or_identity(m);
+        assert_ne!(inv, Mat4::IDENTITY, "{what}: treated as singular");
+        let id = *m * inv;
+        for (a, b) in id
+            .to_cols_array()
+            .iter()
+            .zip(Mat4::IDENTITY.to_cols_array())
+        {
+            assert!((a - b).abs() < 1e-5, "{what}: M * M^-1 = {id:?}");
+        }
+    }
+
+    #[test]
+    fn tiny_but_well_conditioned_scales_invert() {
+        assert_inverse(&Mat4::from_scale(glam::Vec3::splat(1e-3)), "scale(1e-3)");
+        assert_inverse(
+            &Mat4::from_scale(glam::Vec3::new(1e-3, 2e-3, 1e-3)),
+            "scale(1e-3, 2e-3, 1e-3)",
+        );
+        // Mesa's absolute 1e-25 would refuse this one (det 1e-26).
+        assert_inverse(
+            &Mat4::from_scale(glam::Vec3::new(1e-9, 1e-9, 1e-8)),
+            "scale(1e-9, 1e-9, 1e-8)",
+        );
+        assert_inverse(
+            &(rotate(30.0, 1.0, 1.0, 0.0) * Mat4::from_scale(glam::Vec3::splat(1e-3))),
+            "rotated scale(1e-3)",
+        );
+        // Strongly anisotropic but still invertible: rotation around scale(1, 1, 1e-3).
+        let m = rotate(30.0, 1.0, 1.0, 0.0)
+            * Mat4::from_scale(glam::Vec3::new(1.0, 1.0, 1e-3))
+            * rotate(-30.0, 1.0, 1.0, 0.0);
+        assert!(!is_singular(&m));
+        assert_inverse(&frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0), "frustum");
+    }
+
+    #[test]
+    fn non_finite_matrices_are_singular() {
+        let mut a = Mat4::IDENTITY.to_cols_array();
+        a[5] = f32::NAN;
+        assert_eq!(
+            inverse_or_identity(&Mat4::from_cols_array(&a)),
+            Mat4::IDENTITY
+        );
+        a[5] = f32::INFINITY;
+        assert_eq!(
+            inverse_or_identity(&Mat4::from_cols_array(&a)),
+            Mat4::IDENTITY
+        );
+        let huge = Mat4::from_scale(glam::Vec3::splat(1e30));
+        assert_eq!(inverse_or_identity(&huge), Mat4::IDENTITY);
     }
 }

@@ -10,17 +10,20 @@
 
 use super::assemble::{assemble, Assembled, QuadSplit};
 use super::clip::{
-    clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY, NUM_ATTRS,
+    clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY,
+    NUM_ATTRS, NUM_LIT_ATTRS,
 };
 use super::context::{Cap, Context, LightingPath};
 use super::light::Materials;
+use super::lighting::approx::ApproxCache;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
 use super::matrix::inverse_or_identity;
 use super::types::{Face, FrontFace, PolygonMode, Primitive, ShadeModel};
+use crate::raster::bin::TriangleBin;
 use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
-use crate::raster::triangle::draw_textured_triangle;
+use crate::raster::shade::{FragmentLighting, LitVertex};
 use crate::raster::{Rect, Shading, TexStage, WinVertex};
 use glam::{Mat3, Vec3, Vec4};
 
@@ -39,6 +42,12 @@ pub struct PipelineBuffers {
     codes: Vec<u16>,
     /// Texture coordinates after generation and the texture matrix (section 2.10.2).
     texcoords: Vec<Vec4>,
+    /// Per-fragment lighting (`LightingPath::PerPixel`): `pre` with the lighting
+    /// attributes, and the materials of each `glMaterial` segment (first vertex, materials).
+    pre_lit: Vec<Win<NUM_LIT_ATTRS>>,
+    lit_materials: Vec<(usize, Materials)>,
+    /// The approximate lighting path's tables and scratch (`LightingPath::Approx`).
+    approx: ApproxCache,
 }
 
 /// Largest window coordinate magnitude the guard band lets through unclipped.
@@ -66,7 +75,13 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
     texture_coordinates(ctx, &mut pipe);
     let mut pre = std::mem::take(&mut pipe.pre);
     let mut codes = std::mem::take(&mut pipe.codes);
-    rasterize(ctx, &pipe, prim, &mut pre, &mut codes);
+    if per_pixel_lighting(ctx) {
+        let mut pre_lit = std::mem::take(&mut pipe.pre_lit);
+        rasterize(ctx, &pipe, prim, &mut pre_lit, &mut codes);
+        pipe.pre_lit = pre_lit;
+    } else {
+        rasterize(ctx, &pipe, prim, &mut pre, &mut codes);
+    }
     pipe.pre = pre;
     pipe.codes = codes;
     ctx.pipe = pipe;
@@ -190,8 +205,30 @@ fn light_segment(
                 );
             }
         }
-        // Approx and PerPixel are being implemented; until then they light as General.
-        LightingPath::General | LightingPath::Approx | LightingPath::PerPixel => {
+        LightingPath::Approx => {
+            let approx = &mut pipe.approx;
+            approx.prepare_at(ctx.lighting(), ctx.lighting_generation);
+            approx.run(
+                &mats.front,
+                false,
+                eye,
+                normals,
+                colors,
+                &mut pipe.front[s..e],
+            );
+            if two_side {
+                approx.run(&mats.back, true, eye, normals, colors, &mut pipe.back[s..e]);
+            }
+        }
+        // PerPixel lights the vertices too (flat shading, lines and points use those
+        // colours) and keeps each segment's materials for the per-fragment lighting.
+        LightingPath::General | LightingPath::PerPixel => {
+            if ctx.lighting_path == LightingPath::PerPixel {
+                if s == 0 {
+                    pipe.lit_materials.clear();
+                }
+                pipe.lit_materials.push((s, *mats));
+            }
             let st = ctx.lighting();
             let cm = st.color_material;
             for i in 0..e - s {
@@ -300,15 +337,52 @@ impl WindowMap {
     }
 }
 
-/// A clipped vertex in window space with both faces' colours.
-#[derive(Clone, Copy, Debug)]
-struct Win {
-    pos: Vec3,
-    inv_w: f32,
-    attrs: [Vec4; NUM_ATTRS],
+/// Whether this batch's filled polygons are lit per fragment (`GL_LITE_LIGHTING=perpixel`):
+/// lit and smooth-shaded; flat shading keeps the provoking vertex's colour.
+fn per_pixel_lighting(ctx: &Context) -> bool {
+    ctx.lighting_path == LightingPath::PerPixel
+        && ctx.lighting().enabled
+        && ctx.raster.shade_model == ShadeModel::Smooth
 }
 
-impl Win {
+/// The attributes a vertex is clipped with: the [`NUM_ATTRS`] every vertex has,
+/// then, for per-fragment lighting (`N == NUM_LIT_ATTRS`), `lit()`.
+#[inline(always)]
+fn clip_attrs<const N: usize>(
+    base: [Vec4; NUM_ATTRS],
+    lit: impl FnOnce() -> [Vec4; 3],
+) -> [Vec4; N] {
+    let mut out = [Vec4::ZERO; N];
+    out[..NUM_ATTRS].copy_from_slice(&base);
+    if N == NUM_LIT_ATTRS {
+        out[NUM_ATTRS..].copy_from_slice(&lit());
+    }
+    out
+}
+
+/// The materials of the `glMaterial` segment vertex `i` belongs to.
+fn materials_at(segments: &[(usize, Materials)], i: usize) -> Option<&Materials> {
+    let k = segments.partition_point(|(start, _)| *start <= i);
+    segments.get(k.checked_sub(1)?).map(|(_, m)| m)
+}
+
+/// A clipped vertex in window space with both faces' colours (and, with
+/// `N == NUM_LIT_ATTRS`, the per-fragment lighting attributes).
+#[derive(Clone, Copy, Debug)]
+struct Win<const N: usize = NUM_ATTRS> {
+    pos: Vec3,
+    inv_w: f32,
+    attrs: [Vec4; N],
+}
+
+impl<const N: usize> Win<N> {
+    /// The per-fragment lighting attributes (zero without them).
+    fn lit_vertex(&self) -> LitVertex {
+        self.attrs
+            .get(NUM_ATTRS..NUM_LIT_ATTRS)
+            .map_or(LitVertex::default(), LitVertex::from_attrs)
+    }
+
     fn for_face(&self, back: bool) -> WinVertex {
         let k = if back { 2 } else { 0 };
         WinVertex {
@@ -361,17 +435,26 @@ fn fragment_ops(ctx: &Context, lit: bool) -> FragmentOps {
     }
 }
 
-fn rasterize(
+fn rasterize<const N: usize>(
     ctx: &mut Context,
     pipe: &PipelineBuffers,
     prim: Primitive,
-    pre: &mut Vec<Win>,
+    pre: &mut Vec<Win<N>>,
     codes: &mut Vec<u16>,
 ) {
     let vp = &ctx.viewport;
+    // Two-sided lighting sends every triangle through Mesa's primitive pipeline,
+    // whose clipper cuts x and y at the view volume itself, not at a guard band.
+    // The cut moves the shared edges of neighbouring triangles by rounding, which
+    // shows as single pixels taking the other triangle's flat colour (2.14.7/2.14.8).
+    let guard = if ctx.lighting().enabled && ctx.lighting().model.two_side {
+        0.0
+    } else {
+        GUARD_BAND_PIXELS
+    };
     let planes = ClipPlanes {
-        guard_x: (GUARD_BAND_PIXELS / (vp.width.max(1) as f32 * 0.5)).max(1.0),
-        guard_y: (GUARD_BAND_PIXELS / (vp.height.max(1) as f32 * 0.5)).max(1.0),
+        guard_x: (guard / (vp.width.max(1) as f32 * 0.5)).max(1.0),
+        guard_y: (guard / (vp.height.max(1) as f32 * 0.5)).max(1.0),
         user_mask: ctx.clip_enabled,
     };
     // Points and lines are clipped to the exact view volume (as Mesa's draw module does).
@@ -398,6 +481,11 @@ fn rasterize(
     let fog_on = ops.fog.is_some();
     let stipple_lines = ctx.is_enabled(Cap::Other(GL_LINE_STIPPLE));
     let mut line_stipple = LineStipple::new(ctx.raster.line_stipple.0, ctx.raster.line_stipple.1);
+    // A strip continued from the previous chunk keeps its stipple counter (batch.rs).
+    let stipple_resume = ctx.batch.stipple_resume.take();
+    if let Some(counter) = stipple_resume {
+        line_stipple.counter = counter;
+    }
     let mut tri_ops = ops;
     tri_ops.stipple = ctx
         .is_enabled(Cap::Other(GL_POLYGON_STIPPLE))
@@ -445,25 +533,34 @@ fn rasterize(
     } else {
         QuadSplit::Diagonal02
     };
+    // Per-fragment lighting: the state every filled polygon is lit with.
+    let lit_state = (N == NUM_LIT_ATTRS).then(|| ctx.lighting().clone());
     let fb = &mut ctx.fb;
+    // Filled triangles are recorded and drawn on the worker pool (raster/bin.rs),
+    // flushed before any line or point and at the end, so primitive order holds.
+    let mut bin = TriangleBin::new(tri_ops, rect, tex.as_ref());
     let clip_vertex = |i: usize| {
         let f = pipe.front[i];
         let b = if two_side { pipe.back[i] } else { f };
         let fog = if fog_on { pipe.eye[i].z.abs() } else { 0.0 };
+        let base = [
+            f.primary,
+            f.secondary,
+            b.primary,
+            b.secondary,
+            pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
+            Vec4::new(fog, 0.0, 0.0, 0.0),
+        ];
         ClipVertex {
             clip: pipe.clip[i],
-            attrs: [
-                f.primary,
-                f.secondary,
-                b.primary,
-                b.secondary,
-                pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
-                Vec4::new(fog, 0.0, 0.0, 0.0),
-            ],
+            attrs: clip_attrs::<N>(base, || {
+                let eye = general::eye_point(pipe.eye[i]);
+                LitVertex::new(eye, pipe.normals[i], batch.colors[i]).to_attrs()
+            }),
             dist: dist(i),
         }
     };
-    let to_win = |v: &ClipVertex| {
+    let to_win = |v: &ClipVertex<N>| {
         let (pos, inv_w) = map.map(v.clip);
         Win {
             pos,
@@ -506,7 +603,7 @@ fn rasterize(
     let mut wins = [Win {
         pos: Vec3::ZERO,
         inv_w: 0.0,
-        attrs: [Vec4::ZERO; NUM_ATTRS],
+        attrs: [Vec4::ZERO; N],
     }; MAX_POLY];
     // An indexed batch (glDrawElements) lists each vertex once and assembles
     // primitives through its index stream.
@@ -525,6 +622,7 @@ fn rasterize(
                 if !v.clip.is_finite() || exact.outcode(&v) != 0 {
                     return;
                 }
+                bin.flush(fb);
                 draw_point(
                     fb,
                     &ops,
@@ -537,7 +635,8 @@ fn rasterize(
                 let (i0, j0) = (i, j);
                 let (i, j, p) = (ix(i), ix(j), ix(p));
                 // GL_LINES restarts the stipple pattern at every segment; strips and loops continue it.
-                let restart = prim == Primitive::Lines || (i0 == 0 && j0 == 1);
+                let restart =
+                    prim == Primitive::Lines || (i0 == 0 && j0 == 1 && stipple_resume.is_none());
                 if restart {
                     line_stipple.counter = 0;
                 }
@@ -558,17 +657,22 @@ fn rasterize(
                 };
                 let (wa, wb) = (to_win(&a).for_face(false), to_win(&b).for_face(false));
                 let st = stipple_lines.then_some(&mut line_stipple);
+                bin.flush(fb);
                 draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
             }
             Assembled::Triangle(t, p, edges) => {
                 let (t, p) = ([ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
-                let len = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
-                    // Fast path: inside the view volume (and guard band), already mapped.
+                // The polygon's window vertices: for a triangle inside the view volume
+                // (and guard band), nearly all of them, the pre-mapped vertices
+                // themselves, not copies; else the clipper's output mapped into `wins`.
+                let tri: [&Win<N>; 3];
+                let clipped: [&Win<N>; MAX_POLY];
+                let vs: &[&Win<N>] = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
                     for k in 0..3 {
-                        wins[k] = pre[t[k]];
                         poly.edges[k] = edges & (1 << k) != 0;
                     }
-                    3
+                    tri = [&pre[t[0]], &pre[t[1]], &pre[t[2]]];
+                    &tri
                 } else {
                     let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
                     if v.iter().any(|v| !v.clip.is_finite()) {
@@ -580,12 +684,15 @@ fn rasterize(
                     for (w, v) in wins.iter_mut().zip(poly.vertices()) {
                         *w = to_win(v);
                     }
-                    poly.len
+                    clipped = std::array::from_fn(|k| &wins[k]);
+                    &clipped[..poly.len]
                 };
+                let len = vs.len();
                 // Facing in window space (section 3.5.1): the sign of the polygon's area.
                 let mut area = 0.0f32;
                 for k in 0..len {
-                    let (a, b) = (wins[k].pos, wins[(k + 1) % len].pos);
+                    let next = if k + 1 == len { 0 } else { k + 1 };
+                    let (a, b) = (vs[k].pos, vs[next].pos);
                     area += a.x * b.y - b.x * a.y;
                 }
                 if area == 0.0 || !area.is_finite() {
@@ -619,16 +726,27 @@ fn rasterize(
                 };
                 match mode {
                     PolygonMode::Fill => {
-                        let w0 = wins[0].for_face(back);
+                        // Per-fragment lighting with the materials of the provoking vertex.
+                        let fl = lit_state.as_ref().map(|st| FragmentLighting {
+                            lights: &st.lights,
+                            model: &st.model,
+                            materials: materials_at(&pipe.lit_materials, p)
+                                .unwrap_or(&st.materials),
+                            color_material: st.color_material,
+                            back,
+                        });
+                        let w0 = vs[0].for_face(back);
                         for k in 1..len - 1 {
-                            let (w1, w2) = (wins[k].for_face(back), wins[k + 1].for_face(back));
-                            draw_textured_triangle(
-                                fb,
-                                &tri_ops,
-                                rect,
+                            let (w1, w2) = (vs[k].for_face(back), vs[k + 1].for_face(back));
+                            // The lighting attributes only where they are used.
+                            let l = fl.as_ref().map(|f| {
+                                let l = [vs[0], vs[k], vs[k + 1]].map(|w| w.lit_vertex());
+                                (f, l)
+                            });
+                            bin.push(
                                 [&w0, &w1, &w2],
                                 shading,
-                                tex.as_ref(),
+                                l.as_ref().map(|(f, l)| (*f, [&l[0], &l[1], &l[2]])),
                             );
                         }
                     }
@@ -636,21 +754,23 @@ fn rasterize(
                         for k in 0..len {
                             if poly.edges[k] {
                                 let (a, b) =
-                                    (wins[k].for_face(back), wins[(k + 1) % len].for_face(back));
+                                    (vs[k].for_face(back), vs[(k + 1) % len].for_face(back));
                                 line_stipple.counter = 0;
                                 let st = stipple_lines.then_some(&mut line_stipple);
+                                bin.flush(fb);
                                 draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading, st);
                             }
                         }
                     }
                     PolygonMode::Point => {
-                        for (k, win) in wins.iter().enumerate().take(len) {
+                        for (k, win) in vs.iter().enumerate() {
                             if poly.edges[k] {
                                 let mut w = win.for_face(back);
                                 if let Shading::Flat { color, spec } = shading {
                                     w.color = color;
                                     w.spec = spec;
                                 }
+                                bin.flush(fb);
                                 draw_point(fb, &ops, rect, &w, raster.point_size);
                             }
                         }
@@ -659,4 +779,6 @@ fn rasterize(
             }
         },
     );
+    bin.flush(fb);
+    ctx.batch.stipple_end = line_stipple.counter;
 }

@@ -107,12 +107,18 @@ impl Context {
             };
             let bounds = self.fb.bounds();
             let fbw = self.fb.width as usize;
-            for (j, row) in rows.iter().enumerate().take(h) {
-                for (i, &bit) in row.iter().enumerate().take(w) {
-                    let (x, y) = (x0 + i as i32, y0 + j as i32);
-                    if !bit || x < bounds.x0 || y < bounds.y0 || x >= bounds.x1 || y >= bounds.y1 {
+            // Only the part of the bitmap inside the window: this also keeps
+            // x0 + i and y0 + j from overflowing near i32::MAX.
+            let cols = visible_span(x0, w, bounds.x0, bounds.x1);
+            let rows_in = visible_span(y0, h, bounds.y0, bounds.y1);
+            for j in rows_in {
+                let Some(row) = rows.get(j) else { break };
+                for i in cols.clone() {
+                    if !row.get(i).copied().unwrap_or(false) {
                         continue;
                     }
+                    // In range by construction: x0 + i lies in [bounds.x0, bounds.x1).
+                    let (x, y) = ((x0 as i64 + i as i64) as i32, (y0 as i64 + j as i64) as i32);
                     let f = Fragment {
                         x,
                         y,
@@ -126,5 +132,49 @@ impl Context {
             }
         }
         self.move_raster(xmove, ymove);
+    }
+}
+
+/// The indices `k` in `0..len` whose coordinate `origin + k` lies in `lo..hi`,
+/// computed in i64 so that no origin or length (up to `i32::MAX` and beyond)
+/// overflows. Used by `glBitmap` and `glReadPixels` to visit only the pixels
+/// inside the window.
+pub fn visible_span(origin: i32, len: usize, lo: i32, hi: i32) -> std::ops::Range<usize> {
+    let len = i64::try_from(len).unwrap_or(i64::MAX);
+    let (o, lo, hi) = (origin as i64, lo as i64, hi as i64);
+    let start = (lo - o).clamp(0, len);
+    let end = (hi - o).clamp(start, len);
+    start as usize..end as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::visible_span;
+
+    #[test]
+    fn visible_span_clips_to_the_window() {
+        assert_eq!(visible_span(0, 4, 0, 8), 0..4);
+        assert_eq!(visible_span(-2, 4, 0, 8), 2..4);
+        assert_eq!(visible_span(6, 4, 0, 8), 0..2);
+        assert_eq!(visible_span(9, 4, 0, 8), 0..0);
+        assert_eq!(visible_span(-9, 4, 0, 8), 4..4);
+        assert_eq!(visible_span(3, 0, 0, 8), 0..0);
+    }
+
+    #[test]
+    fn visible_span_does_not_overflow_at_the_ends_of_the_int_range() {
+        // origin + len overflows i32 in each of these.
+        assert!(visible_span(i32::MAX, 4, 0, 8).is_empty());
+        assert!(visible_span(i32::MAX - 1, usize::MAX, 0, 8).is_empty());
+        assert!(visible_span(i32::MIN, 4, 0, 8).is_empty());
+        assert_eq!(
+            visible_span(i32::MIN, usize::MAX, 0, 8),
+            2_147_483_648..2_147_483_656
+        );
+        assert_eq!(
+            visible_span(-5, i32::MAX as usize, i32::MIN, i32::MAX),
+            0..i32::MAX as usize
+        );
+        assert!(visible_span(0, 4, i32::MAX, i32::MIN).is_empty());
     }
 }

@@ -16,6 +16,7 @@ thread_local! {
     static CURRENT: Cell<*mut OsContext> = const { Cell::new(std::ptr::null_mut()) };
 }
 
+#[inline(always)]
 pub(crate) fn current_ptr() -> *mut OsContext {
     CURRENT.with(|c| c.get())
 }
@@ -51,7 +52,17 @@ pub(crate) fn with_os<R: Default>(
     // SAFETY: a non-null current pointer came from Box::into_raw in OSMesaCreateContext*
     // and is cleared on this thread before the box is freed in OSMesaDestroyContext; a
     // context is current on one thread only, so this is the only live reference.
-    let os = unsafe { &mut *p };
+    guarded(unsafe { &mut *p }, name, f)
+}
+
+/// The body of [`with_os`] once the current context is known: runs `f` under the
+/// panic guard and records the error it returns.
+#[inline]
+fn guarded<R: Default>(
+    os: &mut OsContext,
+    name: &str,
+    f: impl FnOnce(&mut OsContext) -> Result<R, GlError>,
+) -> R {
     match catch_unwind(AssertUnwindSafe(|| f(os))) {
         Ok(Ok(r)) => r,
         Ok(Err(e)) => {
@@ -72,6 +83,35 @@ pub(crate) fn with_ctx<R: Default>(
     f: impl FnOnce(&mut Context) -> Result<R, GlError>,
 ) -> R {
     with_os(name, |os| f(&mut os.gl))
+}
+
+/// The immediate-mode fast path (section 2.7: the attribute and vertex calls made
+/// between `glBegin` and `glEnd`, hundreds of thousands a frame): one thread-local
+/// access, then `fast`, which handles the call and returns true when it can do so
+/// without any error or panic possible (it only stores values and appends to the
+/// batch below its chunk size); otherwise `slow` runs as [`with_ctx`] would run it.
+#[inline(always)]
+pub(crate) fn with_ctx_fast(
+    name: &str,
+    fast: impl FnOnce(&mut Context) -> bool,
+    slow: impl FnOnce(&mut Context) -> Result<(), GlError>,
+) {
+    let p = current_ptr();
+    if p.is_null() {
+        return;
+    }
+    // SAFETY: as in `with_os`: a non-null current pointer is a live boxed context,
+    // current on this thread only, so this is the only live reference.
+    let os = unsafe { &mut *p };
+    if !fast(&mut os.gl) {
+        slow_path(os, name, slow);
+    }
+}
+
+/// [`with_ctx_fast`]'s guarded fallback, kept out of line so the fast path stays small.
+#[inline(never)]
+fn slow_path(os: &mut OsContext, name: &str, f: impl FnOnce(&mut Context) -> Result<(), GlError>) {
+    guarded(os, name, |os| f(&mut os.gl))
 }
 
 /// Runs `f` on the current GL context; `GL_INVALID_OPERATION` between `glBegin` and `glEnd`.

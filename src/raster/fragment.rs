@@ -6,7 +6,7 @@
 //! Blending runs on the 8-bit values (source converted first), as llvmpipe blends
 //! 8-bit render targets.
 
-use super::framebuffer::Framebuffer;
+use super::framebuffer::PixelTarget;
 use crate::core::types::{BlendEquation, BlendFactor, CompareFunc, FogMode};
 use glam::Vec4;
 
@@ -160,7 +160,14 @@ impl FragmentOps {
     /// The depth test alone (for [`FragmentOps::early_depth`]): returns whether the
     /// fragment survives and updates the depth buffer as the full path would.
     #[inline]
-    pub fn depth_only(&self, fb: &mut Framebuffer, idx: usize, x: i32, y: i32, z: f32) -> bool {
+    pub fn depth_only<T: PixelTarget>(
+        &self,
+        fb: &mut T,
+        idx: usize,
+        x: i32,
+        y: i32,
+        z: f32,
+    ) -> bool {
         if let Some(rows) = &self.stipple {
             if rows[(y & 31) as usize] & (1u32 << (31 - (x & 31))) == 0 {
                 return false;
@@ -168,11 +175,12 @@ impl FragmentOps {
         }
         if let Some(func) = self.depth_func {
             let zf = fb.depth_to_fixed(z);
-            if !func.test(zf, fb.depth[idx]) {
+            let d = fb.depth_mut(idx);
+            if !func.test(zf, *d) {
                 return false;
             }
             if self.depth_write {
-                fb.depth[idx] = zf;
+                *d = zf;
             }
         }
         true
@@ -180,7 +188,7 @@ impl FragmentOps {
 
     /// Colour operations after an early depth test passed.
     #[inline]
-    pub fn write_color(&self, fb: &mut Framebuffer, idx: usize, f: &Fragment) {
+    pub fn write_color<T: PixelTarget>(&self, fb: &mut T, idx: usize, f: &Fragment) {
         let c = self.shade(f);
         self.store(fb, idx, c);
     }
@@ -202,12 +210,12 @@ impl FragmentOps {
 
     /// Blending and the masked write.
     #[inline]
-    fn store(&self, fb: &mut Framebuffer, idx: usize, c: Vec4) {
+    fn store<T: PixelTarget>(&self, fb: &mut T, idx: usize, c: Vec4) {
         let mut rgba = to_rgba8(c);
+        let px = fb.color_mut(idx);
         if let Some(b) = &self.blend {
-            rgba = blend(b, rgba, fb.color[idx]);
+            rgba = blend(b, rgba, *px);
         }
-        let px = &mut fb.color[idx];
         if self.color_mask == [true; 4] {
             *px = rgba;
         } else {
@@ -221,7 +229,7 @@ impl FragmentOps {
 
     /// Runs the per-fragment operations for `f` and writes the result.
     #[inline]
-    pub fn write(&self, fb: &mut Framebuffer, idx: usize, f: &Fragment) {
+    pub fn write<T: PixelTarget>(&self, fb: &mut T, idx: usize, f: &Fragment) {
         if let Some(rows) = &self.stipple {
             if rows[(f.y & 31) as usize] & (1u32 << (31 - (f.x & 31))) == 0 {
                 return;
@@ -244,19 +252,19 @@ impl FragmentOps {
         }
         if let Some(func) = self.depth_func {
             let zf = fb.depth_to_fixed(f.z);
-            let stored = fb.depth[idx];
-            if !func.test(zf, stored) {
+            let d = fb.depth_mut(idx);
+            if !func.test(zf, *d) {
                 return;
             }
             if self.depth_write {
-                fb.depth[idx] = zf;
+                *d = zf;
             }
         }
         let mut rgba = to_rgba8(c);
+        let px = fb.color_mut(idx);
         if let Some(b) = &self.blend {
-            rgba = blend(b, rgba, fb.color[idx]);
+            rgba = blend(b, rgba, *px);
         }
-        let px = &mut fb.color[idx];
         if self.color_mask == [true; 4] {
             *px = rgba;
         } else {

@@ -55,11 +55,7 @@ impl Framebuffer {
 
     /// The largest depth value, `2^bits - 1`.
     pub fn depth_max(&self) -> u32 {
-        match self.depth_bits {
-            0 => 0,
-            32 => u32::MAX,
-            b => (1u32 << b) - 1,
-        }
+        depth_max(self.depth_bits)
     }
 
     /// Depth in [0, 1] to a stored value, rounded to nearest. For 16 bits this
@@ -68,20 +64,12 @@ impl Framebuffer {
     /// between nearly coincident surfaces.
     #[inline]
     pub fn depth_to_fixed(&self, z: f32) -> u32 {
-        let z = z.max(0.0).min(1.0);
-        if self.depth_bits == 16 {
-            let r = z * (65535.0 / 65536.0) + 128.0;
-            return r.to_bits() & 0xffff;
-        }
-        super::round::round_even_f64(z as f64 * self.depth_max() as f64) as u32
+        depth_to_fixed(self.depth_bits, z)
     }
 
     /// The minimum resolvable depth difference r of section 3.5.5.
     pub fn depth_resolution(&self) -> f32 {
-        match self.depth_bits {
-            0 => 0.0,
-            b => (0.5f64).powi(b as i32) as f32,
-        }
+        depth_resolution(self.depth_bits)
     }
 
     pub fn bounds(&self) -> Rect {
@@ -137,5 +125,177 @@ impl Framebuffer {
     #[inline]
     pub fn pixel(&self, x: i32, y: i32) -> [u8; 4] {
         self.color[(y * self.width + x) as usize]
+    }
+
+    /// The framebuffer as disjoint horizontal bands of `rows` rows each (the last
+    /// one shorter), bottom band first, for rasterizing on several threads.
+    pub fn bands(&mut self, rows: i32) -> Vec<Band<'_>> {
+        let rows = rows.max(1);
+        let (width, height, depth_bits) = (self.width, self.height, self.depth_bits);
+        let w = width.max(0) as usize;
+        let mut color: &mut [[u8; 4]] = &mut self.color;
+        let mut depth: &mut [u32] = &mut self.depth;
+        let mut out = Vec::with_capacity((height.max(0) / rows + 1) as usize);
+        let mut y0 = 0;
+        while y0 < height {
+            let y1 = (y0 + rows).min(height);
+            let n = (y1 - y0) as usize * w;
+            let (c, c_rest) = std::mem::take(&mut color).split_at_mut(n);
+            color = c_rest;
+            let d = if depth.is_empty() {
+                &mut [][..]
+            } else {
+                let (d, d_rest) = std::mem::take(&mut depth).split_at_mut(n);
+                depth = d_rest;
+                d
+            };
+            out.push(Band {
+                width,
+                height,
+                depth_bits,
+                y0,
+                y1,
+                base: y0 as usize * w,
+                color: c,
+                depth: d,
+            });
+            y0 = y1;
+        }
+        out
+    }
+}
+
+/// Rows `[y0, y1)` of a [`Framebuffer`], borrowed mutably so that bands can be
+/// rasterized on different threads. Pixels are addressed by their index in the
+/// whole framebuffer (`y * width + x`); touching one outside the band panics.
+#[derive(Debug)]
+pub struct Band<'a> {
+    width: i32,
+    height: i32,
+    depth_bits: u32,
+    y0: i32,
+    y1: i32,
+    /// Index of the band's first pixel in the whole framebuffer.
+    base: usize,
+    color: &'a mut [[u8; 4]],
+    depth: &'a mut [u32],
+}
+
+impl Band<'_> {
+    /// The first row and one past the last.
+    pub fn rows(&self) -> (i32, i32) {
+        (self.y0, self.y1)
+    }
+}
+
+/// Where fragments are written: a whole [`Framebuffer`] or one [`Band`] of it.
+pub trait PixelTarget {
+    /// Size of the whole framebuffer.
+    fn width(&self) -> i32;
+    fn height(&self) -> i32;
+    /// The pixels this target holds.
+    fn bounds(&self) -> Rect;
+    /// As [`Framebuffer::depth_to_fixed`].
+    fn depth_to_fixed(&self, z: f32) -> u32;
+    /// As [`Framebuffer::depth_resolution`].
+    fn depth_resolution(&self) -> f32;
+    /// The colour of the pixel at index `y * width + x`.
+    fn color_mut(&mut self, idx: usize) -> &mut [u8; 4];
+    /// Its depth value (only when the framebuffer has depth).
+    fn depth_mut(&mut self, idx: usize) -> &mut u32;
+}
+
+impl PixelTarget for Framebuffer {
+    #[inline]
+    fn width(&self) -> i32 {
+        self.width
+    }
+    #[inline]
+    fn height(&self) -> i32 {
+        self.height
+    }
+    #[inline]
+    fn bounds(&self) -> Rect {
+        Framebuffer::bounds(self)
+    }
+    #[inline]
+    fn depth_to_fixed(&self, z: f32) -> u32 {
+        Framebuffer::depth_to_fixed(self, z)
+    }
+    #[inline]
+    fn depth_resolution(&self) -> f32 {
+        Framebuffer::depth_resolution(self)
+    }
+    #[inline]
+    fn color_mut(&mut self, idx: usize) -> &mut [u8; 4] {
+        &mut self.color[idx]
+    }
+    #[inline]
+    fn depth_mut(&mut self, idx: usize) -> &mut u32 {
+        &mut self.depth[idx]
+    }
+}
+
+impl PixelTarget for Band<'_> {
+    #[inline]
+    fn width(&self) -> i32 {
+        self.width
+    }
+    #[inline]
+    fn height(&self) -> i32 {
+        self.height
+    }
+    #[inline]
+    fn bounds(&self) -> Rect {
+        Rect {
+            x0: 0,
+            y0: self.y0,
+            x1: self.width,
+            y1: self.y1,
+        }
+    }
+    #[inline]
+    fn depth_to_fixed(&self, z: f32) -> u32 {
+        depth_to_fixed(self.depth_bits, z)
+    }
+    #[inline]
+    fn depth_resolution(&self) -> f32 {
+        depth_resolution(self.depth_bits)
+    }
+    #[inline]
+    fn color_mut(&mut self, idx: usize) -> &mut [u8; 4] {
+        &mut self.color[idx - self.base]
+    }
+    #[inline]
+    fn depth_mut(&mut self, idx: usize) -> &mut u32 {
+        &mut self.depth[idx - self.base]
+    }
+}
+
+/// The largest depth value of a `bits`-bit buffer, `2^bits - 1`.
+fn depth_max(bits: u32) -> u32 {
+    match bits {
+        0 => 0,
+        32 => u32::MAX,
+        b => (1u32 << b) - 1,
+    }
+}
+
+/// [`Framebuffer::depth_to_fixed`] for a `bits`-bit buffer.
+#[inline]
+fn depth_to_fixed(bits: u32, z: f32) -> u32 {
+    let z = z.max(0.0).min(1.0);
+    if bits == 16 {
+        let r = z * (65535.0 / 65536.0) + 128.0;
+        return r.to_bits() & 0xffff;
+    }
+    super::round::round_even_f64(z as f64 * depth_max(bits) as f64) as u32
+}
+
+/// [`Framebuffer::depth_resolution`] for a `bits`-bit buffer.
+fn depth_resolution(bits: u32) -> f32 {
+    match bits {
+        0 => 0.0,
+        b => (0.5f64).powi(b as i32) as f32,
     }
 }

@@ -9,13 +9,19 @@
 //! triangles sharing an edge neither overlap nor leave a crack. Lines and points
 //! are rasterized as the parallelograms and squares llvmpipe draws, through the
 //! same triangle code. Every routine takes a clip rectangle, so the framebuffer
-//! can be split into tiles that are rasterized independently.
+//! can be split into tiles that are rasterized independently: [`bin`] records a
+//! batch's filled triangles and draws them in horizontal bands on the worker pool
+//! of [`pool`] (`GL_LITE_THREADS`), with bytes identical for any thread count.
+//! Lines and points are drawn on the calling thread.
 
+pub mod bin;
 pub mod fragment;
 pub mod framebuffer;
 pub mod line;
 pub mod point;
+pub mod pool;
 pub mod round;
+pub mod shade;
 pub mod triangle;
 
 use glam::Vec4;

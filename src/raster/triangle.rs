@@ -3,12 +3,26 @@
 //! Vertices snap to 1/256 pixel (llvmpipe's subpixel precision). A pixel is
 //! covered when its centre is strictly inside all three edges, or on an edge that
 //! is a left edge or a bottom edge (GL window coordinates, y up): this tie rule
-//! makes any mesh that tiles the plane write every pixel exactly once. Colours
-//! are interpolated perspective-correctly (section 3.5.1, equation 3.9) from plane
-//! equations of `c/w` and `1/w`; depth is interpolated linearly in window space.
+//! makes any mesh that tiles the plane write every pixel exactly once.
+//!
+//! Attributes are interpolated perspective-correctly (section 3.5.1, equation 3.9)
+//! one of two ways, chosen per triangle:
+//! - [`Planes`]: plane equations of `a/w` and `1/w` in llvmpipe's formulation, so
+//!   that rounding matches the reference where it decides ties. Their values at a
+//!   pixel are sums of terms as large as the largest `a/w` of the triangle, so
+//!   they lose precision where the vertices' `1/w` differ by orders of magnitude.
+//! - [`Weights`]: when the vertices' `1/w` differ by more than [`MAX_PLANE_RATIO`],
+//!   each pixel's barycentric weights `b_i = λ_i q_i / Σ λ_j q_j` (λ the screen-space
+//!   barycentrics, `q = 1/w`, in f64), and each attribute as `Σ b_i a_i`.
+//!   Every term is non-negative inside the triangle, so nothing cancels and a
+//!   constant attribute stays constant to within rounding, whatever the `1/w`.
+//!
+//! Depth is interpolated linearly in window space. Per-fragment lighting (see
+//! [`super::shade`]) interpolates its attributes through [`Weights`] always.
 
 use super::fragment::{Fragment, FragmentOps};
-use super::framebuffer::Framebuffer;
+use super::framebuffer::{Framebuffer, PixelTarget};
+use super::shade::{FragmentLighting, LitVertex};
 use super::{Rect, Shading, TexStage, WinVertex};
 use glam::Vec4;
 
@@ -16,6 +30,25 @@ use glam::Vec4;
 pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
+
+/// Largest ratio between the vertices' `1/w` for which attributes are
+/// interpolated through [`Planes`] (and round exactly as llvmpipe's). Up to it a
+/// constant colour stays within a few hundredths of a level through them
+/// (measured on random triangles); beyond it their error grows with the ratio (12
+/// levels at 10^4 with the near vertex far outside the viewport, where a vertex
+/// close to w = 0 lands), and [`Weights`] take over.
+pub const MAX_PLANE_RATIO: f32 = 16.0;
+
+/// Largest window coordinate magnitude a triangle may have (far beyond the
+/// clipper's guard band): it keeps every edge-function product well inside i64.
+/// Triangles with a vertex beyond it, or not finite, are not drawn.
+pub const MAX_COORD: f32 = (1 << 20) as f32;
+
+/// Whether every vertex lies within [`MAX_COORD`] (false for NaN).
+fn placeable(v: &[&WinVertex; 3]) -> bool {
+    v.iter()
+        .all(|v| v.x.abs() <= MAX_COORD && v.y.abs() <= MAX_COORD)
+}
 
 #[inline]
 fn snap(v: f32) -> i64 {
@@ -110,6 +143,187 @@ impl Edge {
     }
 }
 
+/// Perspective-correct barycentric weights of the pixel centres (section 3.5.1,
+/// equation 3.9): `b_i = λ_i q_i / Σ λ_j q_j` with `q_i = 1/w_i` and `λ_i`
+/// proportional to the signed area of the pixel centre and the edge opposite
+/// vertex `i`, from the unsnapped vertex positions (as the planes are set up).
+/// Evaluated in f64 relative to the pixel centre, from terms of one sign inside
+/// the triangle, it has no cancellation.
+#[derive(Clone, Copy, Debug)]
+struct Weights {
+    /// Vertex positions in window coordinates (y up).
+    x: [f64; 3],
+    y: [f64; 3],
+    q: [f64; 3],
+    height: i32,
+}
+
+impl Weights {
+    fn new(v: [&WinVertex; 3], height: i32) -> Self {
+        Weights {
+            x: v.map(|v| v.x as f64),
+            y: v.map(|v| v.y as f64),
+            q: v.map(|v| v.inv_w as f64),
+            height,
+        }
+    }
+
+    /// The weights at pixel `px` of row `py_down` (counted from the top); they sum
+    /// to 1. Where `Σ λ q` is zero or not finite (a vertex at w = 0), the
+    /// screen-space weights `λ` are used instead. Beyond the horizon of the
+    /// triangle's plane (only ever asked for as a texture-LOD neighbour) some are
+    /// negative.
+    #[inline]
+    fn at(&self, px: i32, py_down: i32) -> [f32; 3] {
+        let cx = px as f64 + 0.5;
+        let cy = (self.height - 1 - py_down) as f64 + 0.5;
+        let dx = self.x.map(|x| x - cx);
+        let dy = self.y.map(|y| y - cy);
+        let l = [
+            dx[1] * dy[2] - dx[2] * dy[1],
+            dx[2] * dy[0] - dx[0] * dy[2],
+            dx[0] * dy[1] - dx[1] * dy[0],
+        ];
+        let p = [l[0] * self.q[0], l[1] * self.q[1], l[2] * self.q[2]];
+        let s = p[0] + p[1] + p[2];
+        if s != 0.0 && s.is_finite() {
+            let inv = 1.0 / s;
+            p.map(|x| (x * inv) as f32)
+        } else {
+            let s = l[0] + l[1] + l[2];
+            if s != 0.0 && s.is_finite() {
+                l.map(|x| (x / s) as f32)
+            } else {
+                [1.0 / 3.0; 3]
+            }
+        }
+    }
+}
+
+/// `Σ b_i a_i`.
+#[inline]
+fn mix<T>(b: [f32; 3], a: [T; 3]) -> T
+where
+    T: Copy + std::ops::Mul<f32, Output = T> + std::ops::Add<Output = T>,
+{
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// How the perspective-correct attributes of one triangle are evaluated at a pixel.
+trait Interp {
+    /// Whatever evaluation at one pixel shares between the attributes.
+    type At: Copy;
+    fn at(&self, px: i32, py_down: i32) -> Self::At;
+    /// Primary and secondary colour; `None` when they do not interpolate.
+    fn color(&self, at: &Self::At) -> Option<(Vec4, Vec4)>;
+    fn fog(&self, at: &Self::At) -> f32;
+    /// The texture coordinate up to a positive factor (`(s, t, r, q) / w`, up to scale).
+    fn tex(&self, at: &Self::At) -> Vec4;
+    /// [`Interp::tex`] at another pixel (the texture LOD's quad neighbours).
+    fn tex_at(&self, px: i32, py_down: i32) -> Vec4;
+    /// Perspective-correct barycentric weights (for per-fragment lighting).
+    fn weights(&self, at: &Self::At) -> [f32; 3];
+}
+
+/// Plane equations of `a/w` and `1/w` (llvmpipe's arithmetic).
+struct Planes {
+    q: Plane<f32>,
+    color: Option<Plane<Vec4>>,
+    spec: Option<Plane<Vec4>>,
+    fog: Option<Plane<f32>>,
+    tex: Option<Plane<Vec4>>,
+    needs_q: bool,
+    /// For per-fragment lighting only.
+    weights: Option<Weights>,
+}
+
+impl Interp for Planes {
+    /// The pixel and `1 / (1/w)` there.
+    type At = (i32, i32, f32);
+
+    #[inline]
+    fn at(&self, px: i32, pyd: i32) -> Self::At {
+        let inv_q = if self.needs_q {
+            1.0 / self.q.at(px, pyd)
+        } else {
+            1.0
+        };
+        (px, pyd, inv_q)
+    }
+
+    #[inline]
+    fn color(&self, &(px, pyd, inv_q): &Self::At) -> Option<(Vec4, Vec4)> {
+        self.color.map(|cp| {
+            let c = cp.at(px, pyd) * inv_q;
+            let s = self.spec.map_or(Vec4::ZERO, |sp| sp.at(px, pyd) * inv_q);
+            (c, s)
+        })
+    }
+
+    #[inline]
+    fn fog(&self, &(px, pyd, inv_q): &Self::At) -> f32 {
+        self.fog.map_or(0.0, |p| p.at(px, pyd) * inv_q)
+    }
+
+    #[inline]
+    fn tex(&self, &(px, pyd, _): &Self::At) -> Vec4 {
+        self.tex_at(px, pyd)
+    }
+
+    #[inline]
+    fn tex_at(&self, px: i32, pyd: i32) -> Vec4 {
+        self.tex.map_or(Vec4::ZERO, |p| p.at(px, pyd))
+    }
+
+    #[inline]
+    fn weights(&self, &(px, pyd, _): &Self::At) -> [f32; 3] {
+        self.weights.map_or([1.0 / 3.0; 3], |w| w.at(px, pyd))
+    }
+}
+
+/// Every attribute as `Σ b_i a_i` from [`Weights`].
+struct Weighted {
+    weights: Weights,
+    /// Primary and secondary colours, when they interpolate.
+    colors: Option<([Vec4; 3], [Vec4; 3])>,
+    fog: [f32; 3],
+    tex: [Vec4; 3],
+}
+
+impl Interp for Weighted {
+    type At = [f32; 3];
+
+    #[inline]
+    fn at(&self, px: i32, pyd: i32) -> Self::At {
+        self.weights.at(px, pyd)
+    }
+
+    #[inline]
+    fn color(&self, b: &Self::At) -> Option<(Vec4, Vec4)> {
+        self.colors.map(|(c, s)| (mix(*b, c), mix(*b, s)))
+    }
+
+    #[inline]
+    fn fog(&self, b: &Self::At) -> f32 {
+        mix(*b, self.fog)
+    }
+
+    #[inline]
+    fn tex(&self, b: &Self::At) -> Vec4 {
+        mix(*b, self.tex)
+    }
+
+    #[inline]
+    fn tex_at(&self, px: i32, pyd: i32) -> Vec4 {
+        mix(self.weights.at(px, pyd), self.tex)
+    }
+
+    #[inline]
+    fn weights(&self, b: &Self::At) -> [f32; 3] {
+        *b
+    }
+}
+
 /// Rasterizes a triangle into `fb` within `clip`. Winding does not matter here:
 /// facing and culling were decided upstream.
 pub fn draw_triangle(
@@ -119,13 +333,13 @@ pub fn draw_triangle(
     v: [&WinVertex; 3],
     shading: Shading,
 ) {
-    draw_textured_triangle(fb, ops, clip, v, shading, None)
+    draw_lit_triangle(fb, ops, clip, v, shading, None, None)
 }
 
 /// [`draw_triangle`] with a texture stage: texture coordinates interpolate
-/// perspective-correctly as `(s/w, t/w, q/w)` planes, the level of detail comes
-/// from their analytic screen-space derivatives, and the texture function
-/// applies before the colour sum and fog (section 3.9).
+/// perspective-correctly as `(s/w, t/w, q/w)`, the level of detail comes from
+/// their screen-space differences, and the texture function applies before the
+/// colour sum and fog (section 3.9).
 pub fn draw_textured_triangle(
     fb: &mut Framebuffer,
     ops: &FragmentOps,
@@ -134,7 +348,28 @@ pub fn draw_textured_triangle(
     shading: Shading,
     tex: Option<&TexStage>,
 ) {
+    draw_lit_triangle(fb, ops, clip, v, shading, tex, None)
+}
+
+/// [`draw_textured_triangle`] with optional per-fragment lighting: with `lit`, the
+/// vertices' eye-space positions, normals and colours (`lit.1`, in the order of
+/// `v`) are interpolated and each fragment's primary and secondary colours come
+/// from [`FragmentLighting::shade`] instead of the vertex colours (`shading` is
+/// then ignored); texturing, colour sum and fog apply on top as usual.
+pub fn draw_lit_triangle<T: PixelTarget>(
+    fb: &mut T,
+    ops: &FragmentOps,
+    clip: Rect,
+    v: [&WinVertex; 3],
+    shading: Shading,
+    tex: Option<&TexStage>,
+    lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
+) {
+    if !placeable(&v) {
+        return;
+    }
     let mut v = v;
+    let mut lit = lit;
     let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
     let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
     let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
@@ -145,13 +380,11 @@ pub fn draw_textured_triangle(
         v.swap(1, 2);
         xs.swap(1, 2);
         ys.swap(1, 2);
+        if let Some((_, lv)) = lit.as_mut() {
+            lv.swap(1, 2);
+        }
     }
-    let bbox = Rect {
-        x0: ((xs.iter().min().unwrap() - HALF) >> SUBPIXEL_BITS) as i32,
-        y0: ((ys.iter().min().unwrap() - HALF) >> SUBPIXEL_BITS) as i32,
-        x1: (((xs.iter().max().unwrap() - HALF) >> SUBPIXEL_BITS) + 1) as i32,
-        y1: (((ys.iter().max().unwrap() - HALF) >> SUBPIXEL_BITS) + 1) as i32,
-    };
+    let bbox = snapped_bounds(&xs, &ys);
     let r = bbox.intersect(&clip).intersect(&fb.bounds());
     if r.is_empty() {
         return;
@@ -162,111 +395,176 @@ pub fn draw_textured_triangle(
         Edge::new(xs[2], ys[2], xs[0], ys[0]),
     ];
 
-    let d = Deltas::new(v, fb.height as f32);
+    let d = Deltas::new(v, fb.height() as f32);
     let mut zplane = Plane::new([v[0].z, v[1].z, v[2].z], &d);
     if let Some((factor, units)) = ops.offset {
         // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
         let m = zplane.dx.abs().max(zplane.dy.abs());
         zplane.a0 += m * factor + units * fb.depth_resolution();
     }
-    let texp = tex.map(|_| {
-        Plane::new(
-            [
-                v[0].tex * v[0].inv_w,
-                v[1].tex * v[1].inv_w,
-                v[2].tex * v[2].inv_w,
-            ],
-            &d,
-        )
-    });
-    let fogp = ops.fog.is_some().then(|| {
-        Plane::new(
-            [
-                v[0].fog * v[0].inv_w,
-                v[1].fog * v[1].inv_w,
-                v[2].fog * v[2].inv_w,
-            ],
-            &d,
-        )
-    });
-    let qp = Plane::new([v[0].inv_w, v[1].inv_w, v[2].inv_w], &d);
-    let (cp, sp) = match shading {
-        Shading::Smooth => (
-            Some(Plane::new(
-                [
-                    v[0].color * v[0].inv_w,
-                    v[1].color * v[1].inv_w,
-                    v[2].color * v[2].inv_w,
-                ],
-                &d,
-            )),
-            ops.color_sum.then(|| {
-                Plane::new(
-                    [
-                        v[0].spec * v[0].inv_w,
-                        v[1].spec * v[1].inv_w,
-                        v[2].spec * v[2].inv_w,
-                    ],
-                    &d,
-                )
-            }),
-        ),
-        Shading::Flat { .. } => (None, None),
-    };
     let (flat_c, flat_s) = match shading {
         Shading::Flat { color, spec } => (color, spec),
         Shading::Smooth => (Vec4::ZERO, Vec4::ZERO),
     };
-
-    let w = fb.width as usize;
-    let early = ops.early_depth();
-    for py in r.y0..r.y1 {
-        let cy = py as i64 * ONE + HALF;
-        let cx0 = r.x0 as i64 * ONE + HALF;
-        let e = [
-            edges[0].at(cx0, cy),
-            edges[1].at(cx0, cy),
-            edges[2].at(cx0, cy),
-        ];
-        let step = [edges[0].a * ONE, edges[1].a * ONE, edges[2].a * ONE];
-        // The covered span of this row, solved from the three edge functions
-        // (a triangle covers one run of pixels per row), so no work is spent on
-        // the rest of the bounding box.
-        let (mut lo, mut hi) = (r.x0 as i64, r.x1 as i64 - 1);
-        for k in 0..3 {
-            let (a, e0) = (step[k], e[k]);
-            if a > 0 {
-                // smallest t with e0 + a t >= 0 is ceil(-e0 / a) = -floor(e0 / a)
-                lo = lo.max(r.x0 as i64 - e0.div_euclid(a));
-            } else if a < 0 {
-                // largest t with e0 + a t >= 0 is floor(e0 / -a)
-                hi = hi.min(r.x0 as i64 + e0.div_euclid(-a));
-            } else if e0 < 0 {
-                hi = lo - 1;
-            }
+    // Vertex colours interpolate for smooth shading unless lighting is per fragment.
+    let smooth = shading == Shading::Smooth && lit.is_none();
+    let px = Pixels {
+        r,
+        edges: &edges,
+        z: zplane,
+        flat: (flat_c, flat_s),
+        tex,
+        lit,
+    };
+    let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    let (qmin, qmax) = (q[0].min(q[1]).min(q[2]), q[0].max(q[1]).max(q[2]));
+    // A NaN, zero or negative 1/w fails this too and takes the weights.
+    let well_conditioned = qmin > 0.0 && qmax <= qmin * MAX_PLANE_RATIO;
+    if well_conditioned {
+        let planes_of = |a: [Vec4; 3]| {
+            Plane::new(
+                [a[0] * v[0].inv_w, a[1] * v[1].inv_w, a[2] * v[2].inv_w],
+                &d,
+            )
+        };
+        let color = smooth.then(|| planes_of([v[0].color, v[1].color, v[2].color]));
+        let spec = (smooth && ops.color_sum).then(|| planes_of([v[0].spec, v[1].spec, v[2].spec]));
+        let texp = tex.map(|_| planes_of([v[0].tex, v[1].tex, v[2].tex]));
+        let fogp = ops.fog.is_some().then(|| {
+            Plane::new(
+                [
+                    v[0].fog * v[0].inv_w,
+                    v[1].fog * v[1].inv_w,
+                    v[2].fog * v[2].inv_w,
+                ],
+                &d,
+            )
+        });
+        let planes = Planes {
+            q: Plane::new(q, &d),
+            needs_q: color.is_some() || fogp.is_some(),
+            color,
+            spec,
+            fog: fogp,
+            tex: texp,
+            weights: lit.map(|_| Weights::new(v, fb.height())),
+        };
+        if lit.is_some() {
+            px.fill::<_, _, true>(fb, ops, &planes);
+        } else {
+            px.fill::<_, _, false>(fb, ops, &planes);
         }
-        for px in lo.max(r.x0 as i64) as i32..=hi as i32 {
-            {
-                let pyd = fb.height - 1 - py;
+    } else {
+        let weighted = Weighted {
+            weights: Weights::new(v, fb.height()),
+            colors: smooth.then(|| {
+                let spec = if ops.color_sum {
+                    [v[0].spec, v[1].spec, v[2].spec]
+                } else {
+                    [Vec4::ZERO; 3]
+                };
+                ([v[0].color, v[1].color, v[2].color], spec)
+            }),
+            fog: [v[0].fog, v[1].fog, v[2].fog],
+            tex: [v[0].tex, v[1].tex, v[2].tex],
+        };
+        if lit.is_some() {
+            px.fill::<_, _, true>(fb, ops, &weighted);
+        } else {
+            px.fill::<_, _, false>(fb, ops, &weighted);
+        }
+    }
+}
+
+/// The pixels whose centres the snapped vertices `xs`, `ys` can cover.
+fn snapped_bounds(xs: &[i64; 3], ys: &[i64; 3]) -> Rect {
+    Rect {
+        x0: ((xs.iter().min().unwrap() - HALF) >> SUBPIXEL_BITS) as i32,
+        y0: ((ys.iter().min().unwrap() - HALF) >> SUBPIXEL_BITS) as i32,
+        x1: (((xs.iter().max().unwrap() - HALF) >> SUBPIXEL_BITS) + 1) as i32,
+        y1: (((ys.iter().max().unwrap() - HALF) >> SUBPIXEL_BITS) + 1) as i32,
+    }
+}
+
+/// The pixel rectangle [`draw_lit_triangle`] rasterizes for vertices `v` (before
+/// clipping to its clip rectangle); `None` when it draws nothing at all (zero area
+/// after snapping). A triangle never touches a pixel outside it.
+pub fn pixel_bounds(v: [&WinVertex; 3]) -> Option<Rect> {
+    if !placeable(&v) {
+        return None;
+    }
+    let xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+    let ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+    let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+    (area != 0).then(|| snapped_bounds(&xs, &ys))
+}
+
+/// What the pixel loop of one triangle needs besides its attribute interpolation.
+struct Pixels<'a> {
+    r: Rect,
+    edges: &'a [Edge; 3],
+    z: Plane<f32>,
+    flat: (Vec4, Vec4),
+    tex: Option<&'a TexStage<'a>>,
+    lit: Option<(&'a FragmentLighting<'a>, [&'a LitVertex; 3])>,
+}
+
+impl Pixels<'_> {
+    /// The pixel loop; `LIT`: whether `self.lit` is set (a separate instance keeps
+    /// the per-vertex colour path free of the per-fragment lighting test).
+    fn fill<T: PixelTarget, I: Interp, const LIT: bool>(
+        &self,
+        fb: &mut T,
+        ops: &FragmentOps,
+        interp: &I,
+    ) {
+        let (r, edges, zplane, tex) = (self.r, self.edges, self.z, self.tex);
+        let (w, height) = (fb.width() as usize, fb.height());
+        let early = ops.early_depth();
+        for py in r.y0..r.y1 {
+            let cy = py as i64 * ONE + HALF;
+            let cx0 = r.x0 as i64 * ONE + HALF;
+            let e = [
+                edges[0].at(cx0, cy),
+                edges[1].at(cx0, cy),
+                edges[2].at(cx0, cy),
+            ];
+            let step = [edges[0].a * ONE, edges[1].a * ONE, edges[2].a * ONE];
+            // The covered span of this row, solved from the three edge functions
+            // (a triangle covers one run of pixels per row), so no work is spent on
+            // the rest of the bounding box.
+            let (mut lo, mut hi) = (r.x0 as i64, r.x1 as i64 - 1);
+            for k in 0..3 {
+                let (a, e0) = (step[k], e[k]);
+                if a > 0 {
+                    // smallest t with e0 + a t >= 0 is ceil(-e0 / a) = -floor(e0 / a)
+                    lo = lo.max(r.x0 as i64 - e0.div_euclid(a));
+                } else if a < 0 {
+                    // largest t with e0 + a t >= 0 is floor(e0 / -a)
+                    hi = hi.min(r.x0 as i64 + e0.div_euclid(-a));
+                } else if e0 < 0 {
+                    hi = lo - 1;
+                }
+            }
+            let pyd = height - 1 - py;
+            for px in lo.max(r.x0 as i64) as i32..=hi as i32 {
                 let z = zplane.at(px, pyd);
                 let idx = py as usize * w + px as usize;
                 if early && !ops.depth_only(fb, idx, px, py, z) {
                     continue;
                 }
-                let needs_q = cp.is_some() || fogp.is_some() || texp.is_some();
-                let inv_q = if needs_q { 1.0 / qp.at(px, pyd) } else { 1.0 };
-                let (color, spec) = match cp {
-                    Some(cp) => {
-                        let c = cp.at(px, pyd) * inv_q;
-                        let s = sp.map_or(Vec4::ZERO, |sp| sp.at(px, pyd) * inv_q);
-                        (c, s)
+                let at = interp.at(px, pyd);
+                let (color, spec) = match self.lit {
+                    Some((l, lv)) if LIT => {
+                        let c = l.shade(lv, interp.weights(&at));
+                        (c.primary, c.secondary)
                     }
-                    None => (flat_c, flat_s),
+                    _ => interp.color(&at).unwrap_or(self.flat),
                 };
-                let fog = fogp.map_or(0.0, |p| p.at(px, pyd) * inv_q);
-                let color = match (tex, texp) {
-                    (Some(t), Some(tp)) => {
-                        let n = tp.at(px, pyd);
+                let fog = interp.fog(&at);
+                let color = match tex {
+                    Some(t) => {
+                        let n = interp.tex(&at);
                         let inv_tq = 1.0 / n.w;
                         let (s, tt) = (n.x * inv_tq, n.y * inv_tq);
                         let rho2 = if t.sampler.uses_lod() {
@@ -274,12 +572,12 @@ pub fn draw_textured_triangle(
                             // in its y-down frame) from differences of the coordinates
                             // at the quad's pixels; do the same.
                             let st_at = |x: i32, gy: i32| {
-                                let n = tp.at(x, fb.height - 1 - gy);
+                                let n = interp.tex_at(x, height - 1 - gy);
                                 (n.x / n.w, n.y / n.w)
                             };
-                            let ry0 = (fb.height - 1 - py) & !1;
+                            let ry0 = pyd & !1;
                             let qx = px & !1;
-                            let g0 = fb.height - 1 - ry0;
+                            let g0 = height - 1 - ry0;
                             let (s00, t00) = st_at(qx, g0);
                             let (s10, t10) = st_at(qx + 1, g0);
                             let (s01, t01) = st_at(qx, g0 - 1);
@@ -296,7 +594,7 @@ pub fn draw_textured_triangle(
                             t.env_color,
                         )
                     }
-                    _ => color,
+                    None => color,
                 };
                 let frag = Fragment {
                     x: px,
@@ -443,5 +741,117 @@ mod tests {
         // pixel (31, 0) centre x = 31.5 -> red = 31.5/64 * 255 = 125.5 -> 126 (ties to even)
         assert_eq!(fb.pixel(31, 0)[0], 126);
         let _ = (&mut a, &mut b, &mut c);
+    }
+
+    /// A triangle with one vertex far outside the 64 x 64 target at `1/w = q0`
+    /// (where a vertex near w = 0 lands, clipped to the guard band) and the others
+    /// inside it at 1/w = 1, constant colour.
+    fn constant_colour_image(q0: f32, color: Vec4) -> Framebuffer {
+        let mut a = wv(12000.0, 9000.0);
+        let mut b = wv(61.0, 5.0);
+        let mut c = wv(20.0, 60.0);
+        for v in [&mut a, &mut b, &mut c] {
+            v.color = color;
+        }
+        a.inv_w = q0;
+        let mut fb = Framebuffer::new(64, 64, 0);
+        let r = fb.bounds();
+        draw_triangle(&mut fb, &OPS, r, [&a, &b, &c], Shading::Smooth);
+        fb
+    }
+
+    #[test]
+    fn constant_colour_stays_constant_whatever_the_vertices_w() {
+        // Not dyadic (a power-of-two colour would scale the 1/w plane exactly) and no
+        // channel is a rounding tie.
+        let color = Vec4::new(0.33, 0.61, 0.87, 1.0);
+        let want = to_rgba8_for_test(color);
+        for q0 in [1.0f32, 4.0, 15.0, 17.0, 1e3, 1e4, 1e6, 1e12, 1e30, 1e-4] {
+            let fb = constant_colour_image(q0, color);
+            let covered = fb.color.iter().filter(|p| p[3] != 0).count();
+            assert!(covered > 1000, "q0 = {q0}: {covered} pixels");
+            for p in fb.color.iter().filter(|p| p[3] != 0) {
+                for k in 0..3 {
+                    assert!(
+                        p[k].abs_diff(want[k]) <= 1,
+                        "q0 = {q0}: pixel {p:?}, want {want:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    fn to_rgba8_for_test(c: Vec4) -> [u8; 4] {
+        super::super::fragment::to_rgba8(c)
+    }
+
+    #[test]
+    fn weights_match_planes_on_a_well_conditioned_perspective_triangle() {
+        // Colour varying across a triangle whose 1/w differ 3x: the plane path and
+        // the weights agree to well under a level at every pixel.
+        let mut v = [wv(3.0, 2.0), wv(61.0, 5.0), wv(20.0, 60.0)];
+        v[0].inv_w = 3.0;
+        v[0].color = Vec4::new(1.0, 0.0, 0.2, 1.0);
+        v[1].color = Vec4::new(0.0, 1.0, 0.4, 1.0);
+        v[2].color = Vec4::new(0.0, 0.0, 0.9, 1.0);
+        let vr = [&v[0], &v[1], &v[2]];
+        let d = Deltas::new(vr, 64.0);
+        let cp = Plane::new(vr.map(|v| v.color * v.inv_w), &d);
+        let qp = Plane::new(vr.map(|v| v.inv_w), &d);
+        let w = Weights::new(vr, 64);
+        for (px, pyd) in [(28, 41), (15, 50), (40, 55), (22, 20)] {
+            let plane = cp.at(px, pyd) / qp.at(px, pyd);
+            let b = w.at(px, pyd);
+            assert!((b[0] + b[1] + b[2] - 1.0).abs() < 1e-6);
+            assert!(b.iter().all(|&x| x >= 0.0), "{b:?} at ({px}, {pyd})");
+            let weighted = mix(b, vr.map(|v| v.color));
+            let err = (plane - weighted).abs().max_element() * 255.0;
+            assert!(err < 0.05, "{err} levels at ({px}, {pyd})");
+        }
+    }
+
+    #[test]
+    fn weights_survive_a_vertex_at_w_zero_and_pixels_beyond_the_horizon() {
+        let mut v = [wv(3.0, 2.0), wv(61.0, 5.0), wv(20.0, 60.0)];
+        v[0].inv_w = f32::INFINITY;
+        v[1].inv_w = -1.0;
+        let vr = [&v[0], &v[1], &v[2]];
+        let w = Weights::new(vr, 64);
+        for (px, pyd) in [(20, 30), (0, 0), (63, 63), (-100, 1000)] {
+            let b = w.at(px, pyd);
+            assert!(b.iter().all(|x| x.is_finite()), "{b:?}");
+            assert!((b[0] + b[1] + b[2] - 1.0).abs() < 1e-5, "{b:?}");
+        }
+        let mut fb = Framebuffer::new(64, 64, 0);
+        let r = fb.bounds();
+        draw_triangle(&mut fb, &OPS, r, vr, Shading::Smooth);
+        assert!(fb.color.iter().any(|p| p[3] != 0));
+    }
+
+    #[test]
+    fn vertices_not_finite_or_beyond_max_coord_draw_nothing() {
+        let mut fb = Framebuffer::new(16, 16, 16);
+        let r = fb.bounds();
+        for bad in [
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+            3.0e9,
+            MAX_COORD * 2.0,
+        ] {
+            let (a, mut b, c) = (wv(1.0, 1.0), wv(15.0, 2.0), wv(3.0, 14.0));
+            b.x = bad;
+            draw_triangle(&mut fb, &OPS, r, [&a, &b, &c], Shading::Smooth);
+            assert!(fb.color.iter().all(|p| p[3] == 0), "x = {bad}");
+            assert_eq!(pixel_bounds([&a, &b, &c]), None);
+            b.x = 15.0;
+            b.y = bad;
+            draw_triangle(&mut fb, &OPS, r, [&a, &b, &c], Shading::Smooth);
+            assert!(fb.color.iter().all(|p| p[3] == 0), "y = {bad}");
+        }
+        // Just inside the limit it is drawn (clipped to the target).
+        let (a, b, c) = (wv(1.0, 1.0), wv(MAX_COORD, 2.0), wv(3.0, 14.0));
+        draw_triangle(&mut fb, &OPS, r, [&a, &b, &c], Shading::Smooth);
+        assert!(fb.color.iter().any(|p| p[3] != 0));
     }
 }

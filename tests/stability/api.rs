@@ -684,13 +684,6 @@ fn osmesa_row_length_below_the_width_overlaps_rows_like_mesa() {
 // ---- glReadPixels at the end of the int range ----
 
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "ffi bug (found by fuzzing): src/ffi/gl/pixels.rs glReadPixels computes x + i and \
-              y + j in i32, which overflows for x or y near i32::MAX: debug builds panic and the \
-              call is dropped. Fix: compute the window position in i64 (or clip the rectangle to \
-              the framebuffer first)"
-)]
 fn read_pixels_near_the_end_of_the_int_range_reads_nothing_and_does_not_overflow() {
     let _s = serial();
     let _t = Target::new(8, 8);
@@ -724,4 +717,117 @@ fn read_pixels_near_the_end_of_the_int_range_reads_nothing_and_does_not_overflow
         px.iter().all(|&b| b == 7),
         "pixels outside the window were written"
     );
+}
+
+#[test]
+fn read_pixels_at_extreme_positions_reads_exactly_the_window_part() {
+    let _s = serial();
+    let t = Target::new(8, 8);
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (x, y) in [
+        (i32::MIN, i32::MIN),
+        (i32::MIN, 0),
+        (0, i32::MIN),
+        (i32::MAX, i32::MAX),
+        (i32::MIN + 1, i32::MAX - 3),
+    ] {
+        let mut px = [7u8; 4 * 16];
+        let ((), panics) = count_panics(|| {
+            // SAFETY: 16 RGBA pixels fit the 4 x 4 read.
+            unsafe {
+                glReadPixels(
+                    x,
+                    y,
+                    4,
+                    4,
+                    GL_RGBA,
+                    GL_UNSIGNED_BYTE,
+                    px.as_mut_ptr() as *mut GLvoid,
+                )
+            };
+        });
+        assert_eq!(panics, 0, "glReadPixels at ({x}, {y}) panicked");
+        assert_eq!(errors(), vec![]);
+        assert!(
+            px.iter().all(|&b| b == 7),
+            "({x}, {y}): pixels outside the window were written"
+        );
+    }
+    // Partly inside: (-2, 6) to (2, 10) covers window pixels x 0..2, y 6..8.
+    let mut px = [7u8; 4 * 16];
+    // SAFETY: 16 RGBA pixels fit the 4 x 4 read.
+    unsafe {
+        glReadPixels(
+            -2,
+            6,
+            4,
+            4,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr() as *mut GLvoid,
+        )
+    };
+    for j in 0..4 {
+        for i in 0..4 {
+            let inside = i >= 2 && j < 2;
+            let got = &px[(j * 4 + i) * 4..][..4];
+            let want: &[u8] = if inside { &[255, 0, 0, 255] } else { &[7; 4] };
+            assert_eq!(got, want, "pixel ({i}, {j}) of the read");
+        }
+    }
+    drop(t);
+}
+
+#[test]
+fn read_pixels_whose_image_exceeds_the_address_space_raises_invalid_value() {
+    let _s = serial();
+    let _t = Target::new(8, 8);
+    // GL_PACK_ROW_LENGTH and GL_PACK_SKIP_ROWS near i32::MAX put the first pixel
+    // about 2^64 bytes into the client buffer: no buffer can be that large, and
+    // computing the offset overflows. Nothing is written.
+    let mut px = [7u8; 64];
+    for (pname, value) in [
+        (GL_PACK_ROW_LENGTH, i32::MAX),
+        (GL_PACK_SKIP_ROWS, i32::MAX),
+    ] {
+        glPixelStorei(pname, value);
+    }
+    let ((), panics) = count_panics(|| {
+        // SAFETY: the call is refused before anything is written.
+        unsafe {
+            glReadPixels(
+                0,
+                0,
+                2,
+                2,
+                GL_RGBA,
+                GL_FLOAT,
+                px.as_mut_ptr() as *mut GLvoid,
+            )
+        };
+    });
+    assert_eq!(panics, 0);
+    assert_eq!(errors(), vec![GL_INVALID_VALUE]);
+    assert!(px.iter().all(|&b| b == 7), "nothing written");
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    // Width and height at i32::MAX with GL_FLOAT RGBA: 2^66 bytes.
+    let ((), panics) = count_panics(|| {
+        // SAFETY: the call is refused before anything is written.
+        unsafe {
+            glReadPixels(
+                0,
+                0,
+                i32::MAX,
+                i32::MAX,
+                GL_RGBA,
+                GL_FLOAT,
+                px.as_mut_ptr() as *mut GLvoid,
+            )
+        };
+    });
+    assert_eq!(panics, 0);
+    assert_eq!(errors(), vec![GL_INVALID_VALUE]);
+    assert!(px.iter().all(|&b| b == 7), "nothing written");
 }

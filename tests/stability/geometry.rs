@@ -100,9 +100,6 @@ fn flattening_modelview_uses_an_identity_normal_matrix() {
 }
 
 #[test]
-#[ignore = "core bug: a singular modelview is detected only when its determinant is exactly 0 \
-            (src/core/matrix.rs inverse_or_identity); R * scale(1,1,0) * R^-1 rounds to a \
-            determinant of about 1e-8 and its 'inverse' flips normals (Mesa uses the identity)"]
 fn rotated_flattening_modelview_uses_an_identity_normal_matrix() {
     let _s = serial();
     let draw = |singular: bool| {
@@ -125,6 +122,45 @@ fn rotated_flattening_modelview_uses_an_identity_normal_matrix() {
         1,
         "normal matrix of a singular modelview",
     );
+}
+
+#[test]
+fn tiny_but_well_conditioned_modelview_scales_still_invert() {
+    let _s = serial();
+    // A small scale is not a singular one: its normal matrix is the true inverse
+    // transpose, so normals grow by 1/scale. Each case is compared with the same
+    // quad drawn under the identity with the normal worked out here by hand; the
+    // identity normal matrix (the singular fallback) would give another colour.
+    let draw = |scale: [f32; 3], normal: [f32; 3], normalize: bool| {
+        render_lit(|| {
+            if normalize {
+                glEnable(GL_NORMALIZE);
+            }
+            lightv(GL_LIGHT0, GL_POSITION, [0.3, 0.2, 1.0, 0.0]);
+            glScalef(scale[0], scale[1], scale[2]);
+            glNormal3f(normal[0], normal[1], normal[2]);
+            let (sx, sy) = (1.0 / scale[0], 1.0 / scale[1]);
+            quad(-sx, -sy, sx, sy, 0.0);
+        })
+        .rgb(32, 32)
+    };
+    // glScalef(1e-3, 1e-3, 1e-3) without GL_NORMALIZE: a normal of length 1e-3
+    // comes out as (0.6, 0.2, 0.3) times 1000 / 1000.
+    let tiny = draw([1e-3; 3], [0.6e-3, 0.2e-3, 0.3e-3], false);
+    let want = draw([1.0; 3], [0.6, 0.2, 0.3], false);
+    assert_rgb(tiny, want, 1, "scale(1e-3): normal scaled by 1000");
+    let identity_fallback = draw([1.0; 3], [0.6e-3, 0.2e-3, 0.3e-3], false);
+    assert!(
+        (0..3).any(|c| want[c].abs_diff(identity_fallback[c]) > 20),
+        "the case cannot tell the true inverse from the identity: {want:?} {identity_fallback:?}"
+    );
+    // A non-uniform small scale with GL_NORMALIZE: the normal's direction changes
+    // to (nx / sx, ny / sy, nz / sz).
+    let tiny = draw([1e-3, 2e-3, 1e-3], [0.6, 0.2, 0.3], true);
+    let want = draw([1.0; 3], [0.6, 0.1, 0.3], true);
+    assert_rgb(tiny, want, 1, "scale(1e-3, 2e-3, 1e-3) with GL_NORMALIZE");
+    let identity_fallback = draw([1.0; 3], [0.6, 0.2, 0.3], true);
+    assert_ne!(want, identity_fallback, "the case must tell them apart");
 }
 
 // ---- vertices with w near 0, behind the eye, far away ----
@@ -151,10 +187,6 @@ fn vertex_with_w_near_zero_reaches_to_infinity_without_garbage() {
 }
 
 #[test]
-#[ignore = "raster bug: attribute planes in src/raster/triangle.rs are evaluated relative to one \
-            vertex in f32 and cancel catastrophically when the vertices' 1/w differ by more than \
-            ~100x: a constant-colour triangle with a w = 1e-4 vertex varies by up to 27 levels \
-            (Mesa: exact)"]
 fn colour_towards_a_vertex_with_w_near_zero_is_accurate() {
     let _s = serial();
     for w in [1e-3f32, 3e-4, 1e-4, 1e-6, 1e-30] {
@@ -670,13 +702,6 @@ fn viewport_far_outside_the_buffer_draws_nothing() {
 // ---- glBitmap far outside the window ----
 
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "core bug (found by fuzzing): src/core/rasterpos.rs Context::bitmap computes pixel \
-              positions as i32 (x0 + i) from a window position that saturates at i32::MAX, which \
-              overflows: debug builds panic and the glBitmap (and its raster move) is dropped. \
-              Fix: skip rows/columns outside the window in i64 or clamp x0/y0 first"
-)]
 fn bitmap_far_outside_the_window_does_not_overflow() {
     let _s = serial();
     let t = Target::new(16, 16);
@@ -700,6 +725,44 @@ fn bitmap_far_outside_the_window_does_not_overflow() {
         0,
         "nothing drawn: the bitmap lies far outside"
     );
+}
+
+#[test]
+fn bitmap_at_the_ends_of_the_int_range_draws_exactly_its_visible_part() {
+    let _s = serial();
+    // Checkerboard columns (bits 0xAA: every even column) 32 wide, 8 high.
+    let bits = [0xAAu8; 8 * 4];
+    let draw = |xorig: f32, yorig: f32| {
+        let t = Target::new(16, 16);
+        ortho2d();
+        glColor3f(1.0, 1.0, 0.0);
+        glRasterPos2f(0.0, 0.0); // window (8, 8)
+        let ((), panics) = count_panics(|| {
+            // SAFETY: 8 rows of 4 bytes hold the 32 x 8 bitmap at the default unpack alignment.
+            unsafe { glBitmap(32, 8, xorig, yorig, 0.0, 0.0, bits.as_ptr()) };
+        });
+        assert_eq!(panics, 0, "glBitmap panicked inside the library");
+        assert_eq!(errors(), vec![]);
+        t.finish()
+    };
+    // Origin (8 - 20, 8 - 2) = (-12, 6): columns -12..20 clipped to 0..16, rows 6..14.
+    let img = draw(20.0, 2.0);
+    for (x, y, p) in img.pixels() {
+        let want = x % 2 == 0 && (6..14).contains(&y);
+        assert_eq!(p[..3] != BG, want, "pixel ({x}, {y})");
+    }
+    // Origins whose right or top end passes i32::MAX (x0 + 32 overflows i32) and
+    // origins at the bottom of the range: nothing visible, nothing drawn.
+    for (xo, yo) in [
+        (-(i32::MAX as f32) + 8.0, 0.0),
+        (0.0, -(i32::MAX as f32) + 8.0),
+        (-3e9, -3e9),
+        (3e9, 3e9),
+        (f32::MAX, -f32::MAX),
+    ] {
+        let img = draw(xo, yo);
+        assert_eq!(img.count_non_bg(), 0, "xorig {xo:e}, yorig {yo:e}");
+    }
 }
 
 #[test]

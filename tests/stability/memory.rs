@@ -78,10 +78,6 @@ fn ten_million_vertices_in_one_begin_end_render_correctly() {
 }
 
 #[test]
-#[ignore = "core bug: the glBegin/glEnd batch (src/core/batch.rs, filled by Context::vertex in \
-            src/core/context.rs and drawn in src/core/pipeline.rs) grows without bound; ten million \
-            vertices raise the peak RSS by about 1.3 GB. Fix: flush the batch every N vertices, \
-            keeping the vertices the primitive type carries over"]
 fn ten_million_vertices_in_one_begin_end_use_bounded_memory() {
     let _s = serial();
     let (_, growth_mb, _) = ten_million_vertices();

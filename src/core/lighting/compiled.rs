@@ -5,18 +5,25 @@
 //! directional or positional, spotlight or not, attenuated or not. Per-light
 //! constants are computed then: the unit direction of a directional light, its
 //! constant half vector under an infinite viewer, its spot factor (constant for a
-//! directional light), the eye-space point of a positional one. The evaluation
-//! loops light-outer and vertex-inner over a batch, so each inner loop is one
-//! specialized, branch-free shape (`eval_light` is generic over those shapes).
+//! directional light), the eye-space point of a positional one.
+//!
+//! Evaluation is a block kernel over the batch in structure-of-arrays form:
+//! vertices are loaded eight to a block (`lanes::F8`, one AVX2 register), and
+//! each light is evaluated over a group of blocks (light-outer, block-inner, so
+//! the independent blocks overlap their square-root and division chains). Every
+//! lane operation is the scalar IEEE operation, conditionals are lane masks, and
+//! `powf` (non-integer exponents) stays a scalar call per lane. The kernel is
+//! compiled twice, for the baseline instruction set and with AVX2, and
+//! [`Kernel::detect`] picks one at run time.
 //!
 //! Results are bit-identical to [`super::general`]: every evaluated term uses the
 //! same operations in the same order, and every skipped term is one the general
-//! path multiplies by exactly 1 or adds as exactly 0.
+//! path multiplies by exactly 1 or adds as exactly 0, or one `finish` discards
+//! (the alpha sums). `compiled_tests.rs` and `tests.rs` check it on randomized
+//! states for both kernels.
 
-use super::general::{eye_point, finish};
-use super::{
-    attenuation, cos_cutoff, normalize_or_zero, spec_power, spot_factor, to_light, LitColor,
-};
+use super::general::eye_point;
+use super::{cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor};
 use crate::core::light::{LightingState, Material};
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
@@ -66,14 +73,31 @@ pub struct CompiledLighting {
     needs_eye_point: bool,
 }
 
-/// Scratch buffers reused across batches (no per-vertex allocation).
+/// The block kernel's working blocks, reused across batches (allocated once,
+/// at the first batch; nothing is allocated per vertex or per batch).
 #[derive(Default, Debug)]
 pub struct Scratch {
-    points: Vec<Vec3>,
-    /// Unit vectors from each vertex to the eye (local viewer only).
-    views: Vec<Vec3>,
-    acc_primary: Vec<Vec4>,
-    acc_secondary: Vec<Vec4>,
+    blocks: Vec<Block>,
+}
+
+/// Which build of the block kernel runs (chosen at run time by CPU features).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kernel {
+    /// Baseline instructions (SSE2 on x86-64): four lanes per instruction.
+    Portable,
+    /// AVX2: eight lanes per instruction.
+    Avx2,
+}
+
+impl Kernel {
+    /// The fastest kernel this CPU runs (`is_x86_feature_detected!` caches its answer).
+    pub fn detect() -> Kernel {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return Kernel::Avx2;
+        }
+        Kernel::Portable
+    }
 }
 
 impl CompiledLighting {
@@ -159,165 +183,380 @@ impl CompiledLighting {
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
-        let n = eye.len();
-        debug_assert!(normals.len() >= n && colors.len() >= n && out.len() >= n);
+        self.run_with(
+            Kernel::detect(),
+            mat,
+            back,
+            eye,
+            normals,
+            colors,
+            scratch,
+            out,
+        );
+    }
+
+    /// [`Self::run`] with an explicit kernel (tests compare every kernel the CPU has).
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_with(
+        &self,
+        kernel: Kernel,
+        mat: &Material,
+        back: bool,
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+        scratch: &mut Scratch,
+        out: &mut [LitColor],
+    ) {
+        let n = eye
+            .len()
+            .min(normals.len())
+            .min(colors.len())
+            .min(out.len());
+        let (eye, normals, colors, out) = (&eye[..n], &normals[..n], &colors[..n], &mut out[..n]);
+        match kernel {
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 if std::arch::is_x86_feature_detected!("avx2") => {
+                // SAFETY: the CPU supports AVX2 (checked on this line), the only
+                // requirement of a `#[target_feature(enable = "avx2")]` function.
+                unsafe { self.run_avx2(mat, back, eye, normals, colors, scratch, out) }
+            }
+            _ => self.run_blocks(mat, back, eye, normals, colors, scratch, out),
+        }
+    }
+
+    /// The block kernel compiled for AVX2 (everything below is inlined into it).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[allow(clippy::too_many_arguments)]
+    fn run_avx2(
+        &self,
+        mat: &Material,
+        back: bool,
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+        scratch: &mut Scratch,
+        out: &mut [LitColor],
+    ) {
+        self.run_blocks(mat, back, eye, normals, colors, scratch, out)
+    }
+
+    /// Lights the vertices `LANES` at a time: up to `GROUP` blocks are loaded
+    /// into structure-of-arrays form, every light is evaluated over each block
+    /// (straight-line loops over the lanes, which the compiler turns into SIMD),
+    /// and the blocks are finished and stored.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn run_blocks(
+        &self,
+        mat: &Material,
+        back: bool,
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+        scratch: &mut Scratch,
+        out: &mut [LitColor],
+    ) {
         let tracked = self.tracked(back);
-        let Scratch {
-            points,
-            views,
-            acc_primary,
-            acc_secondary,
-        } = scratch;
-        if self.needs_eye_point {
-            points.clear();
-            points.extend(eye.iter().map(|e| eye_point(*e)));
+        let sign = if back { -1.0 } else { 1.0 };
+        let group_len = LANES * GROUP;
+        if scratch.blocks.len() < GROUP {
+            scratch.blocks.resize(GROUP, Block::EMPTY);
         }
-        if self.local_viewer {
+        let blocks = &mut scratch.blocks[..GROUP];
+        let mut start = 0;
+        while start < eye.len() {
+            let end = (start + group_len).min(eye.len());
+            let nb = (end - start).div_ceil(LANES);
+            for (k, b) in blocks[..nb].iter_mut().enumerate() {
+                let (s, e) = (start + k * LANES, (start + (k + 1) * LANES).min(end));
+                b.load(
+                    self,
+                    mat,
+                    tracked,
+                    sign,
+                    &eye[s..e],
+                    &normals[s..e],
+                    &colors[s..e],
+                );
+            }
+            // Light-outer, block-inner: the blocks are independent, so the
+            // processor overlaps their long square-root and division chains.
+            for light in &self.lights {
+                // Without colour material the material is the same for every
+                // vertex: its products with the light's colours are computed once.
+                let constant = tracked.is_none().then(|| {
+                    [
+                        mat.ambient * light.ambient,
+                        mat.diffuse * light.diffuse,
+                        mat.specular * light.specular,
+                    ]
+                });
+                for b in &mut blocks[..nb] {
+                    b.light(light, constant, self.local_viewer, mat.shininess);
+                }
+            }
+            for (k, b) in blocks[..nb].iter().enumerate() {
+                let (s, e) = (start + k * LANES, (start + (k + 1) * LANES).min(end));
+                b.store(self.separate_specular, &mut out[s..e]);
+            }
+            start = end;
+        }
+    }
+}
+
+/// Blocks lit together (light-outer within the group): 128 vertices, whose
+/// working set stays in the first-level cache.
+const GROUP: usize = 16;
+
+#[path = "lanes.rs"]
+mod lanes;
+use lanes::{F8, LANES, V3};
+
+/// `spec_power` of every lane: the same squaring steps for a whole exponent,
+/// `powf` (scalar, lane by lane) otherwise.
+#[inline(always)]
+fn spec_power_lanes(x: F8, shininess: f32) -> F8 {
+    if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
+        let (mut n, mut x, mut r) = (shininess as u32, x, F8::ONE);
+        while n != 0 {
+            if n & 1 != 0 {
+                r = r * x;
+            }
+            n >>= 1;
+            x = x * x;
+        }
+        r
+    } else {
+        x.map(|v| spec_power(v, shininess))
+    }
+}
+
+/// Up to `LANES` vertices in structure-of-arrays form with their running sums.
+/// Lanes past the batch's end hold zeros and are never stored.
+#[derive(Clone, Copy, Debug)]
+struct Block {
+    /// Normals, already negated for a back face.
+    n: V3,
+    /// Eye-space points (when a light or the viewer needs them).
+    p: V3,
+    /// Unit vectors to the eye (local viewer only).
+    v: V3,
+    /// Material ambient, diffuse and specular colours (per lane under colour material).
+    ma: [F8; 4],
+    md: [F8; 4],
+    ms: [F8; 4],
+    primary: [F8; 4],
+    secondary: [F8; 4],
+    alpha: F8,
+}
+
+impl Block {
+    const EMPTY: Block = Block {
+        n: V3::ZERO,
+        p: V3::ZERO,
+        v: V3::ZERO,
+        ma: [F8::ZERO; 4],
+        md: [F8::ZERO; 4],
+        ms: [F8::ZERO; 4],
+        primary: [F8::ZERO; 4],
+        secondary: [F8::ZERO; 4],
+        alpha: F8::ZERO,
+    };
+
+    /// Fills the block from up to `LANES` vertices (the rest of the lanes zero).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn load(
+        &mut self,
+        cl: &CompiledLighting,
+        mat: &Material,
+        tracked: Option<ColorMaterialMode>,
+        sign: f32,
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+    ) {
+        // Every lane that is read is written (zeros past the batch's end), so
+        // a reused block needs no clearing first.
+        let b = self;
+        let len = eye.len();
+        for i in 0..LANES {
+            let nn = normals.get(i).map_or(Vec3::ZERO, |n| *n * sign);
+            b.n.x.0[i] = nn.x;
+            b.n.y.0[i] = nn.y;
+            b.n.z.0[i] = nn.z;
+        }
+        if cl.needs_eye_point {
+            for i in 0..LANES {
+                let p = eye.get(i).map_or(Vec3::ZERO, |e| eye_point(*e));
+                b.p.x.0[i] = p.x;
+                b.p.y.0[i] = p.y;
+                b.p.z.0[i] = p.z;
+            }
+        }
+        if cl.local_viewer {
             // The same for every light: computed once per vertex.
-            views.clear();
-            views.extend(points.iter().map(|p| normalize_or_zero(-*p)));
+            b.v = (-b.p).normalize_or_zero();
         }
-        acc_primary.clear();
-        acc_secondary.clear();
-        acc_secondary.resize(n, Vec4::ZERO);
+        b.secondary = [F8::ZERO; 4];
+        b.primary = [F8::ZERO; 4];
+        b.alpha = F8::ZERO;
         match tracked {
             None => {
-                let base = mat.emission + mat.ambient * self.model_ambient;
-                acc_primary.resize(n, base);
+                // The per-lane material is not read: `light` gets constant products.
+                let base = mat.emission + mat.ambient * cl.model_ambient;
+                for i in 0..len {
+                    for c in 0..4 {
+                        b.primary[c].0[i] = base[c];
+                    }
+                    b.alpha.0[i] = mat.diffuse.w;
+                }
             }
-            Some(mode) => acc_primary.extend(colors[..n].iter().map(|c| {
-                let mut m = *mat;
-                m.apply_color(mode, *c);
-                m.emission + m.ambient * self.model_ambient
-            })),
-        }
-        let sign = if back { -1.0 } else { 1.0 };
-        let ctx = EvalCtx {
-            mat,
-            tracked,
-            colors,
-            normals,
-            points,
-            views,
-            sign,
-        };
-        for light in &self.lights {
-            match light.shape {
-                Shape::Directional {
-                    vp,
-                    spot,
-                    half: Some(h),
-                } => ctx.eval_light(light, acc_primary, acc_secondary, |_| (vp, spot), |_, _| h),
-                Shape::Directional {
-                    vp,
-                    spot,
-                    half: None,
-                } => ctx.eval_light(
-                    light,
-                    acc_primary,
-                    acc_secondary,
-                    |_| (vp, spot),
-                    |i, vp| normalize_or_zero(vp + ctx.views[i]),
-                ),
-                Shape::Positional { p, atten, spot } => {
-                    let geom = |i: usize| {
-                        let (vp, dist) = to_light(p - ctx.points[i]);
-                        let att = match atten {
-                            Some(k) => attenuation(k, dist),
-                            None => 1.0,
-                        };
-                        let s = match spot {
-                            Some(s) => spot_factor(vp, s.dir, s.cos_cut, s.exponent),
-                            None => 1.0,
-                        };
-                        (vp, att * s)
+            Some(mode) => {
+                for i in 0..LANES {
+                    let m = match colors.get(i) {
+                        Some(col) => {
+                            let mut m = *mat;
+                            m.apply_color(mode, *col);
+                            b.alpha.0[i] = match mode {
+                                ColorMaterialMode::Diffuse
+                                | ColorMaterialMode::AmbientAndDiffuse => col.w,
+                                _ => mat.diffuse.w,
+                            };
+                            let base = m.emission + m.ambient * cl.model_ambient;
+                            for c in 0..4 {
+                                b.primary[c].0[i] = base[c];
+                            }
+                            m
+                        }
+                        None => Material {
+                            ambient: Vec4::ZERO,
+                            diffuse: Vec4::ZERO,
+                            specular: Vec4::ZERO,
+                            emission: Vec4::ZERO,
+                            shininess: 0.0,
+                        },
                     };
-                    if self.local_viewer {
-                        ctx.eval_light(light, acc_primary, acc_secondary, geom, |i, vp| {
-                            normalize_or_zero(vp + ctx.views[i])
-                        })
-                    } else {
-                        ctx.eval_light(light, acc_primary, acc_secondary, geom, |_, vp| {
-                            normalize_or_zero(vp + Vec3::Z)
-                        })
+                    for c in 0..4 {
+                        b.ma[c].0[i] = m.ambient[c];
+                        b.md[c].0[i] = m.diffuse[c];
+                        b.ms[c].0[i] = m.specular[c];
                     }
                 }
             }
         }
-        for i in 0..n {
-            let alpha = match tracked {
-                Some(ColorMaterialMode::Diffuse | ColorMaterialMode::AmbientAndDiffuse) => {
-                    colors[i].w
-                }
-                _ => mat.diffuse.w,
-            };
-            out[i] = finish(
-                acc_primary[i],
-                acc_secondary[i],
-                alpha,
-                self.separate_specular,
-            );
-        }
     }
-}
 
-struct EvalCtx<'a> {
-    mat: &'a Material,
-    tracked: Option<ColorMaterialMode>,
-    colors: &'a [Vec4],
-    normals: &'a [Vec3],
-    points: &'a [Vec3],
-    views: &'a [Vec3],
-    sign: f32,
-}
-
-impl EvalCtx<'_> {
-    /// One light over all vertices. `geom(i)` gives the unit vector to the light
-    /// and the attenuation-times-spot factor; `half(i, vp)` the unit half vector.
+    /// Adds one light's terms to every lane: the operations of
+    /// `general::light_vertex` for that light, minus those the state makes exact
+    /// identities.
     #[inline(always)]
-    fn eval_light(
-        &self,
+    /// `constant` holds the material-times-light ambient, diffuse and specular
+    /// products when they are the same for every vertex (no colour material).
+    fn light(
+        &mut self,
         light: &CompiledLight,
-        acc_primary: &mut [Vec4],
-        acc_secondary: &mut [Vec4],
-        geom: impl Fn(usize) -> (Vec3, f32),
-        half: impl Fn(usize, Vec3) -> Vec3,
+        constant: Option<[Vec4; 3]>,
+        local_viewer: bool,
+        shininess: f32,
     ) {
-        let constant = self.tracked.is_none().then(|| {
-            (
-                self.mat.ambient * light.ambient,
-                self.mat.diffuse * light.diffuse,
-                self.mat.specular * light.specular,
-            )
-        });
-        for i in 0..acc_primary.len() {
-            let (ambient, diffuse, specular) = match constant {
-                Some(p) => p,
-                None => {
-                    let mut m = *self.mat;
-                    if let Some(mode) = self.tracked {
-                        m.apply_color(mode, self.colors[i]);
-                    }
-                    (
-                        m.ambient * light.ambient,
-                        m.diffuse * light.diffuse,
-                        m.specular * light.specular,
-                    )
-                }
-            };
-            let normal = self.normals[i] * self.sign;
-            let (vp, factor) = geom(i);
-            let ndotl = normal.dot(vp).max(0.0);
-            acc_primary[i] += (ambient + diffuse * ndotl) * factor;
-            if ndotl > 0.0 {
-                let ndoth = normal.dot(half(i, vp)).max(0.0);
-                acc_secondary[i] += specular * (spec_power(ndoth, self.mat_shininess(i)) * factor);
+        let (vp, factor, half) = match light.shape {
+            Shape::Directional { vp, spot, half } => {
+                let vp = V3::splat(vp);
+                let half = match half {
+                    Some(h) => V3::splat(h),
+                    None => (vp + self.v).normalize_or_zero(),
+                };
+                (vp, F8::splat(spot), half)
             }
+            Shape::Positional { p, atten, spot } => {
+                // to_light: unit vector and distance to the light.
+                let d = V3::splat(p) - self.p;
+                let len2 = d.dot(d);
+                let dist = len2.sqrt();
+                let ok = len2.positive_finite();
+                let vp = d.scale(F8::ONE / dist).masked(ok);
+                let mut factor = F8::ONE;
+                if let Some(k) = atten {
+                    // attenuation(k, dist), its coefficient tests hoisted.
+                    let mut denom = F8::splat(k[0]);
+                    if k[1] != 0.0 {
+                        denom += F8::splat(k[1]) * dist;
+                    }
+                    if k[2] != 0.0 {
+                        denom += F8::splat(k[2]) * (dist * dist);
+                    }
+                    let a = F8::ONE / denom;
+                    factor = F8::select(a.is_nan(), F8::ZERO, a.min(F8::splat(f32::MAX)));
+                }
+                if let Some(s) = spot {
+                    // spot_factor: zero outside (and on) the cone.
+                    let c = (-vp).dot(V3::splat(s.dir));
+                    let inside = c.gt(F8::splat(s.cos_cut));
+                    let sf = F8::select(inside, c.map(|c| c.powf(s.exponent)), F8::ZERO);
+                    factor = factor * sf;
+                }
+                let h = if local_viewer {
+                    vp + self.v
+                } else {
+                    // vp + (0, 0, 1), literally (x + 0 turns -0 into +0).
+                    vp + V3::splat(Vec3::Z)
+                };
+                (vp, factor, h.normalize_or_zero())
+            }
+        };
+        let ndotl = self.n.dot(vp).max(F8::ZERO);
+        // Red, green and blue only: `finish` replaces both alphas (with the
+        // diffuse alpha and with 0), so the alpha sums are never used.
+        for c in 0..3 {
+            let (ambient, diffuse) = match constant {
+                Some(k) => (F8::splat(k[0][c]), F8::splat(k[1][c])),
+                None => (
+                    self.ma[c] * F8::splat(light.ambient[c]),
+                    self.md[c] * F8::splat(light.diffuse[c]),
+                ),
+            };
+            self.primary[c] += (ambient + diffuse * ndotl) * factor;
+        }
+        let ndoth = self.n.dot(half).max(F8::ZERO);
+        let power = spec_power_lanes(ndoth, shininess) * factor;
+        // Only where n . VP > 0 (the f_i of equation 2.5).
+        let lit = ndotl.gt(F8::ZERO);
+        for c in 0..3 {
+            let specular = match constant {
+                Some(k) => F8::splat(k[2][c]),
+                None => self.ms[c] * F8::splat(light.specular[c]),
+            };
+            let sum = self.secondary[c] + specular * power;
+            self.secondary[c] = F8::select(lit, sum, self.secondary[c]);
         }
     }
 
+    /// `general::finish` lane by lane, then stored to `out` (its length at most `LANES`).
     #[inline(always)]
-    fn mat_shininess(&self, _i: usize) -> f32 {
-        self.mat.shininess
+    fn store(&self, separate: bool, out: &mut [LitColor]) {
+        let (mut p, mut s) = (self.primary, self.secondary);
+        if !separate {
+            for c in 0..3 {
+                p[c] += s[c];
+                s[c] = F8::ZERO;
+            }
+        }
+        p[3] = self.alpha;
+        s[3] = F8::ZERO;
+        for c in 0..4 {
+            p[c] = p[c].max(F8::ZERO).min(F8::ONE);
+            s[c] = s[c].max(F8::ZERO).min(F8::ONE);
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            o.primary = Vec4::new(p[0].0[i], p[1].0[i], p[2].0[i], p[3].0[i]);
+            o.secondary = Vec4::new(s[0].0[i], s[1].0[i], s[2].0[i], s[3].0[i]);
+        }
     }
 }
+
+#[cfg(test)]
+#[path = "compiled_tests.rs"]
+mod tests;

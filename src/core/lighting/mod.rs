@@ -17,7 +17,11 @@
 //! `tests` checks that on randomized states.
 //!
 //! Where the spec leaves room the behaviour follows Mesa 22.3 (see each function).
+//!
+//! A third, opt-in implementation, [`approx`], trades exactness for speed (power
+//! tables, fast reciprocal square root) within an error bound its module states.
 
+pub mod approx;
 pub mod compiled;
 pub mod general;
 

@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::core::context::PixelStore;
+use crate::core::rasterpos::visible_span;
 use crate::core::GlError;
 use crate::ffi::current::outside;
 
@@ -103,6 +104,61 @@ fn put(dst: &mut [u8], ty: GLenum, f: f64) {
     }
 }
 
+/// Where `glReadPixels` puts each pixel in the client buffer (section 4.3.2 with
+/// the pack state of table 4.5): the first pixel's offset, the stride between
+/// rows, the bytes per pixel and the extent of the whole image, all in bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct PackLayout {
+    pub start: usize,
+    pub row_bytes: usize,
+    pub group: usize,
+    pub total: usize,
+}
+
+impl PackLayout {
+    /// `ncomp` components of `size` bytes per pixel. `None` when the extent does
+    /// not fit the address space (no client buffer can hold it) instead of
+    /// overflowing, or when `width` or `height` is not positive.
+    pub fn new(
+        p: &PixelStore,
+        width: i32,
+        height: i32,
+        ncomp: usize,
+        size: usize,
+    ) -> Option<PackLayout> {
+        let group = ncomp.checked_mul(size)?;
+        let row_pixels = if p.row_length > 0 {
+            p.row_length
+        } else {
+            width
+        };
+        let row = usize::try_from(row_pixels).ok()?.checked_mul(group)?;
+        let align = usize::try_from(p.alignment).ok()?.max(1);
+        // Components as large as the alignment keep every row aligned (4.3.2).
+        let row_bytes = if size >= align {
+            row
+        } else {
+            row.checked_next_multiple_of(align)?
+        };
+        let start = usize::try_from(p.skip_rows)
+            .ok()?
+            .checked_mul(row_bytes)?
+            .checked_add(usize::try_from(p.skip_pixels).ok()?.checked_mul(group)?)?;
+        let last_row = usize::try_from(height).ok()?.checked_sub(1)?;
+        let width = usize::try_from(width).ok().filter(|w| *w > 0)?;
+        let total = start
+            .checked_add(last_row.checked_mul(row_bytes)?)?
+            .checked_add(width.checked_mul(group)?)?;
+        // A slice may not be longer than isize::MAX bytes.
+        (total <= isize::MAX as usize).then_some(PackLayout {
+            start,
+            row_bytes,
+            group,
+            total,
+        })
+    }
+}
+
 /// `glReadPixels`.
 ///
 /// # Safety
@@ -132,33 +188,21 @@ pub unsafe extern "C" fn glReadPixels(
         if width == 0 || height == 0 {
             return Ok(());
         }
-        let p = c.pack;
-        let row_pixels = if p.row_length > 0 {
-            p.row_length
-        } else {
-            width
-        } as usize;
-        let group = ncomp * size;
-        let align = p.alignment as usize;
-        let row_bytes = if size >= align {
-            row_pixels * group
-        } else {
-            (row_pixels * group).div_ceil(align) * align
-        };
-        let start = p.skip_rows as usize * row_bytes + p.skip_pixels as usize * group;
-        let total = start + (height as usize - 1) * row_bytes + width as usize * group;
+        let layout =
+            PackLayout::new(&c.pack, width, height, ncomp, size).ok_or(GlError::InvalidValue)?;
+        let (start, row_bytes, group) = (layout.start, layout.row_bytes, layout.group);
         // SAFETY: the caller's buffer holds the image described by the pack state
-        // (GL's contract for glReadPixels); `total` is exactly that extent.
-        let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, total) };
+        // (GL's contract for glReadPixels); `layout.total` is exactly that extent.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, layout.total) };
         let fb = &c.fb;
         let dmax = fb.depth_max() as f64;
-        for j in 0..height as usize {
-            let fy = y + j as i32;
-            for i in 0..width as usize {
-                let fx = x + i as i32;
-                if fx < 0 || fy < 0 || fx >= fb.width || fy >= fb.height {
-                    continue;
-                }
+        // Only the pixels inside the framebuffer, found without x + i or y + j
+        // overflowing near i32::MAX.
+        let cols = visible_span(x, width as usize, 0, fb.width);
+        for j in visible_span(y, height as usize, 0, fb.height) {
+            let fy = (y as i64 + j as i64) as i32;
+            for i in cols.clone() {
+                let fx = (x as i64 + i as i64) as i32;
                 let at = start + j * row_bytes + i * group;
                 let dst = &mut out[at..at + group];
                 let idx = (fy * fb.width + fx) as usize;
@@ -207,5 +251,48 @@ fn write_generic(dst: &mut [u8], format: GLenum, ty: GLenum, px: [u8; 4]) {
     let size = dst.len() / vals.len();
     for (k, v) in vals.iter().enumerate() {
         put(&mut dst[k * size..(k + 1) * size], ty, *v);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn store(row_length: i32, skip_rows: i32, skip_pixels: i32, alignment: i32) -> PixelStore {
+        PixelStore {
+            row_length,
+            skip_rows,
+            skip_pixels,
+            alignment,
+            ..PixelStore::default()
+        }
+    }
+
+    #[test]
+    fn pack_layout_follows_the_pack_state() {
+        let l = PackLayout::new(&store(0, 0, 0, 4), 3, 2, 3, 1).unwrap();
+        // RGB bytes: 9-byte rows padded to 12.
+        assert_eq!((l.start, l.row_bytes, l.group, l.total), (0, 12, 3, 21));
+        let l = PackLayout::new(&store(5, 2, 1, 1), 3, 2, 4, 1).unwrap();
+        assert_eq!((l.start, l.row_bytes, l.total), (44, 20, 44 + 20 + 12));
+        // Float components are as large as an alignment of 4: no padding.
+        let l = PackLayout::new(&store(0, 0, 0, 4), 3, 1, 1, 4).unwrap();
+        assert_eq!(l.row_bytes, 12);
+    }
+
+    #[test]
+    fn pack_layout_refuses_extents_beyond_the_address_space() {
+        let max = i32::MAX;
+        // Each of these overflows usize (or isize) arithmetic somewhere.
+        assert_eq!(PackLayout::new(&store(0, 0, 0, 4), max, max, 4, 4), None);
+        assert_eq!(PackLayout::new(&store(max, max, 0, 8), 1, 1, 4, 1), None);
+        assert_eq!(
+            PackLayout::new(&store(max, max, max, 8), 1, max, 4, 4),
+            None
+        );
+        assert_eq!(PackLayout::new(&store(0, 0, 0, 4), 0, 4, 4, 1), None);
+        // Large but representable: fine.
+        let l = PackLayout::new(&store(0, 0, 0, 4), max, 1, 4, 1).unwrap();
+        assert_eq!(l.total, max as usize * 4);
     }
 }

@@ -7,7 +7,7 @@
 use super::*;
 use crate::core::types::Primitive;
 use crate::core::GlError;
-use crate::ffi::current::{outside, with_ctx};
+use crate::ffi::current::{outside, with_ctx, with_ctx_fast};
 use glam::{Vec3, Vec4};
 
 #[no_mangle]
@@ -22,36 +22,60 @@ pub extern "C" fn glEnd() {
     with_ctx("glEnd", |c| c.end())
 }
 
-#[inline]
+#[inline(always)]
 fn vertex(x: f32, y: f32, z: f32, w: f32) {
-    with_ctx("glVertex", |c| {
-        c.vertex(Vec4::new(x, y, z, w));
-        Ok(())
-    })
+    let v = Vec4::new(x, y, z, w);
+    with_ctx_fast(
+        "glVertex",
+        #[inline(always)]
+        |c| c.vertex_fast(v),
+        |c| {
+            c.vertex(v);
+            Ok(())
+        },
+    )
 }
 
-#[inline]
+#[inline(always)]
 fn normal(x: f32, y: f32, z: f32) {
-    with_ctx("glNormal", |c| {
-        c.normal_command(Vec3::new(x, y, z));
-        Ok(())
-    })
+    let v = Vec3::new(x, y, z);
+    with_ctx_fast(
+        "glNormal",
+        #[inline(always)]
+        |c| c.normal_fast(v),
+        |c| {
+            c.normal_command(v);
+            Ok(())
+        },
+    )
 }
 
-#[inline]
+#[inline(always)]
 fn color(r: f32, g: f32, b: f32, a: f32) {
-    with_ctx("glColor", |c| {
-        c.color_command(Vec4::new(r, g, b, a));
-        Ok(())
-    })
+    let v = Vec4::new(r, g, b, a);
+    with_ctx_fast(
+        "glColor",
+        #[inline(always)]
+        |c| c.color_fast(v),
+        |c| {
+            c.color_command(v);
+            Ok(())
+        },
+    )
 }
 
-#[inline]
+#[inline(always)]
 fn texcoord(s: f32, t: f32, r: f32, q: f32) {
-    with_ctx("glTexCoord", |c| {
-        c.texcoord_command(Vec4::new(s, t, r, q));
-        Ok(())
-    })
+    let v = Vec4::new(s, t, r, q);
+    with_ctx_fast(
+        "glTexCoord",
+        #[inline(always)]
+        |c| c.texcoord_fast(v),
+        |c| {
+            c.texcoord_command(v);
+            Ok(())
+        },
+    )
 }
 
 /// Reads `N` components from `v`, or raises `GL_INVALID_VALUE` for a null pointer.

@@ -1,0 +1,330 @@
+//! Eight `f32` lanes for the block lighting kernel: every operation is the
+//! scalar IEEE operation applied lane by lane (add, multiply, divide, square
+//! root, `f32::max`/`f32::min`), written as fixed-length loops over arrays that
+//! the compiler turns into SIMD instructions (two SSE or one AVX register).
+//! Lane results are therefore bit-identical to the scalar code they mirror;
+//! conditionals become masks and [`F8::select`] instead of branches.
+
+// Indexed loops over the lanes are the shape the vectorizer is known to handle.
+#![allow(clippy::needless_range_loop)]
+
+use std::ops::{Add, AddAssign, BitAnd, Div, Mul, Neg, Sub};
+
+/// Lanes per block.
+pub const LANES: usize = 8;
+
+/// Eight `f32` lanes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(32))]
+pub struct F8(pub [f32; LANES]);
+
+/// Eight lane masks: all bits set where a comparison held.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(C, align(32))]
+pub struct M8(pub [u32; LANES]);
+
+impl F8 {
+    pub const ZERO: F8 = F8([0.0; LANES]);
+    pub const ONE: F8 = F8([1.0; LANES]);
+
+    #[inline(always)]
+    pub fn splat(x: f32) -> F8 {
+        F8([x; LANES])
+    }
+
+    /// `f` on every lane (for scalar library calls such as `powf`).
+    #[inline(always)]
+    pub fn map(self, f: impl Fn(f32) -> f32) -> F8 {
+        let mut r = [0.0; LANES];
+        for (d, s) in r.iter_mut().zip(self.0) {
+            *d = f(s);
+        }
+        F8(r)
+    }
+
+    #[inline(always)]
+    fn zip(self, o: F8, f: impl Fn(f32, f32) -> f32) -> F8 {
+        let mut r = [0.0; LANES];
+        for i in 0..LANES {
+            r[i] = f(self.0[i], o.0[i]);
+        }
+        F8(r)
+    }
+
+    #[inline(always)]
+    fn test(self, o: F8, f: impl Fn(f32, f32) -> bool) -> M8 {
+        let mut r = [0u32; LANES];
+        for i in 0..LANES {
+            r[i] = (f(self.0[i], o.0[i]) as u32).wrapping_neg();
+        }
+        M8(r)
+    }
+
+    #[inline(always)]
+    pub fn sqrt(self) -> F8 {
+        self.map(f32::sqrt)
+    }
+
+    /// `f32::max` lane by lane (a NaN lane takes the other operand).
+    #[inline(always)]
+    pub fn max(self, o: F8) -> F8 {
+        self.zip(o, f32::max)
+    }
+
+    /// `f32::min` lane by lane.
+    #[inline(always)]
+    pub fn min(self, o: F8) -> F8 {
+        self.zip(o, f32::min)
+    }
+
+    #[inline(always)]
+    pub fn gt(self, o: F8) -> M8 {
+        self.test(o, |a, b| a > b)
+    }
+
+    #[inline(always)]
+    pub fn is_nan(self) -> M8 {
+        self.test(self, |a, b| a != b)
+    }
+
+    /// `x > 0 && x.is_finite()` lane by lane, as one integer comparison: the
+    /// positive finite non-zero values are exactly the bit patterns
+    /// `1..=0x7F7F_FFFF` (written so because the compiler scalarizes the
+    /// two-comparison form into a floating-point class test).
+    #[inline(always)]
+    pub fn positive_finite(self) -> M8 {
+        let mut r = [0u32; LANES];
+        for i in 0..LANES {
+            r[i] = ((self.0[i].to_bits().wrapping_sub(1) < 0x7F7F_FFFF) as u32).wrapping_neg();
+        }
+        M8(r)
+    }
+
+    /// `if m { a } else { b }` lane by lane, as a bitwise blend.
+    #[inline(always)]
+    pub fn select(m: M8, a: F8, b: F8) -> F8 {
+        let mut r = [0.0; LANES];
+        for i in 0..LANES {
+            r[i] = f32::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i]));
+        }
+        F8(r)
+    }
+}
+
+impl BitAnd for M8 {
+    type Output = M8;
+    #[inline(always)]
+    fn bitand(self, o: M8) -> M8 {
+        let mut r = [0u32; LANES];
+        for i in 0..LANES {
+            r[i] = self.0[i] & o.0[i];
+        }
+        M8(r)
+    }
+}
+
+macro_rules! lane_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for F8 {
+            type Output = F8;
+            #[inline(always)]
+            fn $f(self, o: F8) -> F8 {
+                self.zip(o, |a, b| a $op b)
+            }
+        }
+    };
+}
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
+
+impl AddAssign for F8 {
+    #[inline(always)]
+    fn add_assign(&mut self, o: F8) {
+        *self = *self + o;
+    }
+}
+
+impl Neg for F8 {
+    type Output = F8;
+    #[inline(always)]
+    fn neg(self) -> F8 {
+        self.map(|a| -a)
+    }
+}
+
+/// A 3-vector per lane, with `glam::Vec3`'s operation order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct V3 {
+    pub x: F8,
+    pub y: F8,
+    pub z: F8,
+}
+
+impl V3 {
+    pub const ZERO: V3 = V3 {
+        x: F8::ZERO,
+        y: F8::ZERO,
+        z: F8::ZERO,
+    };
+
+    #[inline(always)]
+    pub fn splat(v: glam::Vec3) -> V3 {
+        V3 {
+            x: F8::splat(v.x),
+            y: F8::splat(v.y),
+            z: F8::splat(v.z),
+        }
+    }
+
+    /// `x * x' + y * y' + z * z'`, left to right (as `Vec3::dot`).
+    #[inline(always)]
+    pub fn dot(self, o: V3) -> F8 {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    #[inline(always)]
+    pub fn scale(self, s: F8) -> V3 {
+        V3 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+
+    /// `normalize_or_zero` lane by lane: `v * (1 / sqrt(v . v))`, or zero where
+    /// `v . v` is not positive and finite.
+    #[inline(always)]
+    pub fn normalize_or_zero(self) -> V3 {
+        let len2 = self.dot(self);
+        let ok = len2.positive_finite();
+        self.scale(F8::ONE / len2.sqrt()).masked(ok)
+    }
+
+    /// The vector where `m` holds, zero elsewhere.
+    #[inline(always)]
+    pub fn masked(self, m: M8) -> V3 {
+        V3 {
+            x: F8::select(m, self.x, F8::ZERO),
+            y: F8::select(m, self.y, F8::ZERO),
+            z: F8::select(m, self.z, F8::ZERO),
+        }
+    }
+}
+
+impl Add for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn add(self, o: V3) -> V3 {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+}
+
+impl Sub for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn sub(self, o: V3) -> V3 {
+        V3 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+}
+
+impl Neg for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn neg(self) -> V3 {
+        V3 {
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ODD: [f32; LANES] = [
+        0.0,
+        -0.0,
+        1.5,
+        -2.25,
+        f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        1e-40,
+    ];
+
+    #[test]
+    fn lane_operations_are_the_scalar_ones_bit_for_bit() {
+        let a = F8(ODD);
+        let mut rot = ODD;
+        rot.rotate_left(3);
+        let b = F8(rot);
+        let same = |v: F8, f: &dyn Fn(f32, f32) -> f32| {
+            for i in 0..LANES {
+                let want = f(a.0[i], b.0[i]);
+                assert!(
+                    v.0[i].to_bits() == want.to_bits() || (v.0[i].is_nan() && want.is_nan()),
+                    "lane {i}: {} vs {}",
+                    v.0[i],
+                    want
+                );
+            }
+        };
+        same(a + b, &|x, y| x + y);
+        same(a - b, &|x, y| x - y);
+        same(a * b, &|x, y| x * y);
+        same(a / b, &|x, y| x / y);
+        same(a.max(b), &|x, y| x.max(y));
+        same(a.min(b), &|x, y| x.min(y));
+        same(a.sqrt(), &|x, _| x.sqrt());
+        same(-a, &|x, _| -x);
+        same(F8::select(a.gt(b), a, b), &|x, y| if x > y { x } else { y });
+        same(F8::select(a.is_nan(), b, a), &|x, y| {
+            if x.is_nan() {
+                y
+            } else {
+                x
+            }
+        });
+    }
+
+    #[test]
+    fn normalize_matches_the_scalar_helper() {
+        let vs = [
+            glam::Vec3::new(3.0, 4.0, 0.0),
+            glam::Vec3::ZERO,
+            glam::Vec3::new(f32::NAN, 1.0, 0.0),
+            glam::Vec3::new(f32::INFINITY, 0.0, 0.0),
+            glam::Vec3::new(1e30, 1e30, 1e30),
+            glam::Vec3::new(1e-30, 0.0, 0.0),
+            glam::Vec3::new(-0.3, 0.2, 0.9),
+            glam::Vec3::new(0.0, -0.0, -5.0),
+        ];
+        let mut v = V3::ZERO;
+        for (i, s) in vs.iter().enumerate() {
+            v.x.0[i] = s.x;
+            v.y.0[i] = s.y;
+            v.z.0[i] = s.z;
+        }
+        let n = v.normalize_or_zero();
+        for (i, s) in vs.iter().enumerate() {
+            let want = crate::core::lighting::normalize_or_zero(*s);
+            let got = glam::Vec3::new(n.x.0[i], n.y.0[i], n.z.0[i]);
+            assert_eq!(
+                got.to_array().map(f32::to_bits),
+                want.to_array().map(f32::to_bits)
+            );
+        }
+    }
+}

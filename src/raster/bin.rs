@@ -1,0 +1,348 @@
+//! Filled triangles of one batch, binned into horizontal screen bands and
+//! rasterized on the worker pool ([`super::pool`]).
+//!
+//! A batch's triangles are recorded (vertices after the viewport transform, shading
+//! and per-fragment lighting inputs) instead of drawn at once, each with its pixel
+//! bounds. [`TriangleBin::flush`] then lists, for every band of [`BAND_ROWS`] rows,
+//! the triangles whose bounds reach into it, and the workers take bands: each
+//! draws its band's triangles in primitive order through the same triangle code,
+//! clipped to the band. Rasterization rules and every attribute are computed from
+//! absolute pixel positions, never from the clip rectangle, and each pixel belongs
+//! to exactly one band, so the framebuffer ends up byte-identical to drawing the
+//! triangles one after another on one thread, whatever the thread count.
+//!
+//! Batches with little to fill (fewer than [`PARALLEL_MIN_PIXELS`] pixels in the
+//! triangles' bounds) are drawn on the calling thread. Lines and points are always
+//! drawn on the calling thread; whoever draws them flushes the bin first so that
+//! primitive order is kept. The record storage is kept per thread and reused, so a
+//! batch allocates nothing per triangle once the storage has grown.
+
+use super::fragment::FragmentOps;
+use super::framebuffer::{Framebuffer, PixelTarget};
+use super::shade::{FragmentLighting, LitVertex};
+use super::triangle::{draw_lit_triangle, pixel_bounds};
+use super::{pool, Rect, Shading, TexStage, WinVertex};
+use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
+use rayon::prelude::*;
+use std::cell::RefCell;
+
+/// Rows per screen band.
+pub const BAND_ROWS: i32 = 16;
+/// Batches whose triangles' bounds (clipped) add up to fewer pixels are drawn on
+/// the calling thread.
+pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
+
+/// One recorded triangle.
+#[derive(Clone, Copy, Debug)]
+struct Tri {
+    v: [WinVertex; 3],
+    shading: Shading,
+    /// Index into [`Storage::lits`], or `u32::MAX` without per-fragment lighting.
+    lit: u32,
+    /// Pixel bounds, clipped.
+    bounds: Rect,
+}
+
+/// Per-fragment lighting inputs of a recorded triangle.
+#[derive(Clone, Copy, Debug)]
+struct LitTri {
+    verts: [LitVertex; 3],
+    materials: Materials,
+    back: bool,
+}
+
+/// Reusable record storage.
+#[derive(Default)]
+struct Storage {
+    tris: Vec<Tri>,
+    lits: Vec<LitTri>,
+    /// Triangle indices per band.
+    bands: Vec<Vec<u32>>,
+}
+
+thread_local! {
+    static STORAGE: RefCell<Storage> = RefCell::new(Storage::default());
+}
+
+/// The lighting state shared by a batch's per-fragment lit triangles.
+#[derive(Clone, Copy)]
+struct BatchLighting<'a> {
+    lights: &'a [Light],
+    model: &'a LightModel,
+    color_material: ColorMaterial,
+}
+
+/// The filled triangles of one batch, drawn with one set of fragment operations,
+/// one clip rectangle and one texture stage.
+pub struct TriangleBin<'a> {
+    ops: FragmentOps,
+    clip: Rect,
+    tex: Option<&'a TexStage<'a>>,
+    lighting: Option<BatchLighting<'a>>,
+    store: Storage,
+    /// Sum of the recorded triangles' clipped bounds, in pixels.
+    pixels: u64,
+}
+
+impl<'a> TriangleBin<'a> {
+    pub fn new(ops: FragmentOps, clip: Rect, tex: Option<&'a TexStage<'a>>) -> Self {
+        let mut store = STORAGE.with(|s| std::mem::take(&mut *s.borrow_mut()));
+        store.tris.clear();
+        store.lits.clear();
+        TriangleBin {
+            ops,
+            clip,
+            tex,
+            lighting: None,
+            store,
+            pixels: 0,
+        }
+    }
+
+    /// Records a triangle, as [`draw_lit_triangle`] takes it. All per-fragment lit
+    /// triangles of a bin share the lights, light model and colour material of the
+    /// first (they are a batch's); each keeps its own materials and facing.
+    pub fn push(
+        &mut self,
+        v: [&WinVertex; 3],
+        shading: Shading,
+        lit: Option<(&FragmentLighting<'a>, [&LitVertex; 3])>,
+    ) {
+        let Some(b) = pixel_bounds(v) else {
+            return;
+        };
+        let bounds = b.intersect(&self.clip);
+        if bounds.is_empty() {
+            return;
+        }
+        let lit = match lit {
+            Some((fl, lv)) => {
+                self.lighting.get_or_insert(BatchLighting {
+                    lights: fl.lights,
+                    model: fl.model,
+                    color_material: fl.color_material,
+                });
+                self.store.lits.push(LitTri {
+                    verts: lv.map(|l| *l),
+                    materials: *fl.materials,
+                    back: fl.back,
+                });
+                (self.store.lits.len() - 1) as u32
+            }
+            None => u32::MAX,
+        };
+        self.pixels += (bounds.x1 - bounds.x0) as u64 * (bounds.y1 - bounds.y0) as u64;
+        self.store.tris.push(Tri {
+            v: v.map(|w| *w),
+            shading,
+            lit,
+            bounds,
+        });
+    }
+
+    /// Draws one recorded triangle into `fb`.
+    fn draw<T: PixelTarget>(&self, fb: &mut T, t: &Tri) {
+        let v = [&t.v[0], &t.v[1], &t.v[2]];
+        match (self.store.lits.get(t.lit as usize), &self.lighting) {
+            (Some(l), Some(bl)) => {
+                let fl = FragmentLighting {
+                    lights: bl.lights,
+                    model: bl.model,
+                    materials: &l.materials,
+                    color_material: bl.color_material,
+                    back: l.back,
+                };
+                let lv = [&l.verts[0], &l.verts[1], &l.verts[2]];
+                draw_lit_triangle(
+                    fb,
+                    &self.ops,
+                    self.clip,
+                    v,
+                    t.shading,
+                    self.tex,
+                    Some((&fl, lv)),
+                );
+            }
+            _ => draw_lit_triangle(fb, &self.ops, self.clip, v, t.shading, self.tex, None),
+        }
+    }
+
+    /// Draws everything recorded into `fb` and empties the bin; returns whether
+    /// the worker pool drew it.
+    pub fn flush(&mut self, fb: &mut Framebuffer) -> bool {
+        if self.store.tris.is_empty() {
+            return false;
+        }
+        let threads = pool::thread_count();
+        let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
+        let pool = (threads > 1 && self.pixels >= PARALLEL_MIN_PIXELS && nbands > 1)
+            .then(|| pool::pool(threads))
+            .flatten();
+        let parallel = pool.is_some();
+        match pool {
+            None => {
+                for t in &self.store.tris {
+                    self.draw(fb, t);
+                }
+            }
+            Some(pool) => {
+                let mut lists = std::mem::take(&mut self.store.bands);
+                lists.resize_with(lists.len().max(nbands), Vec::new);
+                for l in &mut lists {
+                    l.clear();
+                }
+                let fb_bounds = fb.bounds();
+                for (i, t) in self.store.tris.iter().enumerate() {
+                    let r = t.bounds.intersect(&fb_bounds);
+                    if r.is_empty() {
+                        continue;
+                    }
+                    let (b0, b1) = (
+                        (r.y0 / BAND_ROWS) as usize,
+                        ((r.y1 - 1) / BAND_ROWS) as usize,
+                    );
+                    for l in &mut lists[b0..=b1] {
+                        l.push(i as u32);
+                    }
+                }
+                let mut bands = fb.bands(BAND_ROWS);
+                let this = &*self;
+                pool.install(|| {
+                    bands
+                        .par_iter_mut()
+                        .zip(lists.par_iter())
+                        .with_max_len(1)
+                        .for_each(|(band, list)| {
+                            for &i in list {
+                                this.draw(band, &this.store.tris[i as usize]);
+                            }
+                        })
+                });
+                self.store.bands = lists;
+            }
+        }
+        self.store.tris.clear();
+        self.store.lits.clear();
+        self.pixels = 0;
+        parallel
+    }
+}
+
+impl Drop for TriangleBin<'_> {
+    /// Hands the storage back for the next batch (whatever was not flushed is dropped).
+    fn drop(&mut self) {
+        let store = std::mem::take(&mut self.store);
+        // During thread teardown the storage may already be gone; then it is freed.
+        let _ = STORAGE.try_with(|s| *s.borrow_mut() = store);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::types::CompareFunc;
+    use glam::Vec4;
+
+    /// A deterministic pseudo-random stream in [0, 1).
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f32 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 40) as f32 / (1u64 << 24) as f32
+        }
+    }
+
+    fn triangles(n: usize, w: f32, h: f32, size: f32) -> Vec<[WinVertex; 3]> {
+        let mut r = Lcg(7);
+        (0..n)
+            .map(|_| {
+                let (cx, cy) = (r.next() * w, r.next() * h);
+                [0; 3].map(|_| WinVertex {
+                    x: cx + (r.next() - 0.5) * size,
+                    y: cy + (r.next() - 0.5) * size,
+                    z: r.next(),
+                    inv_w: 0.5 + r.next(),
+                    color: Vec4::new(r.next(), r.next(), r.next(), 1.0),
+                    spec: Vec4::ZERO,
+                    fog: 0.0,
+                    tex: Vec4::ZERO,
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn banded_drawing_equals_drawing_each_triangle_in_order() {
+        let ops = FragmentOps::simple(Some(CompareFunc::LessEqual));
+        let (w, h) = (300, 203);
+        // Big overlapping triangles, then many small ones; some reach outside the target.
+        let mut tris = triangles(40, w as f32, h as f32, 400.0);
+        tris.extend(triangles(3000, w as f32, h as f32, 6.0));
+        let clip = Rect {
+            x0: -5,
+            y0: 3,
+            x1: 290,
+            y1: 400,
+        };
+        let mut want = Framebuffer::new(w, h, 24);
+        want.clear_depth(want.bounds(), 1.0);
+        for t in &tris {
+            draw_lit_triangle(
+                &mut want,
+                &ops,
+                clip,
+                [&t[0], &t[1], &t[2]],
+                Shading::Smooth,
+                None,
+                None,
+            );
+        }
+        assert!(want.color.iter().filter(|p| p[3] != 0).count() > 40000);
+        for threads in [1, 2, 3, 7] {
+            pool::set_thread_count(Some(threads));
+            let mut fb = Framebuffer::new(w, h, 24);
+            fb.clear_depth(fb.bounds(), 1.0);
+            let mut bin = TriangleBin::new(ops, clip, None);
+            for t in &tris {
+                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+            }
+            assert_eq!(bin.flush(&mut fb), threads > 1, "{threads} threads");
+            assert!(fb.color == want.color, "colour, {threads} threads");
+            assert!(fb.depth == want.depth, "depth, {threads} threads");
+            // Empty now: a second flush draws nothing.
+            assert!(!bin.flush(&mut fb));
+        }
+        pool::set_thread_count(None);
+    }
+
+    #[test]
+    fn small_batches_and_degenerate_triangles_stay_on_the_calling_thread() {
+        pool::set_thread_count(Some(2));
+        let ops = FragmentOps::simple(None);
+        let mut fb = Framebuffer::new(64, 64, 0);
+        let mut bin = TriangleBin::new(ops, fb.bounds(), None);
+        let t = triangles(4, 64.0, 64.0, 10.0);
+        for t in &t {
+            bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+        }
+        // Zero area, NaN and infinite positions are dropped or drawn as the triangle code does.
+        let mut bad = t[0];
+        bad[1] = bad[0];
+        bin.push([&bad[0], &bad[1], &bad[2]], Shading::Smooth, None);
+        bad[1].x = f32::NAN;
+        bin.push([&bad[0], &bad[1], &bad[2]], Shading::Smooth, None);
+        bad[1].x = f32::INFINITY;
+        bin.push([&bad[0], &bad[1], &bad[2]], Shading::Smooth, None);
+        assert!(!bin.flush(&mut fb));
+        assert!(fb.color.iter().any(|p| p[3] != 0));
+        // A zero-sized framebuffer.
+        let mut empty = Framebuffer::new(0, 0, 16);
+        let mut bin = TriangleBin::new(ops, empty.bounds(), None);
+        bin.push([&t[0][0], &t[0][1], &t[0][2]], Shading::Smooth, None);
+        assert!(!bin.flush(&mut empty));
+        pool::set_thread_count(None);
+    }
+}
