@@ -413,24 +413,14 @@ impl ApproxLighting {
             model_ambient: model.ambient,
             local_viewer: model.local_viewer,
             separate_specular: model.separate_specular,
-            color_material: state
-                .color_material
-                .enabled
-                .then_some((state.color_material.face, state.color_material.mode)),
+            color_material: super::color_material_of(state),
             needs_points,
         }
     }
 
     /// The colour-material mode that applies to the front or back face, if any.
     fn tracked(&self, back: bool) -> Option<ColorMaterialMode> {
-        self.color_material.and_then(|(face, mode)| {
-            let applies = if back {
-                face.includes_back()
-            } else {
-                face.includes_front()
-            };
-            applies.then_some(mode)
-        })
+        super::tracked_mode(self.color_material, back)
     }
 
     /// Lights `eye.len()` vertices for one face with material `mat` and its

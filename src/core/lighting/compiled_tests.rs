@@ -10,29 +10,7 @@ use crate::core::lighting::LitColor;
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
 
-/// xorshift64: deterministic, no crate.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f32 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn range(&mut self, a: f32, b: f32) -> f32 {
-        a + (b - a) * self.unit()
-    }
-    fn vec3(&mut self, r: f32) -> Vec3 {
-        Vec3::new(self.range(-r, r), self.range(-r, r), self.range(-r, r))
-    }
-    fn color(&mut self) -> Vec4 {
-        Vec4::new(self.unit(), self.unit(), self.unit(), self.unit())
-    }
-    fn chance(&mut self, p: f32) -> bool {
-        self.unit() < p
-    }
-}
+use crate::core::lighting::test_rng::Rng;
 
 fn material(rng: &mut Rng) -> Material {
     Material {

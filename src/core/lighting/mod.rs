@@ -35,6 +35,36 @@ pub struct LitColor {
     pub secondary: Vec4,
 }
 
+/// Colour material as the specialized paths keep it (section 2.14.3): the face
+/// and mode when `GL_COLOR_MATERIAL` is enabled.
+pub(crate) fn color_material_of(
+    state: &crate::core::light::LightingState,
+) -> Option<(
+    crate::core::types::Face,
+    crate::core::types::ColorMaterialMode,
+)> {
+    let cm = state.color_material;
+    cm.enabled.then_some((cm.face, cm.mode))
+}
+
+/// The colour-material mode that applies to the front or (`back`) the back face.
+pub(crate) fn tracked_mode(
+    color_material: Option<(
+        crate::core::types::Face,
+        crate::core::types::ColorMaterialMode,
+    )>,
+    back: bool,
+) -> Option<crate::core::types::ColorMaterialMode> {
+    color_material.and_then(|(face, mode)| {
+        let applies = if back {
+            face.includes_back()
+        } else {
+            face.includes_front()
+        };
+        applies.then_some(mode)
+    })
+}
+
 /// `1 / (k0 + k1 d + k2 d^2)`, kept finite: all-zero constants give `f32::MAX`
 /// rather than infinity so that a black term stays black instead of NaN.
 #[inline]
@@ -135,5 +165,7 @@ pub(crate) fn clamp01(c: Vec4) -> Vec4 {
     )
 }
 
+#[cfg(test)]
+mod test_rng;
 #[cfg(test)]
 mod tests;

@@ -400,29 +400,7 @@ fn normalize_and_rescale_under_uniform_scale() {
     assert_eq!(draw(false, false), 102);
 }
 
-/// A small deterministic generator (xorshift) so the randomized test needs no crate.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn range(&mut self, a: f32, b: f32) -> f32 {
-        a + (b - a) * self.next()
-    }
-    fn vec3(&mut self, r: f32) -> Vec3 {
-        Vec3::new(self.range(-r, r), self.range(-r, r), self.range(-r, r))
-    }
-    fn color(&mut self) -> Vec4 {
-        Vec4::new(self.next(), self.next(), self.next(), self.next())
-    }
-    fn chance(&mut self, p: f32) -> bool {
-        self.next() < p
-    }
-}
+use super::test_rng::Rng;
 
 fn random_state(rng: &mut Rng) -> LightingState {
     let mut s = LightingState {
@@ -478,14 +456,14 @@ fn random_state(rng: &mut Rng) -> LightingState {
     if rng.chance(0.4) {
         s.color_material.enabled = true;
         s.color_material.face =
-            [Face::Front, Face::Back, Face::FrontAndBack][(rng.next() * 3.0) as usize % 3];
+            [Face::Front, Face::Back, Face::FrontAndBack][(rng.unit() * 3.0) as usize % 3];
         s.color_material.mode = [
             ColorMaterialMode::Emission,
             ColorMaterialMode::Ambient,
             ColorMaterialMode::Diffuse,
             ColorMaterialMode::Specular,
             ColorMaterialMode::AmbientAndDiffuse,
-        ][(rng.next() * 5.0) as usize % 5];
+        ][(rng.unit() * 5.0) as usize % 5];
     }
     s
 }
