@@ -358,6 +358,39 @@ impl TextureState {
         });
     }
 
+    /// The errors of `glTexSubImage` (section 3.8.2) for a `w` x `h` region at
+    /// (`x`, `y`) of `level` of the bound `target`: `GL_INVALID_VALUE` for a bad
+    /// level or a region outside the image, `GL_INVALID_OPERATION` for a level
+    /// that has no image.
+    pub fn check_sub_image(
+        &self,
+        target: Target,
+        level: i32,
+        x: i32,
+        y: i32,
+        w: impl Into<i64>,
+        h: impl Into<i64>,
+    ) -> GlResult {
+        if level < 0 || level as usize >= MAX_LEVELS {
+            return Err(GlError::InvalidValue);
+        }
+        let t = self
+            .bound(target)
+            .level(level as usize)
+            .ok_or(GlError::InvalidOperation)?;
+        let (w, h) = (w.into(), h.into());
+        if x < 0
+            || y < 0
+            || w < 0
+            || h < 0
+            || x as i64 + w > t.width as i64
+            || y as i64 + h > t.height as i64
+        {
+            return Err(GlError::InvalidValue);
+        }
+        Ok(())
+    }
+
     /// `glTexSubImage`: `GL_INVALID_OPERATION` if the level is not defined,
     /// `GL_INVALID_VALUE` if the rectangle is not inside it.
     pub fn tex_sub_image(
@@ -368,21 +401,14 @@ impl TextureState {
         y: i32,
         img: &ClientImage,
     ) -> GlResult {
-        if level < 0 || level as usize >= MAX_LEVELS {
-            return Err(GlError::InvalidValue);
-        }
-        let level = level as usize;
-        let obj = self.bound_mut(target);
-        let t = obj.levels[level]
-            .as_mut()
-            .ok_or(GlError::InvalidOperation)?;
-        let (w, h) = (img.width as i64, img.height as i64);
-        if x < 0 || y < 0 || x as i64 + w > t.width as i64 || y as i64 + h > t.height as i64 {
-            return Err(GlError::InvalidValue);
-        }
-        if w == 0 || h == 0 {
+        self.check_sub_image(target, level, x, y, img.width as i64, img.height as i64)?;
+        if img.width == 0 || img.height == 0 {
             return Ok(());
         }
+        let level = level as usize;
+        let t = self.bound_mut(target).levels[level]
+            .as_mut()
+            .ok_or(GlError::InvalidOperation)?;
         t.store(x as usize, y as usize, img);
         self.after_image_change(target, level);
         Ok(())

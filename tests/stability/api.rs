@@ -831,3 +831,129 @@ fn read_pixels_whose_image_exceeds_the_address_space_raises_invalid_value() {
     assert_eq!(errors(), vec![GL_INVALID_VALUE]);
     assert!(px.iter().all(|&b| b == 7), "nothing written");
 }
+
+// ---- texture images the client memory cannot hold (section 3.8.1) ----
+
+#[test]
+fn texture_uploads_never_read_past_what_the_arguments_describe() {
+    let _s = serial();
+    let t = Target::new(8, 8);
+    let px = [255u8; 4 * 4 * 4];
+    // SAFETY (all calls below): `px` holds a 4x4 RGBA8 image; the other pointers are
+    // never dereferenced when the errors are raised first, which is what is tested.
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            4,
+            4,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        );
+    }
+    assert_eq!(errors(), vec![]);
+    // A region outside the texture is an error before the client memory is read:
+    // the pointer is near the end of the address space, so a read would crash.
+    let far = (usize::MAX - 16) as *const std::ffi::c_void;
+    unsafe {
+        glTexSubImage2D(
+            GL_TEXTURE_2D,
+            0,
+            0,
+            0,
+            1 << 20,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            far,
+        )
+    };
+    assert_eq!(
+        errors(),
+        vec![GL_INVALID_VALUE],
+        "region outside the texture"
+    );
+    unsafe { glTexSubImage2D(GL_TEXTURE_2D, 0, 3, 3, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, far) };
+    assert_eq!(errors(), vec![GL_INVALID_VALUE], "region past the corner");
+    unsafe {
+        glTexSubImage2D(
+            GL_TEXTURE_2D,
+            0,
+            -1,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            far,
+        )
+    };
+    assert_eq!(errors(), vec![GL_INVALID_VALUE], "negative offset");
+    // An image whose layout runs past the end of the address space.
+    unsafe { glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, far) };
+    assert_eq!(
+        errors(),
+        vec![GL_INVALID_VALUE],
+        "image past the end of memory"
+    );
+    // Unpack state whose layout overflows: 2^31 rows of 2^31 pixels are skipped.
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, i32::MAX);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, i32::MAX);
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            GL_RGBA as i32,
+            1,
+            1,
+            0,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        );
+    }
+    assert_eq!(
+        errors(),
+        vec![GL_INVALID_VALUE],
+        "overflowing unpack layout"
+    );
+    unsafe {
+        glTexSubImage2D(
+            GL_TEXTURE_2D,
+            0,
+            0,
+            0,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        )
+    };
+    assert_eq!(
+        errors(),
+        vec![GL_INVALID_VALUE],
+        "overflowing unpack layout, sub-image"
+    );
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    // The 4x4 texture is still intact and usable.
+    unsafe {
+        glTexSubImage2D(
+            GL_TEXTURE_2D,
+            0,
+            1,
+            1,
+            2,
+            2,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_ptr().cast(),
+        )
+    };
+    assert_eq!(errors(), vec![]);
+    t.check_guards();
+}

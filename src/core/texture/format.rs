@@ -208,18 +208,21 @@ pub struct ClientLayout {
     pub len: usize,
 }
 
-/// The client memory a `width` x `height` image occupies under the unpack state `store`.
+/// The client memory a `width` x `height` image occupies under the unpack (or
+/// pack) state `store` (section 3.6.4), or `None` when it could not fit in any
+/// address space (more than `isize::MAX` bytes): huge row lengths and skips
+/// must not wrap around into a small, wrong layout.
 pub fn client_layout(
     width: usize,
     height: usize,
     format: PixelFormat,
     ty: PixelType,
     store: &PixelStore,
-) -> ClientLayout {
+) -> Option<ClientLayout> {
     let size = ty.size();
     let group = match ty {
         PixelType::Packed(_) => size,
-        _ => format.components() * size,
+        _ => format.components().checked_mul(size)?,
     };
     let row_pixels = if store.row_length > 0 {
         store.row_length as usize
@@ -227,24 +230,29 @@ pub fn client_layout(
         width
     };
     let align = store.alignment.max(1) as usize;
+    let row_bytes = row_pixels.checked_mul(group)?;
     let row_stride = if size >= align {
-        row_pixels * group
+        row_bytes
     } else {
-        (row_pixels * group).div_ceil(align) * align
+        row_bytes.div_ceil(align).checked_mul(align)?
     };
-    let start =
-        store.skip_rows.max(0) as usize * row_stride + store.skip_pixels.max(0) as usize * group;
+    let start = (store.skip_rows.max(0) as usize)
+        .checked_mul(row_stride)?
+        .checked_add((store.skip_pixels.max(0) as usize).checked_mul(group)?)?;
     let len = if width == 0 || height == 0 {
         0
     } else {
-        start + (height - 1) * row_stride + width * group
+        (height - 1)
+            .checked_mul(row_stride)?
+            .checked_add(width.checked_mul(group)?)?
+            .checked_add(start)?
     };
-    ClientLayout {
+    (len <= isize::MAX as usize).then_some(ClientLayout {
         start,
         row_stride,
         group,
         len,
-    }
+    })
 }
 
 /// RGBA client pixels after unpacking and conversion to RGB(A), bottom row first:
@@ -352,7 +360,11 @@ pub fn unpack(
     ty: PixelType,
     store: &PixelStore,
 ) -> ClientImage {
-    let l = client_layout(width, height, format, ty, store);
+    // Callers pass `src` of the layout's length, so the layout exists; an
+    // impossible one unpacks to nothing rather than panicking.
+    let Some(l) = client_layout(width, height, format, ty, store) else {
+        return ClientImage::zeroed(0, 0);
+    };
     let n = format.components();
     let size = ty.size();
     let pixels = if ty == PixelType::U8 {

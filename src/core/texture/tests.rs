@@ -97,7 +97,7 @@ fn float_pixels_round_to_nearest_even() {
 fn unpack_alignment_row_length_and_skips() {
     // 3x2 RGB bytes with the default alignment 4: rows of 9 bytes padded to 12.
     let store = PixelStore::default();
-    let l = client_layout(3, 2, PixelFormat::Rgb, PixelType::U8, &store);
+    let l = client_layout(3, 2, PixelFormat::Rgb, PixelType::U8, &store).unwrap();
     assert_eq!((l.row_stride, l.len), (12, 21));
     let mut src = vec![0u8; 24];
     for i in 0..9 {
@@ -117,7 +117,9 @@ fn unpack_alignment_row_length_and_skips() {
         ..PixelStore::default()
     };
     assert_eq!(
-        client_layout(3, 2, PixelFormat::Rgb, PixelType::U8, &store1).row_stride,
+        client_layout(3, 2, PixelFormat::Rgb, PixelType::U8, &store1)
+            .unwrap()
+            .row_stride,
         9
     );
     // Row length 5, skip 1 row and 2 pixels, luminance-alpha shorts with alignment 8.
@@ -128,7 +130,7 @@ fn unpack_alignment_row_length_and_skips() {
         skip_pixels: 2,
         ..PixelStore::default()
     };
-    let l = client_layout(2, 2, PixelFormat::LuminanceAlpha, PixelType::U16, &store2);
+    let l = client_layout(2, 2, PixelFormat::LuminanceAlpha, PixelType::U16, &store2).unwrap();
     assert_eq!(l.row_stride, 24); // 5 * 4 = 20 bytes, padded to 24
     assert_eq!(l.start, 24 + 8);
     assert_eq!(l.len, 32 + 24 + 8);
@@ -702,4 +704,39 @@ fn one_dimensional_textures_ignore_t() {
     assert_eq!(to8v(s1.sample(0.375, 5.0, 0.0))[0], 100);
     assert_eq!(to8v(s1.sample(0.5, -3.0, 0.0))[0], 150);
     assert_eq!(s1.rho2(0.5, 9.0, 0.25, 9.0), 4.0);
+}
+
+#[test]
+fn impossible_client_layouts_are_refused_not_wrapped() {
+    let m = i32::MAX;
+    // Row length and skip rows at the top of the GLint range: 2^31 rows of 2^31
+    // 16-byte groups is 2^66 bytes, past any address space (it wrapped before).
+    let huge = PixelStore {
+        row_length: m,
+        skip_rows: m,
+        ..PixelStore::default()
+    };
+    assert_eq!(
+        client_layout(1, 1, PixelFormat::Rgba, PixelType::F32, &huge),
+        None
+    );
+    // Large but representable layouts are computed exactly.
+    let big = PixelStore {
+        row_length: m,
+        ..PixelStore::default()
+    };
+    let l = client_layout(1, 2, PixelFormat::Rgba, PixelType::U8, &big).unwrap();
+    assert_eq!(l.row_stride as u64, m as u64 * 4);
+    assert_eq!(l.len as u64, m as u64 * 4 + 4);
+    // Widths past the address space (not reachable from GLsizei) are refused too.
+    assert_eq!(
+        client_layout(
+            usize::MAX / 2,
+            1,
+            PixelFormat::Rgba,
+            PixelType::U8,
+            &PixelStore::default()
+        ),
+        None
+    );
 }

@@ -13,7 +13,7 @@
 
 use super::*;
 use crate::core::context::PixelStore;
-use crate::core::texture::format::{client_layout, unpack, Packed};
+use crate::core::texture::format::{client_layout, unpack, ClientLayout, Packed};
 use crate::core::texture::{
     self, mipmap, BaseFormat, ClientImage, EnvMode, Filter, GenMode, MinFilter, PixelFormat,
     PixelType, Pixels, Target, TexFormat, TexParam, Wrap, MAX_LEVELS,
@@ -224,6 +224,24 @@ fn fix_rev(ty: PixelType) -> PixelType {
     }
 }
 
+/// The client memory of an image at `pixels`, or `GL_INVALID_VALUE` when the
+/// image the arguments and pixel-store state describe cannot exist in memory
+/// (its layout overflows, or it would run past the end of the address space).
+fn client_bytes(
+    pixels: *const GLvoid,
+    width: usize,
+    height: usize,
+    format: PixelFormat,
+    ty: PixelType,
+    store: &PixelStore,
+) -> Result<ClientLayout, GlError> {
+    let l = client_layout(width, height, format, ty, store).ok_or(GlError::InvalidValue)?;
+    (pixels as usize)
+        .checked_add(l.len)
+        .map(|_| l)
+        .ok_or(GlError::InvalidValue)
+}
+
 /// Reads and converts a client image.
 ///
 /// # Safety
@@ -235,12 +253,12 @@ unsafe fn read_image(
     format: PixelFormat,
     ty: PixelType,
     store: &PixelStore,
-) -> ClientImage {
-    let l = client_layout(width, height, format, ty, store);
+) -> Result<ClientImage, GlError> {
+    let l = client_bytes(pixels, width, height, format, ty, store)?;
     // SAFETY: GL's contract: the client buffer holds the image described by the
     // unpack state, which is exactly `l.len` bytes from `pixels`.
     let src = unsafe { std::slice::from_raw_parts(pixels as *const u8, l.len) };
-    unpack(src, width, height, format, ty, store)
+    Ok(unpack(src, width, height, format, ty, store))
 }
 
 /// Decoded `glTexImage` arguments.
@@ -306,7 +324,7 @@ unsafe fn tex_image(
                 ClientImage::zeroed(w, h)
             } else {
                 // SAFETY: forwarded caller contract.
-                unsafe { read_image(pixels, w, h, pf, pt, &os.gl.unpack) }
+                unsafe { read_image(pixels, w, h, pf, pt, &os.gl.unpack) }?
             };
             Ok((
                 ImageArgs {
@@ -424,6 +442,13 @@ unsafe fn tex_sub_image(
             }
             let pf = pixel_format(format)?;
             let pt = fix_rev(pixel_type(ty, pf)?);
+            // Executed now, the region is checked against the texture before the
+            // client's memory is read (an error reads nothing, as in Mesa).
+            if os.gl.compiling.is_none() {
+                os.gl
+                    .textures
+                    .check_sub_image(t, level, xoffset, yoffset, width, height)?;
+            }
             let img = if pixels.is_null() {
                 None
             } else {
@@ -437,7 +462,7 @@ unsafe fn tex_sub_image(
                         pt,
                         &os.gl.unpack,
                     )
-                })
+                }?)
             };
             Ok((t, img))
         })();
@@ -1273,7 +1298,7 @@ pub unsafe extern "C" fn glGetTexImage(
             return Err(GlError::InvalidValue);
         }
         let (w, h) = (img.width, img.height);
-        let l = client_layout(w, h, pf, pt, &c.pack);
+        let l = client_bytes(pixels, w, h, pf, pt, &c.pack)?;
         // SAFETY: GL's contract for glGetTexImage: the buffer holds the packed image.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, l.len) };
         let size = pt.size();
@@ -1651,7 +1676,7 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     // The image as components in client format, then GLU's filters on it.
     let levels: Option<Vec<ClientImage>> = with_os("gluBuild2DMipmaps", |os| {
         let store = os.gl.unpack;
-        let l = client_layout(w, h, pf, pt, &store);
+        let l = client_bytes(data, w, h, pf, pt, &store)?;
         // SAFETY: the caller's buffer holds the image described by the unpack state.
         let src = unsafe { std::slice::from_raw_parts(data as *const u8, l.len) };
         let out = if pt == PixelType::U8 {
