@@ -162,7 +162,7 @@ fn render(prim: Primitive, n: usize, s: Setup, chunk: usize) -> (Vec<[u8; 4]>, u
     c.end().unwrap();
     assert_eq!(c.take_error(), None);
     let state = format!("{:?} {:?}", c.lighting().materials, c.current.color);
-    (c.fb.color.clone(), largest, state)
+    (c.fb.get().color.clone(), largest, state)
 }
 
 fn covered(img: &[[u8; 4]]) -> usize {
@@ -322,16 +322,16 @@ fn a_display_list_keeps_a_long_primitive_whole_and_replays_it_identically() {
         let mut c = Context::new(SIZE, SIZE, 24);
         c.batch_chunk = MIN_BATCH_CHUNK;
         draw(&mut c);
-        c.fb.color.clone()
+        c.fb.get().color.clone()
     };
     let mut c = Context::new(SIZE, SIZE, 24);
     c.batch_chunk = MIN_BATCH_CHUNK;
     c.new_list(1, ListMode::CompileAndExecute).unwrap();
     draw(&mut c);
     c.end_list().unwrap();
-    assert_eq!(c.fb.color, immediate, "GL_COMPILE_AND_EXECUTE");
-    c.fb.color.iter_mut().for_each(|p| *p = [0; 4]);
+    assert_eq!(c.fb.get().color, immediate, "GL_COMPILE_AND_EXECUTE");
+    c.fb.get().color.iter_mut().for_each(|p| *p = [0; 4]);
     c.call_list(1).unwrap();
-    assert_eq!(c.fb.color, immediate, "glCallList");
+    assert_eq!(c.fb.get().color, immediate, "glCallList");
     assert!(covered(&immediate) > 60);
 }

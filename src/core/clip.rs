@@ -109,10 +109,20 @@ impl ClipPlanes {
     /// Bit mask of the planes `v` is outside of (NaN counts as outside).
     #[inline]
     pub fn outcode<const N: usize>(&self, v: &ClipVertex<N>) -> u16 {
-        let mut code = 0;
-        for p in 0..NUM_PLANES {
-            if self.active(p) && !(self.distance(p, v) >= 0.0) {
-                code |= 1 << p;
+        let c = v.clip;
+        // The six volume planes in the order and arithmetic of `distance`,
+        // branch-free (this runs for every vertex).
+        let (gx, gy) = (self.guard_x * c.w, self.guard_y * c.w);
+        let d = [c.z + c.w, c.w - c.z, gx + c.x, gx - c.x, gy + c.y, gy - c.y];
+        let mut code = 0u16;
+        for (p, d) in d.iter().enumerate() {
+            code |= u16::from(!(*d >= 0.0)) << p;
+        }
+        if self.user_mask != 0 {
+            for p in 6..NUM_PLANES {
+                if self.active(p) && !(self.distance(p, v) >= 0.0) {
+                    code |= 1 << p;
+                }
             }
         }
         code
@@ -340,6 +350,60 @@ mod tests {
         guard_y: 1.0,
         user_mask: 0,
     };
+
+    /// The branch-free outcode is the definition: bit p set when the vertex is not
+    /// on the inner side of active plane p (NaN included), for random and
+    /// special coordinates, guard bands and user-plane masks.
+    #[test]
+    fn outcode_matches_the_plane_distances() {
+        let special = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e30,
+            -1e30,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        let mut s = 12345u64;
+        let mut next = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let r = (s >> 40) as f32 / (1u64 << 24) as f32;
+            if s >> 60 == 0 {
+                special[(s >> 32) as usize % special.len()]
+            } else {
+                (r - 0.5) * 6.0
+            }
+        };
+        for i in 0..20000 {
+            let mut vert = v(next(), next(), next(), next());
+            for d in &mut vert.dist {
+                *d = next();
+            }
+            let planes = ClipPlanes {
+                guard_x: [1.0, 32.0, 1e3][i % 3],
+                guard_y: [1.0, 7.5, 1e3][i % 3],
+                user_mask: ((i as u32).wrapping_mul(2654435761) >> 26) as u8,
+            };
+            let mut want = 0u16;
+            for p in 0..NUM_PLANES {
+                if planes.active(p) && !(planes.distance(p, &vert) >= 0.0) {
+                    want |= 1 << p;
+                }
+            }
+            assert_eq!(
+                planes.outcode(&vert),
+                want,
+                "{:?} {:?}",
+                vert.clip,
+                planes.user_mask
+            );
+        }
+    }
 
     #[test]
     fn triangle_inside_is_untouched() {

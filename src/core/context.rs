@@ -19,7 +19,7 @@ use super::matrix::{
 };
 use super::pipeline::PipelineBuffers;
 use super::types::*;
-use crate::raster::framebuffer::Framebuffer;
+use crate::raster::frame::FrameSlot;
 use crate::raster::Rect;
 use glam::{Mat4, Vec3, Vec4};
 
@@ -210,7 +210,8 @@ pub struct Context {
     pub batch_chunk: usize,
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
-    pub fb: Framebuffer,
+    /// The framebuffer, with the triangles queued for it (`raster/frame.rs`).
+    pub fb: FrameSlot,
     /// The attribute stack (`glPushAttrib`).
     pub(crate) attrib_stack: Vec<super::attrib::SavedAttribs>,
     /// The current raster position (section 2.13).
@@ -298,7 +299,7 @@ impl Context {
             batch_chunk: BATCH_CHUNK,
             pipe: PipelineBuffers::default(),
             scratch: Scratch::default(),
-            fb: Framebuffer::new(width, height, depth_bits),
+            fb: FrameSlot::new(width, height, depth_bits),
             textures: Default::default(),
             raster_pos: Default::default(),
             attrib_stack: Vec::new(),
@@ -911,10 +912,10 @@ impl Context {
         }
         if color {
             let c = crate::raster::fragment::to_rgba8(self.fragment.clear_color);
-            self.fb.clear_color(rect, c, self.fragment.color_mask);
+            self.fb.get().clear_color(rect, c, self.fragment.color_mask);
         }
         if depth && self.fragment.depth_mask {
-            self.fb.clear_depth(rect, self.fragment.clear_depth);
+            self.fb.get().clear_depth(rect, self.fragment.clear_depth);
         }
     }
 

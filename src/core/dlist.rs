@@ -448,7 +448,7 @@ mod tests {
         c.end().unwrap();
         c.end_list().unwrap();
         // Nothing was drawn while compiling.
-        assert!(c.fb.color.iter().all(|p| *p == [0, 0, 0, 0]));
+        assert!(c.fb.get().color.iter().all(|p| *p == [0, 0, 0, 0]));
         let items = c.lists.take(3).unwrap();
         match &items[0] {
             ListItem::Batch(b) => {
@@ -467,7 +467,7 @@ mod tests {
         // The list's glColor stays current afterwards.
         assert_eq!(c.current.color, glam::Vec4::new(0.0, 1.0, 0.0, 1.0));
         assert!(
-            c.fb.color.iter().any(|p| p[0] > 0),
+            c.fb.get().color.iter().any(|p| p[0] > 0),
             "vertex 0 took the red current at execution"
         );
     }

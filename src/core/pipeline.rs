@@ -19,8 +19,10 @@ use super::lighting::approx::ApproxCache;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
 use super::matrix::inverse_or_identity;
 use super::types::{Face, FrontFace, PolygonMode, Primitive, ShadeModel};
-use crate::raster::bin::TriangleBin;
+use crate::raster::bin::{TriangleBin, VertexId};
 use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
+use crate::raster::frame::FrameSlot;
+use crate::raster::framebuffer::Framebuffer;
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::shade::{FragmentLighting, LitVertex};
@@ -40,6 +42,8 @@ pub struct PipelineBuffers {
     /// triangles needing no clipping (nearly all) skip the clipper entirely.
     pre: Vec<Win>,
     codes: Vec<u16>,
+    /// Ids of the batch's vertices (front, back face) in the frame's queued bin.
+    ids: Vec<[VertexId; 2]>,
     /// Texture coordinates after generation and the texture matrix (section 2.10.2).
     texcoords: Vec<Vec4>,
     /// Per-fragment lighting (`LightingPath::PerPixel`): `pre` with the lighting
@@ -49,6 +53,9 @@ pub struct PipelineBuffers {
     /// The approximate lighting path's tables and scratch (`LightingPath::Approx`).
     approx: ApproxCache,
 }
+
+/// A batch vertex not recorded in the queued bin yet.
+const NO_ID: VertexId = VertexId::MAX;
 
 /// Largest window coordinate magnitude the guard band lets through unclipped.
 const GUARD_BAND_PIXELS: f32 = 16384.0;
@@ -75,15 +82,17 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
     texture_coordinates(ctx, &mut pipe);
     let mut pre = std::mem::take(&mut pipe.pre);
     let mut codes = std::mem::take(&mut pipe.codes);
+    let mut ids = std::mem::take(&mut pipe.ids);
     if per_pixel_lighting(ctx) {
         let mut pre_lit = std::mem::take(&mut pipe.pre_lit);
-        rasterize(ctx, &pipe, prim, &mut pre_lit, &mut codes);
+        rasterize(ctx, &pipe, prim, &mut pre_lit, &mut codes, &mut ids);
         pipe.pre_lit = pre_lit;
     } else {
-        rasterize(ctx, &pipe, prim, &mut pre, &mut codes);
+        rasterize(ctx, &pipe, prim, &mut pre, &mut codes, &mut ids);
     }
     pipe.pre = pre;
     pipe.codes = codes;
+    pipe.ids = ids;
     ctx.pipe = pipe;
 }
 
@@ -441,6 +450,7 @@ fn rasterize<const N: usize>(
     prim: Primitive,
     pre: &mut Vec<Win<N>>,
     codes: &mut Vec<u16>,
+    ids: &mut Vec<[VertexId; 2]>,
 ) {
     let vp = &ctx.viewport;
     // Two-sided lighting sends every triangle through Mesa's primitive pipeline,
@@ -535,10 +545,15 @@ fn rasterize<const N: usize>(
     };
     // Per-fragment lighting: the state every filled polygon is lit with.
     let lit_state = (N == NUM_LIT_ATTRS).then(|| ctx.lighting().clone());
-    let fb = &mut ctx.fb;
+    let frame = &mut ctx.fb;
     // Filled triangles are recorded and drawn on the worker pool (raster/bin.rs),
     // flushed before any line or point and at the end, so primitive order holds.
-    let mut bin = TriangleBin::new(tri_ops, rect, tex.as_ref());
+    // Those that need nothing but their vertices (no texture, no per-fragment
+    // lighting) stay queued across batches and are drawn while the next batches
+    // are transformed (raster/frame.rs); the others are drawn when the batch ends.
+    let deferred = tex.is_none() && N == NUM_ATTRS;
+    let mut queued = deferred.then(|| frame.bin(tri_ops, rect));
+    let mut local = (!deferred).then(|| TriangleBin::new(tri_ops, rect, tex.as_ref()));
     let clip_vertex = |i: usize| {
         let f = pipe.front[i];
         let b = if two_side { pipe.back[i] } else { f };
@@ -570,6 +585,8 @@ fn rasterize<const N: usize>(
     };
     pre.clear();
     codes.clear();
+    ids.clear();
+    ids.resize(batch.len(), [NO_ID; 2]);
     if matches!(
         prim,
         Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
@@ -622,7 +639,7 @@ fn rasterize<const N: usize>(
                 if !v.clip.is_finite() || exact.outcode(&v) != 0 {
                     return;
                 }
-                bin.flush(fb);
+                let fb = flush(frame, &mut queued, &mut local, ids);
                 draw_point(
                     fb,
                     &ops,
@@ -657,7 +674,7 @@ fn rasterize<const N: usize>(
                 };
                 let (wa, wb) = (to_win(&a).for_face(false), to_win(&b).for_face(false));
                 let st = stipple_lines.then_some(&mut line_stipple);
-                bin.flush(fb);
+                let fb = flush(frame, &mut queued, &mut local, ids);
                 draw_line(fb, &ops, rect, &wa, &wb, raster.line_width, shading, st);
             }
             Assembled::Triangle(t, p, edges) => {
@@ -667,7 +684,8 @@ fn rasterize<const N: usize>(
                 // themselves, not copies; else the clipper's output mapped into `wins`.
                 let tri: [&Win<N>; 3];
                 let clipped: [&Win<N>; MAX_POLY];
-                let vs: &[&Win<N>] = if codes[t[0]] | codes[t[1]] | codes[t[2]] == 0 {
+                let unclipped = codes[t[0]] | codes[t[1]] | codes[t[2]] == 0;
+                let vs: &[&Win<N>] = if unclipped {
                     for k in 0..3 {
                         poly.edges[k] = edges & (1 << k) != 0;
                     }
@@ -735,6 +753,27 @@ fn rasterize<const N: usize>(
                             color_material: st.color_material,
                             back,
                         });
+                        if let Some(bin) = queued.as_mut() {
+                            // Each vertex is recorded once per face and shared by the
+                            // triangles using it; a clipped polygon's vertices are its own.
+                            let face = back as usize;
+                            let mut vid = [NO_ID; MAX_POLY];
+                            for (k, w) in vs.iter().enumerate() {
+                                vid[k] = if unclipped {
+                                    let slot = &mut ids[t[k]][face];
+                                    if *slot == NO_ID {
+                                        *slot = bin.vertex(w.for_face(back));
+                                    }
+                                    *slot
+                                } else {
+                                    bin.vertex(w.for_face(back))
+                                };
+                            }
+                            for k in 1..len - 1 {
+                                bin.triangle([vid[0], vid[k], vid[k + 1]], shading);
+                            }
+                            return;
+                        }
                         let w0 = vs[0].for_face(back);
                         for k in 1..len - 1 {
                             let (w1, w2) = (vs[k].for_face(back), vs[k + 1].for_face(back));
@@ -743,11 +782,13 @@ fn rasterize<const N: usize>(
                                 let l = [vs[0], vs[k], vs[k + 1]].map(|w| w.lit_vertex());
                                 (f, l)
                             });
-                            bin.push(
-                                [&w0, &w1, &w2],
-                                shading,
-                                l.as_ref().map(|(f, l)| (*f, [&l[0], &l[1], &l[2]])),
-                            );
+                            if let Some(bin) = local.as_mut() {
+                                bin.push(
+                                    [&w0, &w1, &w2],
+                                    shading,
+                                    l.as_ref().map(|(f, l)| (*f, [&l[0], &l[1], &l[2]])),
+                                );
+                            }
                         }
                     }
                     PolygonMode::Line => {
@@ -757,7 +798,7 @@ fn rasterize<const N: usize>(
                                     (vs[k].for_face(back), vs[(k + 1) % len].for_face(back));
                                 line_stipple.counter = 0;
                                 let st = stipple_lines.then_some(&mut line_stipple);
-                                bin.flush(fb);
+                                let fb = flush(frame, &mut queued, &mut local, ids);
                                 draw_line(fb, &ops, rect, &a, &b, raster.line_width, shading, st);
                             }
                         }
@@ -770,7 +811,7 @@ fn rasterize<const N: usize>(
                                     w.color = color;
                                     w.spec = spec;
                                 }
-                                bin.flush(fb);
+                                let fb = flush(frame, &mut queued, &mut local, ids);
                                 draw_point(fb, &ops, rect, &w, raster.point_size);
                             }
                         }
@@ -779,6 +820,31 @@ fn rasterize<const N: usize>(
             }
         },
     );
-    bin.flush(fb);
+    if let Some(bin) = queued {
+        frame.queue(bin);
+    }
+    if let Some(mut bin) = local {
+        bin.flush(frame.get());
+    }
     ctx.batch.stipple_end = line_stipple.counter;
+}
+
+/// The framebuffer with every triangle recorded so far drawn into it (before a
+/// line or point, which are drawn at once): the frame's queue, then this batch's.
+/// The recorded vertex ids are void afterwards.
+fn flush<'f>(
+    frame: &'f mut FrameSlot,
+    queued: &mut Option<TriangleBin<'static>>,
+    local: &mut Option<TriangleBin<'_>>,
+    ids: &mut [[VertexId; 2]],
+) -> &'f mut Framebuffer {
+    if let Some(bin) = queued.as_mut() {
+        bin.flush(frame.get());
+        ids.fill([NO_ID; 2]);
+    }
+    let fb = frame.get();
+    if let Some(bin) = local.as_mut() {
+        bin.flush(fb);
+    }
+    fb
 }

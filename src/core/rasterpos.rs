@@ -106,7 +106,7 @@ impl Context {
                 ..FragmentOps::simple(None)
             };
             let bounds = self.fb.bounds();
-            let fbw = self.fb.width as usize;
+            let fbw = self.fb.width() as usize;
             // Only the part of the bitmap inside the window: this also keeps
             // x0 + i and y0 + j from overflowing near i32::MAX.
             let cols = visible_span(x0, w, bounds.x0, bounds.x1);
@@ -127,7 +127,7 @@ impl Context {
                         spec: Vec4::ZERO,
                         fog: 0.0,
                     };
-                    ops.write(&mut self.fb, y as usize * fbw + x as usize, &f);
+                    ops.write(self.fb.get(), y as usize * fbw + x as usize, &f);
                 }
             }
         }

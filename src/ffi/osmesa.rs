@@ -75,12 +75,12 @@ impl OsContext {
         if self.buffer.is_null() {
             return;
         }
-        let fb = &self.gl.fb;
+        let bpp = self.bytes_per_pixel();
+        let fb = self.gl.fb.get();
         let (w, h) = (fb.width.min(self.width), fb.height.min(self.height));
         if w <= 0 || h <= 0 {
             return;
         }
-        let bpp = self.bytes_per_pixel();
         let row_len = if self.row_length > 0 {
             self.row_length
         } else {
@@ -390,23 +390,19 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     }
     // SAFETY: c is a live context per the caller's contract.
     let os = unsafe { &mut *c };
-    let (w, h, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = if os.gl.fb.has_depth() {
+    let fb = os.gl.fb.get();
+    let (w, h, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = if fb.has_depth() {
         if os.depth_bits == 16 {
             os.depth16.clear();
-            os.depth16.extend(os.gl.fb.depth.iter().map(|&d| d as u16));
+            os.depth16.extend(fb.depth.iter().map(|&d| d as u16));
             (
-                os.gl.fb.width,
-                os.gl.fb.height,
+                fb.width,
+                fb.height,
                 2,
                 os.depth16.as_mut_ptr() as *mut c_void,
             )
         } else {
-            (
-                os.gl.fb.width,
-                os.gl.fb.height,
-                4,
-                os.gl.fb.depth.as_mut_ptr() as *mut c_void,
-            )
+            (fb.width, fb.height, 4, fb.depth.as_mut_ptr() as *mut c_void)
         }
     } else {
         (0, 0, 0, std::ptr::null_mut())

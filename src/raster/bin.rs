@@ -1,21 +1,23 @@
-//! Filled triangles of one batch, binned into horizontal screen bands and
-//! rasterized on the worker pool ([`super::pool`]).
+//! Filled triangles recorded for drawing later, binned into horizontal screen
+//! bands and rasterized on the worker pool ([`super::pool`]).
 //!
-//! A batch's triangles are recorded (vertices after the viewport transform, shading
-//! and per-fragment lighting inputs) instead of drawn at once, each with its pixel
-//! bounds. [`TriangleBin::flush`] then lists, for every band of [`BAND_ROWS`] rows,
-//! the triangles whose bounds reach into it, and the workers take bands: each
-//! draws its band's triangles in primitive order through the same triangle code,
-//! clipped to the band. Rasterization rules and every attribute are computed from
-//! absolute pixel positions, never from the clip rectangle, and each pixel belongs
-//! to exactly one band, so the framebuffer ends up byte-identical to drawing the
-//! triangles one after another on one thread, whatever the thread count.
+//! Triangles are recorded (vertices after the viewport transform, shading and
+//! per-fragment lighting inputs) instead of drawn at once; vertices shared by the
+//! triangles of a strip or fan are stored once. [`TriangleBin::flush`] draws them
+//! all: with one thread, or little to fill (fewer than [`PARALLEL_MIN_PIXELS`]
+//! pixels in the triangles' bounds), one after another on the calling thread;
+//! otherwise it lists, for every band of [`BAND_ROWS`] rows, the triangles whose
+//! bounds reach into it, and the workers take bands: each draws its band's
+//! triangles in primitive order through the same triangle code, clipped to the
+//! band. Rasterization rules and every attribute are computed from absolute pixel
+//! positions, never from the clip rectangle, and each pixel belongs to exactly one
+//! band, so the framebuffer ends up byte-identical to drawing the triangles one
+//! after another on one thread, whatever the thread count.
 //!
-//! Batches with little to fill (fewer than [`PARALLEL_MIN_PIXELS`] pixels in the
-//! triangles' bounds) are drawn on the calling thread. Lines and points are always
-//! drawn on the calling thread; whoever draws them flushes the bin first so that
-//! primitive order is kept. The record storage is kept per thread and reused, so a
-//! batch allocates nothing per triangle once the storage has grown.
+//! Lines and points are always drawn on the calling thread; whoever draws them
+//! flushes the bin first so that primitive order is kept. The record storage is
+//! reused (kept per thread, or by [`super::frame::FrameSlot`]), so recording
+//! allocates nothing per triangle once the storage has grown.
 
 use super::fragment::FragmentOps;
 use super::framebuffer::{Framebuffer, PixelTarget};
@@ -25,22 +27,24 @@ use super::{pool, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
 use rayon::prelude::*;
 use std::cell::RefCell;
+use std::sync::Arc;
 
 /// Rows per screen band.
 pub const BAND_ROWS: i32 = 16;
-/// Batches whose triangles' bounds (clipped) add up to fewer pixels are drawn on
+/// Bins whose triangles' bounds (clipped) add up to fewer pixels are drawn on
 /// the calling thread.
 pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
+
+/// The index of a recorded vertex ([`TriangleBin::vertex`]).
+pub type VertexId = u32;
 
 /// One recorded triangle.
 #[derive(Clone, Copy, Debug)]
 struct Tri {
-    v: [WinVertex; 3],
+    v: [VertexId; 3],
     shading: Shading,
     /// Index into [`Storage::lits`], or `u32::MAX` without per-fragment lighting.
     lit: u32,
-    /// Pixel bounds, clipped.
-    bounds: Rect,
 }
 
 /// Per-fragment lighting inputs of a recorded triangle.
@@ -54,10 +58,21 @@ struct LitTri {
 /// Reusable record storage.
 #[derive(Default)]
 struct Storage {
+    verts: Vec<WinVertex>,
     tris: Vec<Tri>,
     lits: Vec<LitTri>,
+    /// Clipped pixel bounds of each triangle (computed when banding).
+    bounds: Vec<Rect>,
     /// Triangle indices per band.
     bands: Vec<Vec<u32>>,
+}
+
+impl Storage {
+    fn clear(&mut self) {
+        self.verts.clear();
+        self.tris.clear();
+        self.lits.clear();
+    }
 }
 
 thread_local! {
@@ -72,31 +87,67 @@ struct BatchLighting<'a> {
     color_material: ColorMaterial,
 }
 
-/// The filled triangles of one batch, drawn with one set of fragment operations,
-/// one clip rectangle and one texture stage.
+/// Recorded filled triangles, drawn with one set of fragment operations, one
+/// clip rectangle and one texture stage.
 pub struct TriangleBin<'a> {
     ops: FragmentOps,
     clip: Rect,
     tex: Option<&'a TexStage<'a>>,
     lighting: Option<BatchLighting<'a>>,
     store: Storage,
-    /// Sum of the recorded triangles' clipped bounds, in pixels.
-    pixels: u64,
 }
 
 impl<'a> TriangleBin<'a> {
     pub fn new(ops: FragmentOps, clip: Rect, tex: Option<&'a TexStage<'a>>) -> Self {
         let mut store = STORAGE.with(|s| std::mem::take(&mut *s.borrow_mut()));
-        store.tris.clear();
-        store.lits.clear();
+        store.clear();
         TriangleBin {
             ops,
             clip,
             tex,
             lighting: None,
             store,
-            pixels: 0,
         }
+    }
+
+    /// The fragment operations and clip rectangle the bin draws with.
+    pub fn state(&self) -> (FragmentOps, Rect) {
+        (self.ops, self.clip)
+    }
+
+    /// Empties the bin and sets the state it draws with (keeps the storage).
+    pub fn reset(&mut self, ops: FragmentOps, clip: Rect) {
+        self.ops = ops;
+        self.clip = clip;
+        self.store.clear();
+    }
+
+    /// The number of triangles recorded.
+    pub fn len(&self) -> usize {
+        self.store.tris.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.store.tris.is_empty()
+    }
+
+    /// Records a vertex for [`TriangleBin::triangle`]; its id is valid until the
+    /// bin is flushed or reset.
+    #[inline]
+    pub fn vertex(&mut self, v: WinVertex) -> VertexId {
+        self.store.verts.push(v);
+        (self.store.verts.len() - 1) as VertexId
+    }
+
+    /// Records a triangle of vertices recorded with [`TriangleBin::vertex`] (ids
+    /// that are not are ignored when drawing), without per-fragment lighting.
+    #[inline]
+    pub fn triangle(&mut self, v: [VertexId; 3], shading: Shading) {
+        self.store.tris.push(Tri {
+            v,
+            shading,
+            lit: u32::MAX,
+        });
     }
 
     /// Records a triangle, as [`draw_lit_triangle`] takes it. All per-fragment lit
@@ -108,13 +159,6 @@ impl<'a> TriangleBin<'a> {
         shading: Shading,
         lit: Option<(&FragmentLighting<'a>, [&LitVertex; 3])>,
     ) {
-        let Some(b) = pixel_bounds(v) else {
-            return;
-        };
-        let bounds = b.intersect(&self.clip);
-        if bounds.is_empty() {
-            return;
-        }
         let lit = match lit {
             Some((fl, lv)) => {
                 self.lighting.get_or_insert(BatchLighting {
@@ -131,18 +175,30 @@ impl<'a> TriangleBin<'a> {
             }
             None => u32::MAX,
         };
-        self.pixels += (bounds.x1 - bounds.x0) as u64 * (bounds.y1 - bounds.y0) as u64;
+        let ids = v.map(|w| self.vertex(*w));
         self.store.tris.push(Tri {
-            v: v.map(|w| *w),
+            v: ids,
             shading,
             lit,
-            bounds,
         });
+    }
+
+    /// The vertices of a recorded triangle.
+    #[inline]
+    fn vertices(&self, t: &Tri) -> Option<[&WinVertex; 3]> {
+        let verts = &self.store.verts;
+        Some([
+            verts.get(t.v[0] as usize)?,
+            verts.get(t.v[1] as usize)?,
+            verts.get(t.v[2] as usize)?,
+        ])
     }
 
     /// Draws one recorded triangle into `fb`.
     fn draw<T: PixelTarget>(&self, fb: &mut T, t: &Tri) {
-        let v = [&t.v[0], &t.v[1], &t.v[2]];
+        let Some(v) = self.vertices(t) else {
+            return;
+        };
         match (self.store.lits.get(t.lit as usize), &self.lighting) {
             (Some(l), Some(bl)) => {
                 let fl = FragmentLighting {
@@ -171,15 +227,25 @@ impl<'a> TriangleBin<'a> {
     /// the worker pool drew it.
     pub fn flush(&mut self, fb: &mut Framebuffer) -> bool {
         if self.store.tris.is_empty() {
+            self.store.clear();
             return false;
         }
         let threads = pool::thread_count();
+        let pool = (threads > 1).then(|| pool::pool(threads)).flatten();
+        self.flush_in(fb, pool.as_ref())
+    }
+
+    /// [`TriangleBin::flush`] on `pool` (`None`: on the calling thread); a worker
+    /// of the pool may call it.
+    pub fn flush_in(
+        &mut self,
+        fb: &mut Framebuffer,
+        pool: Option<&Arc<rayon::ThreadPool>>,
+    ) -> bool {
         let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
-        let pool = (threads > 1 && self.pixels >= PARALLEL_MIN_PIXELS && nbands > 1)
-            .then(|| pool::pool(threads))
-            .flatten();
-        let parallel = pool.is_some();
-        match pool {
+        let pool = pool.filter(|_| nbands > 1 && !self.store.tris.is_empty());
+        let parallel = pool.is_some_and(|_| self.measure(fb) >= PARALLEL_MIN_PIXELS);
+        match pool.filter(|_| parallel) {
             None => {
                 for t in &self.store.tris {
                     self.draw(fb, t);
@@ -191,9 +257,7 @@ impl<'a> TriangleBin<'a> {
                 for l in &mut lists {
                     l.clear();
                 }
-                let fb_bounds = fb.bounds();
-                for (i, t) in self.store.tris.iter().enumerate() {
-                    let r = t.bounds.intersect(&fb_bounds);
+                for (i, r) in self.store.bounds.iter().enumerate() {
                     if r.is_empty() {
                         continue;
                     }
@@ -221,10 +285,28 @@ impl<'a> TriangleBin<'a> {
                 self.store.bands = lists;
             }
         }
-        self.store.tris.clear();
-        self.store.lits.clear();
-        self.pixels = 0;
+        self.store.clear();
         parallel
+    }
+
+    /// Computes every triangle's pixel bounds within the clip rectangle and `fb`
+    /// into [`Storage::bounds`]; returns their total area.
+    fn measure(&mut self, fb: &Framebuffer) -> u64 {
+        let clip = self.clip.intersect(&fb.bounds());
+        let mut bounds = std::mem::take(&mut self.store.bounds);
+        bounds.clear();
+        let mut pixels = 0u64;
+        for t in &self.store.tris {
+            let r = self
+                .vertices(t)
+                .and_then(pixel_bounds)
+                .map_or(Rect::EMPTY, |b| b.intersect(&clip));
+            let r = if r.is_empty() { Rect::EMPTY } else { r };
+            pixels += (r.x1 - r.x0) as u64 * (r.y1 - r.y0) as u64;
+            bounds.push(r);
+        }
+        self.store.bounds = bounds;
+        pixels
     }
 }
 

@@ -16,6 +16,7 @@
 
 pub mod bin;
 pub mod fragment;
+pub mod frame;
 pub mod framebuffer;
 pub mod line;
 pub mod point;
@@ -64,6 +65,14 @@ impl Rect {
     pub fn is_empty(&self) -> bool {
         self.x0 >= self.x1 || self.y0 >= self.y1
     }
+
+    /// The empty rectangle at the origin.
+    pub const EMPTY: Rect = Rect {
+        x0: 0,
+        y0: 0,
+        x1: 0,
+        y1: 0,
+    };
 }
 
 /// The texture unit as the rasterizer applies it (OpenGL 1.5, sections 3.8.8-3.8.13):

@@ -392,7 +392,7 @@ fn normalize_and_rescale_under_uniform_scale() {
         c.vertex(Vec4::new(1.0, -1.0, 0.0, 1.0));
         c.vertex(Vec4::new(-1.0, 1.0, 0.0, 1.0));
         c.end().unwrap();
-        c.fb.pixel(1, 1)[0]
+        c.fb.get().pixel(1, 1)[0]
     };
     // Material diffuse 0.8 * N.L: 204 with unit normals, 102 with the normal halved.
     assert_eq!(draw(true, false), 204);

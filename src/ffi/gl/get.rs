@@ -164,7 +164,7 @@ fn query(c: &Context, pname: GLenum) -> Result<Values, GlError> {
             Values::new(Kind::Bool, &m.map(|b| b as i32 as f64))
         }
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Values::int(8),
-        GL_DEPTH_BITS => Values::int(fb.depth_bits as i64),
+        GL_DEPTH_BITS => Values::int(fb.depth_bits() as i64),
         GL_INDEX_BITS => Values::int(0),
         GL_RGBA_MODE => Values::boolean(true),
         GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Values::boolean(false),

@@ -576,7 +576,7 @@ fn copy_tex_image(
         }
         let tf = internal_format(internalformat as GLint).ok_or(GlError::InvalidValue)?;
         texture::check_image_size(t, level, width, height, border)?;
-        let img = texture::read_framebuffer(&c.fb, x, y, width as usize, height as usize);
+        let img = texture::read_framebuffer(c.fb.get(), x, y, width as usize, height as usize);
         c.textures
             .tex_image(t, level as usize, tf, border as usize, &img);
         Ok(())
@@ -654,7 +654,7 @@ fn copy_tex_sub_image(
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
-        let img = texture::read_framebuffer(&c.fb, x, y, width as usize, height as usize);
+        let img = texture::read_framebuffer(c.fb.get(), x, y, width as usize, height as usize);
         c.textures.tex_sub_image(t, level, xoffset, yoffset, &img)
     })
 }

@@ -1,0 +1,308 @@
+//! The framebuffer together with the filled triangles queued for it.
+//!
+//! Filled triangles that need nothing but their window vertices and the fragment
+//! operations (no texture, no per-fragment lighting) are not drawn when their
+//! batch ends: they collect in a frame-level [`TriangleBin`] across batches, and
+//! a full bin is drawn on the worker pool ([`super::pool`]) while the calling
+//! thread goes on transforming and lighting the next batches. Nothing can see
+//! the framebuffer in between: [`FrameSlot::get`] is the only way to it, and it
+//! first draws whatever is queued and waits for the worker.
+//!
+//! Bins are drawn one after another, each completely before the next starts, and
+//! each in primitive order (see [`super::bin`]), so every pixel receives the same
+//! fragments in the same order as when each triangle is drawn at once: the bytes
+//! are identical whatever the thread count and wherever the bins are cut
+//! (OpenGL 1.5, section 2.1: commands take effect in the order they are issued).
+
+use super::bin::TriangleBin;
+use super::fragment::FragmentOps;
+use super::framebuffer::Framebuffer;
+use super::{pool, Rect};
+use std::sync::mpsc::{channel, Receiver};
+
+/// A queued bin is handed to the worker once it holds this many triangles.
+pub const SUBMIT_TRIANGLES: usize = 4096;
+
+/// What the worker sends back: the framebuffer it drew into, and the emptied bin
+/// (its storage is reused).
+type Done = (Framebuffer, TriangleBin<'static>);
+
+/// The framebuffer, the triangles queued for it, and the bin being drawn into it
+/// on the worker pool.
+pub struct FrameSlot {
+    /// The framebuffer, unless a worker holds it.
+    fb: Option<Framebuffer>,
+    /// The worker drawing a bin, which sends the framebuffer back when done.
+    busy: Option<Receiver<Done>>,
+    /// Triangles queued, not yet handed to a worker.
+    queued: Option<TriangleBin<'static>>,
+    /// An emptied bin kept for its storage.
+    spare: Option<TriangleBin<'static>>,
+    width: i32,
+    height: i32,
+    depth_bits: u32,
+}
+
+impl FrameSlot {
+    pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
+        let fb = Framebuffer::new(width, height, depth_bits);
+        FrameSlot {
+            width: fb.width,
+            height: fb.height,
+            depth_bits: fb.depth_bits,
+            fb: Some(fb),
+            busy: None,
+            queued: None,
+            spare: None,
+        }
+    }
+
+    pub fn width(&self) -> i32 {
+        self.width
+    }
+
+    pub fn height(&self) -> i32 {
+        self.height
+    }
+
+    pub fn depth_bits(&self) -> u32 {
+        self.depth_bits
+    }
+
+    pub fn has_depth(&self) -> bool {
+        self.depth_bits > 0
+    }
+
+    pub fn bounds(&self) -> Rect {
+        Rect {
+            x0: 0,
+            y0: 0,
+            x1: self.width,
+            y1: self.height,
+        }
+    }
+
+    /// The framebuffer with everything queued drawn into it.
+    pub fn get(&mut self) -> &mut Framebuffer {
+        if let Some(bin) = self.queued.take() {
+            self.draw_here(bin);
+        }
+        self.wait();
+        self.fb
+            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits))
+    }
+
+    /// Resizes the framebuffer (contents undefined, as [`Framebuffer::resize`]).
+    pub fn resize(&mut self, width: i32, height: i32) {
+        let fb = self.get();
+        fb.resize(width, height);
+        (self.width, self.height) = (fb.width, fb.height);
+    }
+
+    /// A bin to record triangles drawn with `ops` within `clip` into: the queued
+    /// one when it has the same state, else a fresh one (the queued bin is then
+    /// handed to a worker). Give it back with [`FrameSlot::queue`].
+    pub fn bin(&mut self, ops: FragmentOps, clip: Rect) -> TriangleBin<'static> {
+        if let Some(bin) = self.queued.take() {
+            if bin.state() == (ops, clip) {
+                return bin;
+            }
+            self.submit(bin);
+        }
+        match self.spare.take() {
+            Some(mut bin) => {
+                bin.reset(ops, clip);
+                bin
+            }
+            None => TriangleBin::new(ops, clip, None),
+        }
+    }
+
+    /// Queues the triangles recorded into `bin` (from [`FrameSlot::bin`]); a full
+    /// bin goes to a worker.
+    pub fn queue(&mut self, bin: TriangleBin<'static>) {
+        if bin.is_empty() {
+            self.spare = Some(bin);
+        } else if bin.len() >= SUBMIT_TRIANGLES {
+            self.submit(bin);
+        } else {
+            self.queued = Some(bin);
+        }
+    }
+
+    /// Draws `bin` on a worker while the caller goes on; on one thread (or
+    /// without a pool) draws it at once.
+    fn submit(&mut self, mut bin: TriangleBin<'static>) {
+        let threads = pool::thread_count();
+        let pool = if threads > 1 {
+            pool::pool(threads)
+        } else {
+            None
+        };
+        let Some(pool) = pool else {
+            self.draw_here(bin);
+            return;
+        };
+        self.wait();
+        let mut fb = self
+            .fb
+            .take()
+            .unwrap_or_else(|| Framebuffer::new(self.width, self.height, self.depth_bits));
+        let (tx, rx) = channel();
+        let inner = pool.clone();
+        pool.spawn(move || {
+            bin.flush_in(&mut fb, Some(&inner));
+            // The receiver is gone only if the slot was dropped without waiting,
+            // which `Drop` does not do.
+            let _ = tx.send((fb, bin));
+        });
+        self.busy = Some(rx);
+    }
+
+    /// Draws `bin` on the calling thread (with the pool for large bins).
+    fn draw_here(&mut self, mut bin: TriangleBin<'static>) {
+        self.wait();
+        let fb = self
+            .fb
+            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits));
+        bin.flush(fb);
+        self.spare = Some(bin);
+    }
+
+    /// Waits for the worker and takes the framebuffer back.
+    fn wait(&mut self) {
+        if let Some(rx) = self.busy.take() {
+            // A worker that panicked drops its sender: the framebuffer it held is
+            // lost, and `get` starts a new one rather than failing.
+            if let Ok((fb, bin)) = rx.recv() {
+                self.fb = Some(fb);
+                self.spare = Some(bin);
+            }
+        }
+    }
+}
+
+impl Drop for FrameSlot {
+    fn drop(&mut self) {
+        self.wait();
+    }
+}
+
+impl std::fmt::Debug for FrameSlot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FrameSlot")
+            .field("width", &self.width)
+            .field("height", &self.height)
+            .field("depth_bits", &self.depth_bits)
+            .field("busy", &self.busy.is_some())
+            .field("queued", &self.queued.as_ref().map_or(0, |b| b.len()))
+            .finish()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::types::CompareFunc;
+    use crate::raster::triangle::draw_lit_triangle;
+    use crate::raster::{Shading, WinVertex};
+    use glam::Vec4;
+
+    /// Deterministic triangles: big overlapping ones among many small ones.
+    fn triangles(n: usize, w: f32, h: f32) -> Vec<[WinVertex; 3]> {
+        let mut s = 99u64;
+        let mut next = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 40) as f32 / (1u64 << 24) as f32
+        };
+        (0..n)
+            .map(|i| {
+                let size = if i % 97 == 0 { 300.0 } else { 5.0 };
+                let (cx, cy) = (next() * w, next() * h);
+                [0; 3].map(|_| WinVertex {
+                    x: cx + (next() - 0.5) * size,
+                    y: cy + (next() - 0.5) * size,
+                    z: next(),
+                    inv_w: 0.5 + next(),
+                    color: Vec4::new(next(), next(), next(), 1.0),
+                    spec: Vec4::ZERO,
+                    fog: 0.0,
+                    tex: Vec4::ZERO,
+                })
+            })
+            .collect()
+    }
+
+    /// Drawing through the slot, in "batches" of varying size with a state change
+    /// in the middle and the framebuffer read in between, gives the bytes of
+    /// drawing every triangle at once, in order, for any thread count.
+    #[test]
+    fn queued_bins_draw_the_same_bytes_as_drawing_at_once() {
+        let (w, h) = (257, 190);
+        let tris = triangles(12000, w as f32, h as f32);
+        let less = FragmentOps::simple(Some(CompareFunc::Less));
+        let always = FragmentOps::simple(Some(CompareFunc::Always));
+        let ops_of = |i: usize| {
+            if (5000..5400).contains(&i) {
+                always
+            } else {
+                less
+            }
+        };
+        let clip = Rect {
+            x0: 3,
+            y0: -4,
+            x1: 250,
+            y1: 300,
+        };
+        let mut want = Framebuffer::new(w, h, 16);
+        want.clear_depth(want.bounds(), 1.0);
+        let mut snapshot = Vec::new();
+        for (i, t) in tris.iter().enumerate() {
+            draw_lit_triangle(
+                &mut want,
+                &ops_of(i),
+                clip,
+                [&t[0], &t[1], &t[2]],
+                Shading::Smooth,
+                None,
+                None,
+            );
+            if i == 6999 {
+                snapshot = want.color.clone();
+            }
+        }
+        for threads in [1, 2, 3, 7] {
+            pool::set_thread_count(Some(threads));
+            let mut slot = FrameSlot::new(w, h, 16);
+            let b = slot.bounds();
+            slot.get().clear_depth(b, 1.0);
+            let mut i = 0;
+            let mut batch = 1;
+            while i < tris.len() {
+                let end = (i + batch).min(tris.len());
+                // A batch never straddles a state change.
+                let end = if i < 5000 { end.min(5000) } else { end };
+                let end = if i < 5400 { end.min(5400) } else { end };
+                let end = if i < 7000 { end.min(7000) } else { end };
+                let mut bin = slot.bin(ops_of(i), clip);
+                for t in &tris[i..end] {
+                    bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+                }
+                slot.queue(bin);
+                if end == 7000 {
+                    // Reading the framebuffer mid-frame sees everything drawn so far.
+                    assert!(slot.get().color == snapshot, "mid-frame, {threads} threads");
+                }
+                i = end;
+                batch = batch * 3 % 2011 + 1;
+            }
+            let fb = slot.get();
+            assert!(fb.color == want.color, "colour, {threads} threads");
+            assert!(fb.depth == want.depth, "depth, {threads} threads");
+        }
+        pool::set_thread_count(None);
+    }
+}
