@@ -119,6 +119,17 @@ pub struct RasterState {
     pub offset_units: f32,
 }
 
+impl RasterState {
+    /// The polygon mode of front- or back-facing polygons (section 3.5.4).
+    pub fn polygon_mode(&self, front: bool) -> PolygonMode {
+        if front {
+            self.polygon_mode_front
+        } else {
+            self.polygon_mode_back
+        }
+    }
+}
+
 /// Per-fragment and framebuffer state (chapter 4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FragmentState {

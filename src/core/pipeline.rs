@@ -13,7 +13,7 @@ use super::clip::{
     clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY,
     NUM_ATTRS, NUM_LIT_ATTRS,
 };
-use super::context::{Cap, Context, LightingPath};
+use super::context::{Cap, Context, LightingPath, RasterState};
 use super::light::Materials;
 use super::lighting::approx::ApproxCache;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
@@ -41,9 +41,8 @@ pub struct PipelineBuffers {
     /// Window-space vertices and clip outcodes, computed once per vertex so that
     /// triangles needing no clipping (nearly all) skip the clipper entirely.
     pre: Vec<Win>,
-    codes: Vec<u16>,
-    /// Ids of the batch's vertices (front, back face) in the frame's queued bin.
-    ids: Vec<[VertexId; 2]>,
+    /// Per-vertex scratch of primitive assembly.
+    assembly: AssemblyScratch,
     /// Texture coordinates after generation and the texture matrix (section 2.10.2).
     texcoords: Vec<Vec4>,
     /// Per-fragment lighting (`LightingPath::PerPixel`): `pre` with the lighting
@@ -52,6 +51,19 @@ pub struct PipelineBuffers {
     lit_materials: Vec<(usize, Materials)>,
     /// The approximate lighting path's tables and scratch (`LightingPath::Approx`).
     approx: ApproxCache,
+}
+
+/// Per-vertex arrays of primitive assembly, reused across batches.
+#[derive(Default, Debug)]
+struct AssemblyScratch {
+    /// Clip outcodes.
+    codes: Vec<u16>,
+    /// Window position and 1/w of each vertex inside the view volume (the
+    /// triangles queued for the frame take their attributes from the pipeline
+    /// arrays directly).
+    pos: Vec<(Vec3, f32)>,
+    /// Ids of the vertices (front, back face) in the frame's queued bin.
+    ids: Vec<[VertexId; 2]>,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -81,18 +93,16 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
     user_clip_distances(ctx, &mut pipe);
     texture_coordinates(ctx, &mut pipe);
     let mut pre = std::mem::take(&mut pipe.pre);
-    let mut codes = std::mem::take(&mut pipe.codes);
-    let mut ids = std::mem::take(&mut pipe.ids);
+    let mut scratch = std::mem::take(&mut pipe.assembly);
     if per_pixel_lighting(ctx) {
         let mut pre_lit = std::mem::take(&mut pipe.pre_lit);
-        rasterize(ctx, &pipe, prim, &mut pre_lit, &mut codes, &mut ids);
+        rasterize(ctx, &pipe, prim, &mut pre_lit, &mut scratch);
         pipe.pre_lit = pre_lit;
     } else {
-        rasterize(ctx, &pipe, prim, &mut pre, &mut codes, &mut ids);
+        rasterize(ctx, &pipe, prim, &mut pre, &mut scratch);
     }
     pipe.pre = pre;
-    pipe.codes = codes;
-    pipe.ids = ids;
+    pipe.assembly = scratch;
     ctx.pipe = pipe;
 }
 
@@ -449,9 +459,9 @@ fn rasterize<const N: usize>(
     pipe: &PipelineBuffers,
     prim: Primitive,
     pre: &mut Vec<Win<N>>,
-    codes: &mut Vec<u16>,
-    ids: &mut Vec<[VertexId; 2]>,
+    scratch: &mut AssemblyScratch,
 ) {
+    let AssemblyScratch { codes, pos, ids } = scratch;
     let vp = &ctx.viewport;
     // Two-sided lighting sends every triangle through Mesa's primitive pipeline,
     // whose clipper cuts x and y at the view volume itself, not at a guard band.
@@ -585,6 +595,7 @@ fn rasterize<const N: usize>(
     };
     pre.clear();
     codes.clear();
+    pos.clear();
     ids.clear();
     ids.resize(batch.len(), [NO_ID; 2]);
     if matches!(
@@ -592,6 +603,26 @@ fn rasterize<const N: usize>(
         Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
     ) {
         // Lines and points use their own clipping; nothing to precompute.
+    } else if queued.is_some() {
+        // Queued triangles: positions and outcodes only.
+        for i in 0..batch.len() {
+            let v = ClipVertex::<0> {
+                clip: pipe.clip[i],
+                attrs: [],
+                dist: dist(i),
+            };
+            let code = if v.clip.is_finite() {
+                planes.outcode(&v)
+            } else {
+                u16::MAX
+            };
+            codes.push(code);
+            pos.push(if code == 0 {
+                map.map(v.clip)
+            } else {
+                (Vec3::ZERO, 0.0)
+            });
+        }
     } else {
         for i in 0..batch.len() {
             let v = clip_vertex(i);
@@ -679,17 +710,66 @@ fn rasterize<const N: usize>(
             }
             Assembled::Triangle(t, p, edges) => {
                 let (t, p) = ([ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
+                let unclipped = codes[t[0]] | codes[t[1]] | codes[t[2]] == 0;
+                let shading_of = |back: bool| {
+                    if flat {
+                        let c = if back { pipe.back[p] } else { pipe.front[p] };
+                        Shading::Flat {
+                            color: c.primary,
+                            spec: c.secondary,
+                        }
+                    } else {
+                        Shading::Smooth
+                    }
+                };
+                // A queued triangle inside the view volume (nearly all of them):
+                // its vertices are recorded once per face, straight from the
+                // pipeline arrays, and shared with the triangles next to it.
+                if let (true, Some(bin)) = (unclipped, queued.as_mut()) {
+                    let [a, b, c] = t.map(|i| pos[i].0);
+                    let Some(front) = facing(area3(a, b, c), &raster) else {
+                        return;
+                    };
+                    let back = two_side && !front;
+                    if raster.polygon_mode(front) == PolygonMode::Fill {
+                        let face = back as usize;
+                        let mut vid = [NO_ID; 3];
+                        for (k, &i) in t.iter().enumerate() {
+                            let slot = &mut ids[i][face];
+                            if *slot == NO_ID {
+                                let (p, inv_w) = pos[i];
+                                let c = if back { pipe.back[i] } else { pipe.front[i] };
+                                *slot = bin.vertex(WinVertex {
+                                    x: p.x,
+                                    y: p.y,
+                                    z: p.z,
+                                    inv_w,
+                                    color: c.primary,
+                                    spec: c.secondary,
+                                    fog: if fog_on { pipe.eye[i].z.abs() } else { 0.0 },
+                                    tex: pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
+                                });
+                            }
+                            vid[k] = *slot;
+                        }
+                        bin.triangle(vid, shading_of(back));
+                        return;
+                    }
+                }
                 // The polygon's window vertices: for a triangle inside the view volume
-                // (and guard band), nearly all of them, the pre-mapped vertices
-                // themselves, not copies; else the clipper's output mapped into `wins`.
+                // (and guard band), the pre-mapped vertices themselves, not copies (or
+                // mapped here when only positions were); else the clipper's output
+                // mapped into `wins`.
+                let own: [Win<N>; 3];
                 let tri: [&Win<N>; 3];
                 let clipped: [&Win<N>; MAX_POLY];
-                let unclipped = codes[t[0]] | codes[t[1]] | codes[t[2]] == 0;
                 let vs: &[&Win<N>] = if unclipped {
-                    for k in 0..3 {
-                        poly.edges[k] = edges & (1 << k) != 0;
-                    }
-                    tri = [&pre[t[0]], &pre[t[1]], &pre[t[2]]];
+                    tri = if pre.is_empty() {
+                        own = t.map(|i| to_win(&clip_vertex(i)));
+                        [&own[0], &own[1], &own[2]]
+                    } else {
+                        [&pre[t[0]], &pre[t[1]], &pre[t[2]]]
+                    };
                     &tri
                 } else {
                     let v = [clip_vertex(t[0]), clip_vertex(t[1]), clip_vertex(t[2])];
@@ -707,41 +787,30 @@ fn rasterize<const N: usize>(
                 };
                 let len = vs.len();
                 // Facing in window space (section 3.5.1): the sign of the polygon's area.
-                let mut area = 0.0f32;
-                for k in 0..len {
-                    let next = if k + 1 == len { 0 } else { k + 1 };
-                    let (a, b) = (vs[k].pos, vs[next].pos);
-                    area += a.x * b.y - b.x * a.y;
-                }
-                if area == 0.0 || !area.is_finite() {
+                let area = if let [a, b, c] = vs {
+                    area3(a.pos, b.pos, c.pos)
+                } else {
+                    let mut area = 0.0f32;
+                    for k in 0..len {
+                        let next = if k + 1 == len { 0 } else { k + 1 };
+                        area += cross(vs[k].pos, vs[next].pos);
+                    }
+                    area
+                };
+                // Edge flags: the assembled triangle's, or the clipper's.
+                let edge = |k: usize| {
+                    if unclipped {
+                        edges & (1 << k) != 0
+                    } else {
+                        poly.edges[k]
+                    }
+                };
+                let Some(front) = facing(area, &raster) else {
                     return;
-                }
-                let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
-                if raster.cull_enabled {
-                    let culled = match raster.cull_face {
-                        Face::Front => front,
-                        Face::Back => !front,
-                        Face::FrontAndBack => true,
-                    };
-                    if culled {
-                        return;
-                    }
-                }
+                };
                 let back = two_side && !front;
-                let shading = if flat {
-                    let c = if back { pipe.back[p] } else { pipe.front[p] };
-                    Shading::Flat {
-                        color: c.primary,
-                        spec: c.secondary,
-                    }
-                } else {
-                    Shading::Smooth
-                };
-                let mode = if front {
-                    raster.polygon_mode_front
-                } else {
-                    raster.polygon_mode_back
-                };
+                let shading = shading_of(back);
+                let mode = raster.polygon_mode(front);
                 match mode {
                     PolygonMode::Fill => {
                         // Per-fragment lighting with the materials of the provoking vertex.
@@ -754,20 +823,10 @@ fn rasterize<const N: usize>(
                             back,
                         });
                         if let Some(bin) = queued.as_mut() {
-                            // Each vertex is recorded once per face and shared by the
-                            // triangles using it; a clipped polygon's vertices are its own.
-                            let face = back as usize;
+                            // A clipped polygon's vertices are its own.
                             let mut vid = [NO_ID; MAX_POLY];
                             for (k, w) in vs.iter().enumerate() {
-                                vid[k] = if unclipped {
-                                    let slot = &mut ids[t[k]][face];
-                                    if *slot == NO_ID {
-                                        *slot = bin.vertex(w.for_face(back));
-                                    }
-                                    *slot
-                                } else {
-                                    bin.vertex(w.for_face(back))
-                                };
+                                vid[k] = bin.vertex(w.for_face(back));
                             }
                             for k in 1..len - 1 {
                                 bin.triangle([vid[0], vid[k], vid[k + 1]], shading);
@@ -793,7 +852,7 @@ fn rasterize<const N: usize>(
                     }
                     PolygonMode::Line => {
                         for k in 0..len {
-                            if poly.edges[k] {
+                            if edge(k) {
                                 let (a, b) =
                                     (vs[k].for_face(back), vs[(k + 1) % len].for_face(back));
                                 line_stipple.counter = 0;
@@ -805,7 +864,7 @@ fn rasterize<const N: usize>(
                     }
                     PolygonMode::Point => {
                         for (k, win) in vs.iter().enumerate() {
-                            if poly.edges[k] {
+                            if edge(k) {
                                 let mut w = win.for_face(back);
                                 if let Shading::Flat { color, spec } = shading {
                                     w.color = color;
@@ -827,6 +886,36 @@ fn rasterize<const N: usize>(
         bin.flush(frame.get());
     }
     ctx.batch.stipple_end = line_stipple.counter;
+}
+
+/// Twice the signed window-space area of a polygon's edge term `a -> b`.
+#[inline]
+fn cross(a: Vec3, b: Vec3) -> f32 {
+    a.x * b.y - b.x * a.y
+}
+
+/// Twice the signed area of triangle `a b c`: the polygon sum `0 + ab + bc + ca`
+/// (adding to 0 changes nothing but the sign of a zero, which is discarded).
+#[inline]
+fn area3(a: Vec3, b: Vec3, c: Vec3) -> f32 {
+    cross(a, b) + cross(b, c) + cross(c, a)
+}
+
+/// Section 3.5.1: whether a polygon of (twice) signed window area `area` is
+/// front-facing; `None` when it is not drawn (zero or non-finite area, or culled).
+#[inline]
+fn facing(area: f32, raster: &RasterState) -> Option<bool> {
+    if area == 0.0 || !area.is_finite() {
+        return None;
+    }
+    let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
+    let culled = raster.cull_enabled
+        && match raster.cull_face {
+            Face::Front => front,
+            Face::Back => !front,
+            Face::FrontAndBack => true,
+        };
+    (!culled).then_some(front)
 }
 
 /// The framebuffer with every triangle recorded so far drawn into it (before a

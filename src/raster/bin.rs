@@ -25,6 +25,7 @@ use super::shade::{FragmentLighting, LitVertex};
 use super::triangle::{draw_lit_triangle, pixel_bounds};
 use super::{pool, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
+use glam::Vec4;
 use rayon::prelude::*;
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -42,7 +43,8 @@ pub type VertexId = u32;
 #[derive(Clone, Copy, Debug)]
 struct Tri {
     v: [VertexId; 3],
-    shading: Shading,
+    /// Index into [`Storage::flats`] (flat shading), or `u32::MAX` (smooth).
+    flat: u32,
     /// Index into [`Storage::lits`], or `u32::MAX` without per-fragment lighting.
     lit: u32,
 }
@@ -60,6 +62,8 @@ struct LitTri {
 struct Storage {
     verts: Vec<WinVertex>,
     tris: Vec<Tri>,
+    /// Flat-shaded triangles' colours (primary, secondary).
+    flats: Vec<(Vec4, Vec4)>,
     lits: Vec<LitTri>,
     /// Clipped pixel bounds of each triangle (computed when banding).
     bounds: Vec<Rect>,
@@ -71,6 +75,7 @@ impl Storage {
     fn clear(&mut self) {
         self.verts.clear();
         self.tris.clear();
+        self.flats.clear();
         self.lits.clear();
     }
 }
@@ -143,11 +148,36 @@ impl<'a> TriangleBin<'a> {
     /// that are not are ignored when drawing), without per-fragment lighting.
     #[inline]
     pub fn triangle(&mut self, v: [VertexId; 3], shading: Shading) {
+        let flat = self.flat(shading);
         self.store.tris.push(Tri {
             v,
-            shading,
+            flat,
             lit: u32::MAX,
         });
+    }
+
+    /// The [`Tri::flat`] index of `shading`.
+    #[inline]
+    fn flat(&mut self, shading: Shading) -> u32 {
+        match shading {
+            Shading::Smooth => u32::MAX,
+            Shading::Flat { color, spec } => {
+                self.store.flats.push((color, spec));
+                (self.store.flats.len() - 1) as u32
+            }
+        }
+    }
+
+    /// The shading of a recorded triangle.
+    #[inline]
+    fn shading(&self, t: &Tri) -> Shading {
+        self.store
+            .flats
+            .get(t.flat as usize)
+            .map_or(Shading::Smooth, |&(color, spec)| Shading::Flat {
+                color,
+                spec,
+            })
     }
 
     /// Records a triangle, as [`draw_lit_triangle`] takes it. All per-fragment lit
@@ -176,11 +206,8 @@ impl<'a> TriangleBin<'a> {
             None => u32::MAX,
         };
         let ids = v.map(|w| self.vertex(*w));
-        self.store.tris.push(Tri {
-            v: ids,
-            shading,
-            lit,
-        });
+        let flat = self.flat(shading);
+        self.store.tris.push(Tri { v: ids, flat, lit });
     }
 
     /// The vertices of a recorded triangle.
@@ -199,6 +226,7 @@ impl<'a> TriangleBin<'a> {
         let Some(v) = self.vertices(t) else {
             return;
         };
+        let shading = self.shading(t);
         match (self.store.lits.get(t.lit as usize), &self.lighting) {
             (Some(l), Some(bl)) => {
                 let fl = FragmentLighting {
@@ -214,12 +242,12 @@ impl<'a> TriangleBin<'a> {
                     &self.ops,
                     self.clip,
                     v,
-                    t.shading,
+                    shading,
                     self.tex,
                     Some((&fl, lv)),
                 );
             }
-            _ => draw_lit_triangle(fb, &self.ops, self.clip, v, t.shading, self.tex, None),
+            _ => draw_lit_triangle(fb, &self.ops, self.clip, v, shading, self.tex, None),
         }
     }
 
@@ -244,7 +272,12 @@ impl<'a> TriangleBin<'a> {
     ) -> bool {
         let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
         let pool = pool.filter(|_| nbands > 1 && !self.store.tris.is_empty());
-        let parallel = pool.is_some_and(|_| self.measure(fb) >= PARALLEL_MIN_PIXELS);
+        let parallel = pool.is_some_and(|_| {
+            self.estimate(fb) >= PARALLEL_MIN_PIXELS as f32 && {
+                self.measure(fb);
+                true
+            }
+        });
         match pool.filter(|_| parallel) {
             None => {
                 for t in &self.store.tris {
@@ -287,6 +320,38 @@ impl<'a> TriangleBin<'a> {
         }
         self.store.clear();
         parallel
+    }
+
+    /// About how many pixels the triangles' bounds cover within the clip
+    /// rectangle and `fb` (from the unsnapped vertices; NaN counts as nothing):
+    /// decides whether banding pays, never what is drawn.
+    fn estimate(&self, fb: &Framebuffer) -> f32 {
+        let clip = self.clip.intersect(&fb.bounds());
+        let (cx0, cy0, cx1, cy1) = (
+            clip.x0 as f32,
+            clip.y0 as f32,
+            clip.x1 as f32,
+            clip.y1 as f32,
+        );
+        let verts = &self.store.verts;
+        let mut total = 0.0f32;
+        for t in &self.store.tris {
+            let mut b = [
+                f32::INFINITY,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                f32::NEG_INFINITY,
+            ];
+            for &i in &t.v {
+                if let Some(v) = verts.get(i as usize) {
+                    b = [b[0].min(v.x), b[1].min(v.y), b[2].max(v.x), b[3].max(v.y)];
+                }
+            }
+            let w = (b[2].min(cx1) - b[0].max(cx0) + 1.0).max(0.0);
+            let h = (b[3].min(cy1) - b[1].max(cy0) + 1.0).max(0.0);
+            total += w * h;
+        }
+        total
     }
 
     /// Computes every triangle's pixel bounds within the clip rectangle and `fb`
