@@ -122,10 +122,7 @@ impl OsContext {
                         ((s[0] as u16 >> 3) << 11) | ((s[1] as u16 >> 2) << 5) | (s[2] as u16 >> 3);
                     d.copy_from_slice(&v.to_ne_bytes())
                 }),
-                _ => row
-                    .chunks_exact_mut(4)
-                    .zip(src)
-                    .for_each(|(d, s)| d.copy_from_slice(s)),
+                _ => row.copy_from_slice(src.as_flattened()),
             }
         }
     }

@@ -199,33 +199,49 @@ pub unsafe extern "C" fn glReadPixels(
         // Only the pixels inside the framebuffer, found without x + i or y + j
         // overflowing near i32::MAX.
         let cols = visible_span(x, width as usize, 0, fb.width);
+        if cols.is_empty() {
+            return Ok(());
+        }
+        let fx0 = (x as i64 + cols.start as i64) as usize;
         for j in visible_span(y, height as usize, 0, fb.height) {
-            let fy = (y as i64 + j as i64) as i32;
-            for i in cols.clone() {
-                let fx = (x as i64 + i as i64) as i32;
-                let at = start + j * row_bytes + i * group;
-                let dst = &mut out[at..at + group];
-                let idx = (fy * fb.width + fx) as usize;
-                if format == GL_DEPTH_COMPONENT {
-                    let d = fb.depth[idx];
+            let fy = (y as i64 + j as i64) as usize;
+            // The row's visible pixels and where they go.
+            let first = fy * fb.width as usize + fx0;
+            let at = start + j * row_bytes + cols.start * group;
+            let dst = &mut out[at..at + cols.len() * group];
+            if format == GL_DEPTH_COMPONENT {
+                let src = &fb.depth[first..first + cols.len()];
+                for (dst, &d) in dst.chunks_exact_mut(group).zip(src) {
                     if ty == GL_UNSIGNED_INT && fb.depth_bits == 32 {
                         dst.copy_from_slice(&d.to_ne_bytes());
                     } else {
                         put(dst, ty, d as f64 / dmax);
                     }
-                    continue;
                 }
-                let px = fb.color[idx];
-                if ty == GL_UNSIGNED_BYTE {
-                    match format {
-                        GL_RGBA => dst.copy_from_slice(&px),
-                        GL_BGRA => dst.copy_from_slice(&[px[2], px[1], px[0], px[3]]),
-                        GL_RGB => dst.copy_from_slice(&px[..3]),
-                        GL_BGR => dst.copy_from_slice(&[px[2], px[1], px[0]]),
-                        _ => write_generic(dst, format, ty, px),
+                continue;
+            }
+            let src = &fb.color[first..first + cols.len()];
+            match (ty, format) {
+                (GL_UNSIGNED_BYTE, GL_RGBA) => dst.copy_from_slice(src.as_flattened()),
+                (GL_UNSIGNED_BYTE, GL_BGRA) => {
+                    for (d, p) in dst.chunks_exact_mut(4).zip(src) {
+                        d.copy_from_slice(&[p[2], p[1], p[0], p[3]]);
                     }
-                } else {
-                    write_generic(dst, format, ty, px);
+                }
+                (GL_UNSIGNED_BYTE, GL_RGB) => {
+                    for (d, p) in dst.chunks_exact_mut(3).zip(src) {
+                        d.copy_from_slice(&p[..3]);
+                    }
+                }
+                (GL_UNSIGNED_BYTE, GL_BGR) => {
+                    for (d, p) in dst.chunks_exact_mut(3).zip(src) {
+                        d.copy_from_slice(&[p[2], p[1], p[0]]);
+                    }
+                }
+                _ => {
+                    for (d, p) in dst.chunks_exact_mut(group).zip(src) {
+                        write_generic(d, format, ty, *p);
+                    }
                 }
             }
         }
