@@ -27,6 +27,9 @@ struct Setup {
     /// Clear the edge flag of every this many vertices (0: never).
     edge_off_every: usize,
     stipple: bool,
+    /// Zoom in so that primitives cross the view volume and get clipped, and
+    /// mirror so that they face backwards.
+    zoom: bool,
 }
 
 /// Vertex `i` of `n` of a primitive of type `prim`: spirals around the centre,
@@ -87,9 +90,27 @@ fn normal(i: usize) -> Vec3 {
 /// Renders `n` vertices of `prim` with `chunk` as the context's chunk size;
 /// returns the framebuffer, the largest batch seen, and the state after glEnd.
 fn render(prim: Primitive, n: usize, s: Setup, chunk: usize) -> (Vec<[u8; 4]>, usize, String) {
+    render_queued(prim, n, s, chunk, true)
+}
+
+/// [`render`], with filled triangles queued for the frame (`raster/frame.rs`) or
+/// drawn at the end of each batch.
+fn render_queued(
+    prim: Primitive,
+    n: usize,
+    s: Setup,
+    chunk: usize,
+    queue: bool,
+) -> (Vec<[u8; 4]>, usize, String) {
     let mut c = Context::new(SIZE, SIZE, 24);
+    c.queue_triangles = queue;
     c.batch_chunk = chunk;
-    c.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0).unwrap();
+    if s.zoom {
+        // Mirrored, so that the polygons face backwards.
+        c.ortho(0.45, -0.45, -0.45, 0.45, -1.0, 1.0).unwrap();
+    } else {
+        c.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0).unwrap();
+    }
     if s.flat {
         c.raster.shade_model = ShadeModel::Flat;
     }
@@ -189,6 +210,13 @@ fn check(prim: Primitive, s: Setup) {
             "{prim:?} {s:?}: the scene draws little ({} pixels)",
             covered(&whole)
         );
+        let (unqueued, _, unqueued_state) = render_queued(prim, n, s, usize::MAX, false);
+        let diff = whole.iter().zip(&unqueued).filter(|(a, b)| a != b).count();
+        assert_eq!(
+            diff, 0,
+            "{prim:?}, {n} vertices, {s:?}: {diff} pixels differ between queued and not"
+        );
+        assert_eq!(state, unqueued_state, "{prim:?}: state after glEnd, queued");
         for chunk in [MIN_BATCH_CHUNK, 9, 13, 64] {
             let (chunked, largest, chunked_state) = render(prim, n, s, chunk);
             assert!(
@@ -211,6 +239,44 @@ fn check(prim: Primitive, s: Setup) {
 fn all_primitives(s: Setup) {
     for prim in Primitive::ALL {
         check(prim, s);
+    }
+}
+
+/// Clipped primitives, queued for the frame or drawn per batch, give the same
+/// bytes. (Chunks are not compared here: whether a batch holds a vertex outside
+/// the view volume decides how its quads are split, as in Mesa.)
+#[test]
+fn clipped_primitives_are_identical_queued_or_not() {
+    for s in [
+        Setup {
+            zoom: true,
+            ..Setup::default()
+        },
+        Setup {
+            zoom: true,
+            lit: true,
+            two_side: true,
+            flat: true,
+            ..Setup::default()
+        },
+        Setup {
+            zoom: true,
+            lit: true,
+            two_side: true,
+            ..Setup::default()
+        },
+    ] {
+        for prim in Primitive::ALL {
+            let n = 206;
+            let (queued, _, _) = render_queued(prim, n, s, usize::MAX, true);
+            let (unqueued, _, _) = render_queued(prim, n, s, usize::MAX, false);
+            assert!(
+                covered(&queued) > 60,
+                "{prim:?} {s:?}: the scene draws little"
+            );
+            let diff = queued.iter().zip(&unqueued).filter(|(a, b)| a != b).count();
+            assert_eq!(diff, 0, "{prim:?} {s:?}: {diff} pixels differ");
+        }
     }
 }
 

@@ -219,6 +219,10 @@ pub struct Context {
     /// (`src/core/batch.rs`; default `BATCH_CHUNK`, at least `MIN_BATCH_CHUNK`;
     /// settable so that tests can cross many chunk boundaries).
     pub batch_chunk: usize,
+    /// Whether filled triangles without texture or per-fragment lighting are
+    /// queued for the frame and drawn on a worker (`raster/frame.rs`); off, each
+    /// batch draws its own at its end (tests compare the two).
+    pub queue_triangles: bool,
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
     /// The framebuffer, with the triangles queued for it (`raster/frame.rs`).
@@ -308,6 +312,7 @@ impl Context {
             compiling: None,
             batch: Batch::default(),
             batch_chunk: BATCH_CHUNK,
+            queue_triangles: true,
             pipe: PipelineBuffers::default(),
             scratch: Scratch::default(),
             fb: FrameSlot::new(width, height, depth_bits),

@@ -561,7 +561,7 @@ fn rasterize<const N: usize>(
     // Those that need nothing but their vertices (no texture, no per-fragment
     // lighting) stay queued across batches and are drawn while the next batches
     // are transformed (raster/frame.rs); the others are drawn when the batch ends.
-    let deferred = tex.is_none() && N == NUM_ATTRS;
+    let deferred = ctx.queue_triangles && tex.is_none() && N == NUM_ATTRS;
     let mut queued = deferred.then(|| frame.bin(tri_ops, rect));
     let mut local = (!deferred).then(|| TriangleBin::new(tri_ops, rect, tex.as_ref()));
     let clip_vertex = |i: usize| {
