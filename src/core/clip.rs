@@ -110,14 +110,15 @@ impl ClipPlanes {
     #[inline]
     pub fn outcode<const N: usize>(&self, v: &ClipVertex<N>) -> u16 {
         let c = v.clip;
-        // The six volume planes in the order and arithmetic of `distance`,
-        // branch-free (this runs for every vertex).
+        // The six volume planes with the arithmetic of `distance` (a - b is
+        // a + (-b) exactly, and addition commutes), four lanes at a time: this
+        // runs for every vertex.
         let (gx, gy) = (self.guard_x * c.w, self.guard_y * c.w);
-        let d = [c.z + c.w, c.w - c.z, gx + c.x, gx - c.x, gy + c.y, gy - c.y];
-        let mut code = 0u16;
-        for (p, d) in d.iter().enumerate() {
-            code |= u16::from(!(*d >= 0.0)) << p;
-        }
+        let d = Vec4::new(c.w, c.w, gx, gx) + Vec4::new(c.z, -c.z, c.x, -c.x);
+        let e = glam::Vec2::new(gy, gy) + glam::Vec2::new(c.y, -c.y);
+        // Lanes not `>= 0` (negative or NaN) are outside.
+        let inside = d.cmpge(Vec4::ZERO).bitmask() | e.cmpge(glam::Vec2::ZERO).bitmask() << 4;
+        let mut code = (!inside & 0x3F) as u16;
         if self.user_mask != 0 {
             for p in 6..NUM_PLANES {
                 if self.active(p) && !(self.distance(p, v) >= 0.0) {
