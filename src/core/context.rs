@@ -19,7 +19,7 @@ use super::matrix::{
 };
 use super::pipeline::PipelineBuffers;
 use super::types::*;
-use crate::raster::frame::FrameSlot;
+use crate::raster::frame::{Clear, FrameSlot};
 use crate::raster::Rect;
 use glam::{Mat4, Vec3, Vec4};
 
@@ -926,12 +926,18 @@ impl Context {
                 y1: s[1].saturating_add(s[3]),
             });
         }
-        if color {
-            let c = crate::raster::fragment::to_rgba8(self.fragment.clear_color);
-            self.fb.get().clear_color(rect, c, self.fragment.color_mask);
-        }
-        if depth && self.fragment.depth_mask {
-            self.fb.get().clear_depth(rect, self.fragment.clear_depth);
+        let clear = Clear {
+            rect,
+            color: color.then(|| {
+                (
+                    crate::raster::fragment::to_rgba8(self.fragment.clear_color),
+                    self.fragment.color_mask,
+                )
+            }),
+            depth: (depth && self.fragment.depth_mask).then_some(self.fragment.clear_depth),
+        };
+        if clear.color.is_some() || clear.depth.is_some() {
+            self.fb.clear(clear);
         }
     }
 

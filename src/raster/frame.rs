@@ -18,14 +18,93 @@ use super::bin::TriangleBin;
 use super::fragment::FragmentOps;
 use super::framebuffer::Framebuffer;
 use super::{pool, Rect};
+use rayon::prelude::*;
+use rayon::ThreadPool;
 use std::sync::mpsc::{channel, Receiver};
+use std::sync::Arc;
 
 /// A queued bin is handed to the worker once it holds this many triangles.
 pub const SUBMIT_TRIANGLES: usize = 4096;
 
+/// A framebuffer region of at least this many pixels is cleared by the workers,
+/// band by band.
+pub const PARALLEL_CLEAR_PIXELS: usize = 256 * 1024;
+
 /// What the worker sends back: the framebuffer it drew into, and the emptied bin
-/// (its storage is reused).
-type Done = (Framebuffer, TriangleBin<'static>);
+/// (its storage is reused) if it drew one.
+type Done = (Framebuffer, Option<TriangleBin<'static>>);
+
+/// A `glClear` (section 4.2.3): the rectangle, the colour with its mask, the depth.
+#[derive(Clone, Copy, Debug)]
+pub struct Clear {
+    pub rect: Rect,
+    pub color: Option<([u8; 4], [bool; 4])>,
+    pub depth: Option<f32>,
+}
+
+/// The worker pool for the calling thread's thread count, if that is above 1.
+fn worker_pool() -> Option<Arc<ThreadPool>> {
+    let threads = pool::thread_count();
+    if threads > 1 {
+        pool::pool(threads)
+    } else {
+        None
+    }
+}
+
+/// Carries out `clear` on `fb`; with a pool and a large full-width region, one
+/// band of rows per task (each pixel is written once either way).
+fn clear_in(fb: &mut Framebuffer, clear: &Clear, pool: Option<&Arc<ThreadPool>>) {
+    let r = clear.rect.intersect(&fb.bounds());
+    if r.is_empty() {
+        return;
+    }
+    let w = fb.width as usize;
+    let full_rows = r.x0 == 0 && r.x1 == fb.width;
+    let big = (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= PARALLEL_CLEAR_PIXELS;
+    let rows = r.y0 as usize * w..r.y1 as usize * w;
+    match pool {
+        Some(pool) if full_rows && big => {
+            const BAND: usize = 64;
+            let depth = clear
+                .depth
+                .filter(|_| fb.has_depth())
+                .map(|d| fb.depth_to_fixed(d));
+            pool.install(|| {
+                if let Some((value, mask)) = clear.color {
+                    fb.color[rows.clone()]
+                        .par_chunks_mut(BAND * w)
+                        .for_each(|band| {
+                            if mask == [true; 4] {
+                                band.fill(value);
+                            } else {
+                                for px in band {
+                                    for c in 0..4 {
+                                        if mask[c] {
+                                            px[c] = value[c];
+                                        }
+                                    }
+                                }
+                            }
+                        });
+                }
+                if let Some(v) = depth {
+                    fb.depth[rows.clone()]
+                        .par_chunks_mut(BAND * w)
+                        .for_each(|band| band.fill(v));
+                }
+            });
+        }
+        _ => {
+            if let Some((value, mask)) = clear.color {
+                fb.clear_color(r, value, mask);
+            }
+            if let Some(d) = clear.depth {
+                fb.clear_depth(r, d);
+            }
+        }
+    }
+}
 
 /// The framebuffer, the triangles queued for it, and the bin being drawn into it
 /// on the worker pool.
@@ -130,19 +209,40 @@ impl FrameSlot {
         }
     }
 
+    /// Clears (after everything queued before) on a worker while the caller goes
+    /// on; on one thread, at once.
+    pub fn clear(&mut self, clear: Clear) {
+        if let Some(bin) = self.queued.take() {
+            self.submit(bin);
+        }
+        match worker_pool() {
+            Some(pool) => self.spawn(pool, move |fb, pool| {
+                clear_in(fb, &clear, Some(pool));
+                None
+            }),
+            None => clear_in(self.get(), &clear, None),
+        }
+    }
+
     /// Draws `bin` on a worker while the caller goes on; on one thread (or
     /// without a pool) draws it at once.
     fn submit(&mut self, mut bin: TriangleBin<'static>) {
-        let threads = pool::thread_count();
-        let pool = if threads > 1 {
-            pool::pool(threads)
-        } else {
-            None
-        };
-        let Some(pool) = pool else {
-            self.draw_here(bin);
-            return;
-        };
+        match worker_pool() {
+            Some(pool) => self.spawn(pool, move |fb, pool| {
+                bin.flush_in(fb, Some(pool));
+                Some(bin)
+            }),
+            None => self.draw_here(bin),
+        }
+    }
+
+    /// Runs `job` on the framebuffer on a worker of `pool`, after the previous job.
+    fn spawn<F>(&mut self, pool: Arc<ThreadPool>, job: F)
+    where
+        F: FnOnce(&mut Framebuffer, &Arc<ThreadPool>) -> Option<TriangleBin<'static>>
+            + Send
+            + 'static,
+    {
         self.wait();
         let mut fb = self
             .fb
@@ -151,7 +251,7 @@ impl FrameSlot {
         let (tx, rx) = channel();
         let inner = pool.clone();
         pool.spawn(move || {
-            bin.flush_in(&mut fb, Some(&inner));
+            let bin = job(&mut fb, &inner);
             // The receiver is gone only if the slot was dropped without waiting,
             // which `Drop` does not do.
             let _ = tx.send((fb, bin));
@@ -176,7 +276,9 @@ impl FrameSlot {
             // lost, and `get` starts a new one rather than failing.
             if let Ok((fb, bin)) = rx.recv() {
                 self.fb = Some(fb);
-                self.spare = Some(bin);
+                if bin.is_some() {
+                    self.spare = bin;
+                }
             }
         }
     }
@@ -298,6 +400,88 @@ mod tests {
                 }
                 i = end;
                 batch = batch * 3 % 2011 + 1;
+            }
+            let fb = slot.get();
+            assert!(fb.color == want.color, "colour, {threads} threads");
+            assert!(fb.depth == want.depth, "depth, {threads} threads");
+        }
+        pool::set_thread_count(None);
+    }
+
+    /// Clears through the slot (on the workers, band-parallel for big regions)
+    /// give the bytes of clearing the framebuffer directly, in order with the
+    /// triangles queued around them.
+    #[test]
+    fn clears_are_ordered_with_triangles_and_equal_direct_clears() {
+        let (w, h) = (700, 500);
+        let tris = triangles(9000, w as f32, h as f32);
+        let ops = FragmentOps::simple(Some(CompareFunc::Less));
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: w,
+            y1: h,
+        };
+        let clears = [
+            Clear {
+                rect: clip,
+                color: Some(([10, 20, 30, 40], [true; 4])),
+                depth: Some(1.0),
+            },
+            Clear {
+                rect: clip,
+                color: Some(([200, 0, 99, 7], [true, false, true, false])),
+                depth: None,
+            },
+            Clear {
+                rect: Rect {
+                    x0: 30,
+                    y0: -5,
+                    x1: 400,
+                    y1: 480,
+                },
+                color: Some(([1, 2, 3, 4], [true; 4])),
+                depth: Some(0.25),
+            },
+            Clear {
+                rect: clip,
+                color: None,
+                depth: Some(0.6),
+            },
+        ];
+        let mut want = Framebuffer::new(w, h, 24);
+        for (k, t) in tris.iter().enumerate() {
+            if k % 2500 == 0 {
+                let c = clears[k / 2500];
+                if let Some((v, m)) = c.color {
+                    want.clear_color(c.rect, v, m);
+                }
+                if let Some(d) = c.depth {
+                    want.clear_depth(c.rect, d);
+                }
+            }
+            draw_lit_triangle(
+                &mut want,
+                &ops,
+                clip,
+                [&t[0], &t[1], &t[2]],
+                Shading::Smooth,
+                None,
+                None,
+            );
+        }
+        for threads in [1, 2, 3] {
+            pool::set_thread_count(Some(threads));
+            let mut slot = FrameSlot::new(w, h, 24);
+            for (k, chunk) in tris.chunks(2500).enumerate() {
+                slot.clear(clears[k]);
+                for part in chunk.chunks(1000) {
+                    let mut bin = slot.bin(ops, clip);
+                    for t in part {
+                        bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+                    }
+                    slot.queue(bin);
+                }
             }
             let fb = slot.get();
             assert!(fb.color == want.color, "colour, {threads} threads");
