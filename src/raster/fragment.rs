@@ -127,14 +127,15 @@ pub fn to_unorm8(c: f32) -> u8 {
     super::round::round_even_small(c.max(0.0).min(1.0) * 255.0) as u8
 }
 
+/// [`to_unorm8`] of every channel, four at a time: `Vec4::max` and `Vec4::min`
+/// give 0 for NaN as `f32::max` does, and the rounding is
+/// [`super::round::round_even_small`]'s addition.
 #[inline]
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    [
-        to_unorm8(c.x),
-        to_unorm8(c.y),
-        to_unorm8(c.z),
-        to_unorm8(c.w),
-    ]
+    const MAGIC: f32 = 12_582_912.0; // 1.5 * 2^23
+    let v = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + Vec4::splat(MAGIC);
+    v.to_array()
+        .map(|x| ((x.to_bits() & 0x007F_FFFF) - (1 << 22)) as u8)
 }
 
 /// One fragment's interpolated values.
@@ -193,13 +194,21 @@ impl FragmentOps {
         self.store(fb, idx, c);
     }
 
+    /// The colour sum (section 3.9): primary plus secondary colour when it is
+    /// enabled, clamped to 1.
+    #[inline]
+    pub fn color_sum_of(&self, color: Vec4, spec: Vec4) -> Vec4 {
+        if self.color_sum {
+            (color + Vec4::new(spec.x, spec.y, spec.z, 0.0)).min(Vec4::ONE)
+        } else {
+            color
+        }
+    }
+
     /// Colour sum and fog (sections 3.9, 3.10).
     #[inline]
     fn shade(&self, f: &Fragment) -> Vec4 {
-        let mut c = f.color;
-        if self.color_sum {
-            c = (c + Vec4::new(f.spec.x, f.spec.y, f.spec.z, 0.0)).min(Vec4::ONE);
-        }
+        let mut c = self.color_sum_of(f.color, f.spec);
         if let Some(fog) = &self.fog {
             let k = fog.factor(f.fog);
             let rgb = c.truncate() * k + fog.color.truncate() * (1.0 - k);
@@ -325,6 +334,46 @@ mod tests {
         assert_eq!(to_unorm8(-1.0), 0);
         assert_eq!(to_unorm8(f32::NAN), 0);
         assert_eq!(to_unorm8(7.0), 255);
+    }
+
+    #[test]
+    fn rgba8_matches_unorm8_of_each_channel() {
+        let special = [
+            f32::NAN,
+            -f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f32::MIN_POSITIVE,
+            0.5 / 255.0,
+            1.5 / 255.0,
+            254.5 / 255.0,
+            1.0 + f32::EPSILON,
+            1.0 - f32::EPSILON / 2.0,
+            3.0e38,
+        ];
+        let mut vals: Vec<f32> = special.to_vec();
+        let mut seed = 0x2545_f491_u32;
+        for _ in 0..4000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            vals.push(seed as f32 / u32::MAX as f32 * 1.2 - 0.1);
+            vals.push((seed % 512) as f32 / 510.0); // near ties
+        }
+        for w in vals.windows(4) {
+            let c = Vec4::new(w[0], w[1], w[2], w[3]);
+            let want = [
+                to_unorm8(w[0]),
+                to_unorm8(w[1]),
+                to_unorm8(w[2]),
+                to_unorm8(w[3]),
+            ];
+            assert_eq!(to_rgba8(c), want, "{c:?}");
+        }
     }
 
     #[test]

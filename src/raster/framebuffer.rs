@@ -203,6 +203,27 @@ pub trait PixelTarget {
     fn color_mut(&mut self, idx: usize) -> &mut [u8; 4];
     /// Its depth value (only when the framebuffer has depth).
     fn depth_mut(&mut self, idx: usize) -> &mut u32;
+    /// Bits of the depth buffer (0 without one).
+    fn depth_bits(&self) -> u32;
+    /// The colours and depths (empty without a depth buffer) of pixels
+    /// `x0..x1` of row `y`, which must lie in [`PixelTarget::bounds`].
+    fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]);
+}
+
+/// The pixels `[i0, i1)` of `color` and `depth` (when it is not empty).
+#[inline]
+fn span_of<'a>(
+    color: &'a mut [[u8; 4]],
+    depth: &'a mut [u32],
+    i0: usize,
+    i1: usize,
+) -> (&'a mut [[u8; 4]], &'a mut [u32]) {
+    let d = if depth.is_empty() {
+        &mut [][..]
+    } else {
+        &mut depth[i0..i1]
+    };
+    (&mut color[i0..i1], d)
 }
 
 impl PixelTarget for Framebuffer {
@@ -233,6 +254,20 @@ impl PixelTarget for Framebuffer {
     #[inline]
     fn depth_mut(&mut self, idx: usize) -> &mut u32 {
         &mut self.depth[idx]
+    }
+    #[inline]
+    fn depth_bits(&self) -> u32 {
+        self.depth_bits
+    }
+    #[inline]
+    fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]) {
+        let row = y as usize * self.width as usize;
+        span_of(
+            &mut self.color,
+            &mut self.depth,
+            row + x0 as usize,
+            row + x1 as usize,
+        )
     }
 }
 
@@ -270,10 +305,19 @@ impl PixelTarget for Band<'_> {
     fn depth_mut(&mut self, idx: usize) -> &mut u32 {
         &mut self.depth[idx - self.base]
     }
+    #[inline]
+    fn depth_bits(&self) -> u32 {
+        self.depth_bits
+    }
+    #[inline]
+    fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]) {
+        let row = y as usize * self.width as usize - self.base;
+        span_of(self.color, self.depth, row + x0 as usize, row + x1 as usize)
+    }
 }
 
 /// The largest depth value of a `bits`-bit buffer, `2^bits - 1`.
-fn depth_max(bits: u32) -> u32 {
+pub(super) fn depth_max(bits: u32) -> u32 {
     match bits {
         0 => 0,
         32 => u32::MAX,
@@ -284,12 +328,25 @@ fn depth_max(bits: u32) -> u32 {
 /// [`Framebuffer::depth_to_fixed`] for a `bits`-bit buffer.
 #[inline]
 fn depth_to_fixed(bits: u32, z: f32) -> u32 {
-    let z = z.max(0.0).min(1.0);
     if bits == 16 {
-        let r = z * (65535.0 / 65536.0) + 128.0;
-        return r.to_bits() & 0xffff;
+        return depth_fixed16(z);
     }
-    super::round::round_even_f64(z as f64 * depth_max(bits) as f64) as u32
+    depth_fixed_scaled(depth_max(bits) as f64, z)
+}
+
+/// [`depth_to_fixed`] for 16 bits (llvmpipe's float arithmetic).
+#[inline(always)]
+pub(super) fn depth_fixed16(z: f32) -> u32 {
+    let z = z.max(0.0).min(1.0);
+    let r = z * (65535.0 / 65536.0) + 128.0;
+    r.to_bits() & 0xffff
+}
+
+/// [`depth_to_fixed`] for other sizes, `max` the largest depth value.
+#[inline(always)]
+pub(super) fn depth_fixed_scaled(max: f64, z: f32) -> u32 {
+    let z = z.max(0.0).min(1.0);
+    super::round::round_even_f64(z as f64 * max) as u32
 }
 
 /// [`Framebuffer::depth_resolution`] for a `bits`-bit buffer.

@@ -22,6 +22,7 @@ pub mod point;
 pub mod pool;
 pub mod round;
 pub mod shade;
+mod span;
 pub mod triangle;
 
 use glam::Vec4;

@@ -23,6 +23,7 @@
 use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::{Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
+use super::span::{Plain, Spans, NARROW};
 use super::{Rect, Shading, TexStage, WinVertex};
 use glam::Vec4;
 
@@ -61,10 +62,10 @@ fn snap(v: f32) -> i64 {
 /// `a0 + dadx * x + dady * y`. Using the same arithmetic as the reference keeps
 /// rounding identical where it decides ties (depth fighting, nearest texels).
 #[derive(Clone, Copy, Debug)]
-struct Plane<T> {
-    a0: T,
-    dx: T,
-    dy: T,
+pub(crate) struct Plane<T> {
+    pub(crate) a0: T,
+    pub(crate) dx: T,
+    pub(crate) dy: T,
 }
 
 impl<T> Plane<T>
@@ -84,7 +85,7 @@ where
 
     /// The value at pixel `px` of row `py_down` (counted from the top).
     #[inline]
-    fn at(&self, px: i32, py_down: i32) -> T {
+    pub(crate) fn at(&self, px: i32, py_down: i32) -> T {
         self.a0 + self.dx * px as f32 + self.dy * py_down as f32
     }
 }
@@ -121,14 +122,14 @@ impl Deltas {
 
 /// One edge function `E(p) = a * px + b * py + c`, biased so that covered means `>= 0`.
 #[derive(Clone, Copy, Debug)]
-struct Edge {
-    a: i64,
-    b: i64,
-    c: i64,
+pub(crate) struct Edge {
+    pub(crate) a: i64,
+    pub(crate) b: i64,
+    pub(crate) c: i64,
 }
 
 impl Edge {
-    fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Self {
+    pub(crate) fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Self {
         let (dx, dy) = (xb - xa, yb - ya);
         // Left edges go down, bottom edges go right (counter-clockwise, y up).
         let tie_included = dy < 0 || (dy == 0 && dx > 0);
@@ -138,7 +139,7 @@ impl Edge {
     }
 
     #[inline]
-    fn at(&self, px: i64, py: i64) -> i64 {
+    pub(crate) fn at(&self, px: i64, py: i64) -> i64 {
         self.a * px + self.b * py + self.c
     }
 }
@@ -365,6 +366,33 @@ pub fn draw_lit_triangle<T: PixelTarget>(
     tex: Option<&TexStage>,
     lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
 ) {
+    draw(fb, ops, clip, v, shading, tex, lit, Path::Fastest)
+}
+
+/// Which pixel loop [`draw`] runs (each gives the same bytes; the choice is for tests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(not(test), allow(dead_code))]
+enum Path {
+    /// [`Plain`]'s span loop where the state allows, with SIMD where the CPU has it.
+    Fastest,
+    /// [`Plain`]'s span loop without the AVX2 build.
+    Portable,
+    /// The general per-pixel loop always.
+    General,
+}
+
+/// [`draw_lit_triangle`] through the pixel loops `path` allows.
+#[allow(clippy::too_many_arguments)]
+fn draw<T: PixelTarget>(
+    fb: &mut T,
+    ops: &FragmentOps,
+    clip: Rect,
+    v: [&WinVertex; 3],
+    shading: Shading,
+    tex: Option<&TexStage>,
+    lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
+    path: Path,
+) {
     if !placeable(&v) {
         return;
     }
@@ -389,11 +417,18 @@ pub fn draw_lit_triangle<T: PixelTarget>(
     if r.is_empty() {
         return;
     }
-    let edges = [
-        Edge::new(xs[0], ys[0], xs[1], ys[1]),
-        Edge::new(xs[1], ys[1], xs[2], ys[2]),
-        Edge::new(xs[2], ys[2], xs[0], ys[0]),
-    ];
+    let edges = edges_of(&xs, &ys);
+    let mut spans = Spans::new(&edges, r);
+    // Most triangles of a finely tessellated mesh cover no pixel centre at all:
+    // they end here, before any plane setup.
+    let skipped = spans.skip_empty(r.y1 - r.y0);
+    if skipped == r.y1 - r.y0 {
+        return;
+    }
+    let r = Rect {
+        y0: r.y0 + skipped,
+        ..r
+    };
 
     let d = Deltas::new(v, fb.height() as f32);
     let mut zplane = Plane::new([v[0].z, v[1].z, v[2].z], &d);
@@ -401,6 +436,33 @@ pub fn draw_lit_triangle<T: PixelTarget>(
         // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
         let m = zplane.dx.abs().max(zplane.dy.abs());
         zplane.a0 += m * factor + units * fb.depth_resolution();
+    }
+    let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    let (qmin, qmax) = (q[0].min(q[1]).min(q[2]), q[0].max(q[1]).max(q[2]));
+    // A NaN, zero or negative 1/w fails this too and takes the weights.
+    let well_conditioned = qmin > 0.0 && qmax <= qmin * MAX_PLANE_RATIO;
+    let planes_of = |a: [Vec4; 3]| {
+        Plane::new(
+            [a[0] * v[0].inv_w, a[1] * v[1].inv_w, a[2] * v[2].inv_w],
+            &d,
+        )
+    };
+    if path != Path::General && tex.is_none() && lit.is_none() {
+        let smooth_planes = || {
+            well_conditioned.then(|| {
+                (
+                    Plane::new(q, &d),
+                    planes_of([v[0].color, v[1].color, v[2].color]),
+                    ops.color_sum
+                        .then(|| planes_of([v[0].spec, v[1].spec, v[2].spec])),
+                )
+            })
+        };
+        let bits = fb.depth_bits();
+        if let Some(p) = Plain::of(ops, shading, zplane, bits > 0, bits, smooth_planes) {
+            p.fill(fb, &mut spans, r, path == Path::Fastest);
+            return;
+        }
     }
     let (flat_c, flat_s) = match shading {
         Shading::Flat { color, spec } => (color, spec),
@@ -410,23 +472,13 @@ pub fn draw_lit_triangle<T: PixelTarget>(
     let smooth = shading == Shading::Smooth && lit.is_none();
     let px = Pixels {
         r,
-        edges: &edges,
+        spans,
         z: zplane,
         flat: (flat_c, flat_s),
         tex,
         lit,
     };
-    let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
-    let (qmin, qmax) = (q[0].min(q[1]).min(q[2]), q[0].max(q[1]).max(q[2]));
-    // A NaN, zero or negative 1/w fails this too and takes the weights.
-    let well_conditioned = qmin > 0.0 && qmax <= qmin * MAX_PLANE_RATIO;
     if well_conditioned {
-        let planes_of = |a: [Vec4; 3]| {
-            Plane::new(
-                [a[0] * v[0].inv_w, a[1] * v[1].inv_w, a[2] * v[2].inv_w],
-                &d,
-            )
-        };
         let color = smooth.then(|| planes_of([v[0].color, v[1].color, v[2].color]));
         let spec = (smooth && ops.color_sum).then(|| planes_of([v[0].spec, v[1].spec, v[2].spec]));
         let texp = tex.map(|_| planes_of([v[0].tex, v[1].tex, v[2].tex]));
@@ -477,32 +529,66 @@ pub fn draw_lit_triangle<T: PixelTarget>(
 }
 
 /// The pixels whose centres the snapped vertices `xs`, `ys` can cover.
-fn snapped_bounds(xs: &[i64; 3], ys: &[i64; 3]) -> Rect {
+pub(crate) fn snapped_bounds(xs: &[i64; 3], ys: &[i64; 3]) -> Rect {
+    let (x_min, x_max) = (xs[0].min(xs[1]).min(xs[2]), xs[0].max(xs[1]).max(xs[2]));
+    let (y_min, y_max) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
     Rect {
-        x0: ((xs.iter().min().unwrap() - HALF) >> SUBPIXEL_BITS) as i32,
-        y0: ((ys.iter().min().unwrap() - HALF) >> SUBPIXEL_BITS) as i32,
-        x1: (((xs.iter().max().unwrap() - HALF) >> SUBPIXEL_BITS) + 1) as i32,
-        y1: (((ys.iter().max().unwrap() - HALF) >> SUBPIXEL_BITS) + 1) as i32,
+        x0: ((x_min - HALF) >> SUBPIXEL_BITS) as i32,
+        y0: ((y_min - HALF) >> SUBPIXEL_BITS) as i32,
+        x1: (((x_max - HALF) >> SUBPIXEL_BITS) + 1) as i32,
+        y1: (((y_max - HALF) >> SUBPIXEL_BITS) + 1) as i32,
     }
 }
 
 /// The pixel rectangle [`draw_lit_triangle`] rasterizes for vertices `v` (before
 /// clipping to its clip rectangle); `None` when it draws nothing at all (zero area
-/// after snapping). A triangle never touches a pixel outside it.
+/// after snapping, or, for a box of at most [`SMALL_BOX`] pixels, no pixel centre
+/// covered). A triangle never touches a pixel outside it.
 pub fn pixel_bounds(v: [&WinVertex; 3]) -> Option<Rect> {
     if !placeable(&v) {
         return None;
     }
-    let xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
-    let ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+    let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+    let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
     let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
-    (area != 0).then(|| snapped_bounds(&xs, &ys))
+    if area == 0 {
+        return None;
+    }
+    let b = snapped_bounds(&xs, &ys);
+    let (w, h) = (b.x1 - b.x0, b.y1 - b.y0);
+    if w <= NARROW && w * h <= SMALL_BOX {
+        // Most triangles of a finely tessellated mesh cover no pixel centre: a
+        // batch need not record them. (The test is cheap only for small boxes.)
+        if area < 0 {
+            xs.swap(1, 2);
+            ys.swap(1, 2);
+        }
+        let mut spans = Spans::new(&edges_of(&xs, &ys), b);
+        if spans.skip_empty(h) == h {
+            return None;
+        }
+    }
+    Some(b)
+}
+
+/// Largest box (in pixels, and at most 8 wide) for which [`pixel_bounds`] tests
+/// whether any pixel centre is covered.
+pub const SMALL_BOX: i32 = 16;
+
+/// The edge functions of a counter-clockwise triangle of snapped vertices.
+#[inline]
+fn edges_of(xs: &[i64; 3], ys: &[i64; 3]) -> [Edge; 3] {
+    [
+        Edge::new(xs[0], ys[0], xs[1], ys[1]),
+        Edge::new(xs[1], ys[1], xs[2], ys[2]),
+        Edge::new(xs[2], ys[2], xs[0], ys[0]),
+    ]
 }
 
 /// What the pixel loop of one triangle needs besides its attribute interpolation.
 struct Pixels<'a> {
     r: Rect,
-    edges: &'a [Edge; 3],
+    spans: Spans,
     z: Plane<f32>,
     flat: (Vec4, Vec4),
     tex: Option<&'a TexStage<'a>>,
@@ -518,36 +604,14 @@ impl Pixels<'_> {
         ops: &FragmentOps,
         interp: &I,
     ) {
-        let (r, edges, zplane, tex) = (self.r, self.edges, self.z, self.tex);
+        let (r, zplane, tex) = (self.r, self.z, self.tex);
+        let mut spans = self.spans;
         let (w, height) = (fb.width() as usize, fb.height());
         let early = ops.early_depth();
         for py in r.y0..r.y1 {
-            let cy = py as i64 * ONE + HALF;
-            let cx0 = r.x0 as i64 * ONE + HALF;
-            let e = [
-                edges[0].at(cx0, cy),
-                edges[1].at(cx0, cy),
-                edges[2].at(cx0, cy),
-            ];
-            let step = [edges[0].a * ONE, edges[1].a * ONE, edges[2].a * ONE];
-            // The covered span of this row, solved from the three edge functions
-            // (a triangle covers one run of pixels per row), so no work is spent on
-            // the rest of the bounding box.
-            let (mut lo, mut hi) = (r.x0 as i64, r.x1 as i64 - 1);
-            for k in 0..3 {
-                let (a, e0) = (step[k], e[k]);
-                if a > 0 {
-                    // smallest t with e0 + a t >= 0 is ceil(-e0 / a) = -floor(e0 / a)
-                    lo = lo.max(r.x0 as i64 - e0.div_euclid(a));
-                } else if a < 0 {
-                    // largest t with e0 + a t >= 0 is floor(e0 / -a)
-                    hi = hi.min(r.x0 as i64 + e0.div_euclid(-a));
-                } else if e0 < 0 {
-                    hi = lo - 1;
-                }
-            }
+            let (lo, hi) = spans.next_row();
             let pyd = height - 1 - py;
-            for px in lo.max(r.x0 as i64) as i32..=hi as i32 {
+            for px in lo..hi {
                 let z = zplane.at(px, pyd);
                 let idx = py as usize * w + px as usize;
                 if early && !ops.depth_only(fb, idx, px, py, z) {
@@ -853,5 +917,220 @@ mod tests {
         let (a, b, c) = (wv(1.0, 1.0), wv(MAX_COORD, 2.0), wv(3.0, 14.0));
         draw_triangle(&mut fb, &OPS, r, [&a, &b, &c], Shading::Smooth);
         assert!(fb.color.iter().any(|p| p[3] != 0));
+    }
+
+    /// xorshift64: deterministic cases without a crate.
+    struct Rng(u64);
+
+    impl Rng {
+        fn unit(&mut self) -> f32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 40) as f32 / (1u64 << 24) as f32
+        }
+        fn range(&mut self, a: f32, b: f32) -> f32 {
+            a + (b - a) * self.unit()
+        }
+        fn chance(&mut self, p: f32) -> bool {
+            self.unit() < p
+        }
+        fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
+            xs[((self.unit() * xs.len() as f32) as usize).min(xs.len() - 1)]
+        }
+        fn color(&mut self) -> Vec4 {
+            // Beyond [0, 1] now and then, to exercise the clamps.
+            let mut c = || self.range(-0.3, 1.3);
+            Vec4::new(c(), c(), c(), c())
+        }
+    }
+
+    /// A random triangle for a `w` x `h` target: sub-pixel, small, or reaching
+    /// beyond the target; depths beyond [0, 1], ill-conditioned and invalid
+    /// `1/w`, and now and then a NaN depth or colour.
+    fn random_triangle(rng: &mut Rng, w: f32, h: f32) -> [WinVertex; 3] {
+        let size = rng.pick(&[0.7, 2.5, 12.0, 60.0, 400.0]);
+        let (cx, cy) = (rng.range(-5.0, w + 5.0), rng.range(-5.0, h + 5.0));
+        let q_spread = rng.pick(&[1.0, 3.0, 15.0, 40.0, 1e4]);
+        std::array::from_fn(|_| {
+            let mut v = WinVertex {
+                x: cx + rng.range(-size, size),
+                y: cy + rng.range(-size, size),
+                z: rng.range(-0.2, 1.2),
+                inv_w: rng.range(1.0, q_spread),
+                color: rng.color(),
+                spec: rng.color(),
+                fog: 0.0,
+                tex: Vec4::ZERO,
+            };
+            if rng.chance(0.3) {
+                // On pixel centres: coverage ties.
+                v.x = v.x.round() + 0.5;
+                v.y = v.y.round() + 0.5;
+            }
+            if rng.chance(0.01) {
+                v.z = f32::NAN;
+            }
+            if rng.chance(0.02) {
+                let k = rng.pick(&[0usize, 1, 2, 3]);
+                if rng.chance(0.5) {
+                    v.color[k] = f32::NAN;
+                } else {
+                    v.spec[k] = f32::NAN;
+                }
+            }
+            if rng.chance(0.01) {
+                v.inv_w = -v.inv_w;
+            }
+            v
+        })
+    }
+
+    fn random_ops(rng: &mut Rng, depth_bits: u32) -> FragmentOps {
+        use crate::core::types::CompareFunc as F;
+        let funcs = [
+            F::Never,
+            F::Less,
+            F::Equal,
+            F::LessEqual,
+            F::Greater,
+            F::NotEqual,
+            F::GreaterEqual,
+            F::Always,
+        ];
+        let mut ops = FragmentOps::simple(None);
+        if depth_bits > 0 && rng.chance(0.85) {
+            ops.depth_func = Some(if rng.chance(0.5) {
+                F::Less
+            } else {
+                rng.pick(&funcs)
+            });
+        }
+        ops.depth_write = rng.chance(0.8);
+        if rng.chance(0.25) {
+            ops.color_mask = std::array::from_fn(|_| rng.chance(0.6));
+        }
+        ops.color_sum = rng.chance(0.5);
+        if rng.chance(0.2) {
+            ops.offset = Some((rng.range(-2.0, 2.0), rng.range(-4.0, 4.0)));
+        }
+        ops
+    }
+
+    #[test]
+    fn span_path_matches_the_general_path_on_random_triangles_and_states() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        for case in 0..400 {
+            let (w, h) = (rng.range(1.0, 90.0) as i32, rng.range(1.0, 70.0) as i32);
+            let bits = rng.pick(&[0u32, 16, 24, 32]);
+            let ops = random_ops(&mut rng, bits);
+            let mut start = Framebuffer::new(w, h, bits);
+            for p in start.color.iter_mut() {
+                *p = [0, 1, 2, 3].map(|_| (rng.unit() * 256.0) as u8);
+            }
+            let dmax = start.depth_max() as f32;
+            for d in start.depth.iter_mut() {
+                *d = (rng.unit() * dmax) as u32;
+            }
+            let tris: Vec<_> = (0..24)
+                .map(|_| {
+                    let shading = if rng.chance(0.3) {
+                        Shading::Flat {
+                            color: rng.color(),
+                            spec: rng.color(),
+                        }
+                    } else {
+                        Shading::Smooth
+                    };
+                    let clip = if rng.chance(0.3) {
+                        let (x0, y0) = (rng.range(-4.0, w as f32), rng.range(-4.0, h as f32));
+                        Rect {
+                            x0: x0 as i32,
+                            y0: y0 as i32,
+                            x1: (x0 + rng.range(0.0, 40.0)) as i32,
+                            y1: (y0 + rng.range(0.0, 40.0)) as i32,
+                        }
+                    } else {
+                        start.bounds()
+                    };
+                    (random_triangle(&mut rng, w as f32, h as f32), shading, clip)
+                })
+                .collect();
+            let draw_all = |fb: &mut Framebuffer, path: Path| {
+                for (t, shading, clip) in &tris {
+                    let v = [&t[0], &t[1], &t[2]];
+                    draw(fb, &ops, *clip, v, *shading, None, None, path);
+                }
+            };
+            let mut general = start.clone();
+            draw_all(&mut general, Path::General);
+            for path in [Path::Fastest, Path::Portable] {
+                let mut fb = start.clone();
+                draw_all(&mut fb, path);
+                assert!(
+                    fb.color == general.color,
+                    "case {case} {path:?} {ops:?}: colours"
+                );
+                assert!(
+                    fb.depth == general.depth,
+                    "case {case} {path:?} {ops:?}: depths"
+                );
+            }
+            // And into bands of the framebuffer (the worker pool's targets).
+            let mut banded = start.clone();
+            for mut band in banded.bands(8) {
+                let (y0, y1) = band.rows();
+                for (t, shading, clip) in &tris {
+                    let c = clip.intersect(&Rect {
+                        x0: 0,
+                        y0,
+                        x1: w,
+                        y1,
+                    });
+                    let v = [&t[0], &t[1], &t[2]];
+                    draw(&mut band, &ops, c, v, *shading, None, None, Path::Fastest);
+                }
+            }
+            assert!(banded.color == general.color, "case {case} banded: colours");
+            assert!(banded.depth == general.depth, "case {case} banded: depths");
+        }
+    }
+
+    #[test]
+    fn pixel_bounds_hold_every_drawn_pixel_and_none_means_nothing_drawn() {
+        let mut rng = Rng(0x51_7cc1_b727_220a);
+        let (mut none, mut drawn) = (0, 0);
+        for case in 0..3000 {
+            let size = rng.pick(&[0.4, 1.0, 2.0, 5.0, 30.0]);
+            let (cx, cy) = (rng.range(-2.0, 34.0), rng.range(-2.0, 34.0));
+            let mut t = [wv(0.0, 0.0); 3];
+            for v in &mut t {
+                v.x = cx + rng.range(-size, size);
+                v.y = cy + rng.range(-size, size);
+                if rng.chance(0.3) {
+                    v.x = v.x.round() + 0.5;
+                    v.y = v.y.round() + 0.5;
+                }
+            }
+            let v = [&t[0], &t[1], &t[2]];
+            let mut fb = Framebuffer::new(32, 32, 0);
+            let r = fb.bounds();
+            draw_triangle(&mut fb, &OPS, r, v, Shading::Smooth);
+            let bounds = pixel_bounds(v);
+            none += bounds.is_none() as u32;
+            for y in 0..32 {
+                for x in 0..32 {
+                    if fb.pixel(x, y)[3] != 0 {
+                        drawn += 1;
+                        let b = bounds.unwrap_or_else(|| panic!("case {case}: drawn, no bounds"));
+                        assert!(
+                            x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1,
+                            "case {case}: ({x}, {y}) outside {b:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(none > 300 && drawn > 3000, "{none} {drawn}");
     }
 }

@@ -1,0 +1,699 @@
+//! The covered run of pixels of each row of a triangle (OpenGL 1.5, section
+//! 3.5.1), and the fragment path along such runs for the common fragment state.
+//!
+//! [`Spans`] yields, row after row, the pixels whose centres pass all three
+//! edge functions of [`super::triangle`]: in a box at most [`NARROW`] pixels wide
+//! by testing every centre, in wider boxes from the crossing of each edge with the
+//! row, kept as an exact quotient and remainder that advance by a constant per
+//! row (no division per row). Either way it is the set the edge functions define:
+//! each edge's condition is monotone along a row, so their intersection is one
+//! run.
+//!
+//! [`Plain`] is the fragment state that needs none of texturing, fog, alpha test,
+//! stipple, blending or per-fragment lighting: depth test (any function, any
+//! depth size), colour mask, colour sum, smooth or flat colour. Its span loop
+//! works on [`LANES`] pixels at a time, each lane running exactly the scalar
+//! operations of the general per-pixel path (same functions, same order, no fused
+//! multiply-add), so results are bit-identical; compiled for AVX2 when the CPU
+//! has it, the lanes become SIMD instructions.
+
+// Indexed loops over the lanes are the shape the vectorizer is known to handle.
+#![allow(clippy::needless_range_loop)]
+
+use super::fragment::{to_rgba8, to_unorm8, FragmentOps};
+use super::framebuffer::{depth_fixed16, depth_fixed_scaled, depth_max, PixelTarget};
+use super::triangle::{Edge, Plane};
+use super::{Rect, Shading};
+use crate::core::types::CompareFunc;
+use glam::Vec4;
+
+/// Widest box whose rows are found by testing every pixel centre.
+pub const NARROW: i32 = 8;
+
+/// One edge's crossing with the current row in a wide box: `floor(e / s)` as
+/// `quot` and `rem` (`0 <= rem < s`), `e` the edge function at the row's first
+/// pixel and `s` its step per pixel (made positive).
+#[derive(Clone, Copy, Debug)]
+struct Crossing {
+    quot: i64,
+    rem: i64,
+    s: i64,
+    /// The per-row change of `e` divided by `s`, as quotient and remainder.
+    row_quot: i64,
+    row_rem: i64,
+}
+
+impl Crossing {
+    fn new(e: i64, s: i64, row: i64) -> Self {
+        Crossing {
+            quot: e.div_euclid(s),
+            rem: e.rem_euclid(s),
+            s,
+            row_quot: row.div_euclid(s),
+            row_rem: row.rem_euclid(s),
+        }
+    }
+
+    #[inline]
+    fn step(&mut self) {
+        self.quot += self.row_quot;
+        self.rem += self.row_rem;
+        if self.rem >= self.s {
+            self.rem -= self.s;
+            self.quot += 1;
+        }
+    }
+}
+
+/// How [`Spans`] finds the runs.
+#[derive(Clone, Copy, Debug)]
+enum Rows {
+    /// A box of at most 64 pixels, at most [`NARROW`] wide: the covered pixels
+    /// of the remaining rows, row-major from the bit 0 (the current row's first pixel).
+    Mask(u64),
+    /// A narrow box: every pixel centre of the row is tested.
+    Narrow,
+    /// A wide box: from each edge's crossing with the row (edges with a nonzero
+    /// step per pixel; the others are tested at the row's first pixel).
+    Wide([Crossing; 3]),
+}
+
+/// The covered runs of the rows of box `r`, bottom row first.
+#[derive(Clone, Copy, Debug)]
+pub struct Spans {
+    x0: i32,
+    x1: i32,
+    /// Edge functions at the centre of the current row's first pixel.
+    e: [i64; 3],
+    /// Their change per pixel and per row.
+    dx: [i64; 3],
+    dy: [i64; 3],
+    rows: Rows,
+}
+
+impl Spans {
+    /// Subpixel units per pixel.
+    const ONE: i64 = 1 << super::triangle::SUBPIXEL_BITS;
+
+    #[inline(always)]
+    pub fn new(edges: &[Edge; 3], r: Rect) -> Self {
+        let cx0 = r.x0 as i64 * Self::ONE + Self::ONE / 2;
+        let cy0 = r.y0 as i64 * Self::ONE + Self::ONE / 2;
+        let e = [
+            edges[0].at(cx0, cy0),
+            edges[1].at(cx0, cy0),
+            edges[2].at(cx0, cy0),
+        ];
+        let dx = [
+            edges[0].a * Self::ONE,
+            edges[1].a * Self::ONE,
+            edges[2].a * Self::ONE,
+        ];
+        let dy = [
+            edges[0].b * Self::ONE,
+            edges[1].b * Self::ONE,
+            edges[2].b * Self::ONE,
+        ];
+        let (w, h) = (r.x1 - r.x0, r.y1 - r.y0);
+        let rows = if w > NARROW {
+            let mut c = [Crossing {
+                quot: 0,
+                rem: 0,
+                s: 1,
+                row_quot: 0,
+                row_rem: 0,
+            }; 3];
+            for k in 0..3 {
+                if dx[k] != 0 {
+                    c[k] = Crossing::new(e[k], dx[k].abs(), dy[k]);
+                }
+            }
+            Rows::Wide(c)
+        } else if (w as i64) * (h as i64) <= 64 {
+            let mut bits = 0u64;
+            let mut row = e;
+            let mut y = 0;
+            while y < h {
+                bits |= (Self::row_bits(row, dx, w) as u64) << (y * w);
+                row = [row[0] + dy[0], row[1] + dy[1], row[2] + dy[2]];
+                y += 1;
+            }
+            Rows::Mask(bits)
+        } else {
+            Rows::Narrow
+        };
+        Spans {
+            x0: r.x0,
+            x1: r.x1,
+            e,
+            dx,
+            dy,
+            rows,
+        }
+    }
+
+    /// Bit `t` set where pixel `t` of a row is covered, `e` the edge functions at
+    /// its first pixel, `dx` their step per pixel, `w <= 32` pixels.
+    #[inline(always)]
+    fn row_bits(e: [i64; 3], dx: [i64; 3], w: i32) -> u32 {
+        let (mut e0, mut e1, mut e2) = (e[0], e[1], e[2]);
+        let mut bits = 0u32;
+        let mut t = 0;
+        while t < w {
+            // All three are >= 0 exactly when their bitwise or is.
+            let inside = (e0 | e1 | e2) >= 0;
+            if !inside && bits != 0 {
+                break; // the run has ended (the exit also keeps this loop scalar)
+            }
+            bits |= (inside as u32) << t;
+            e0 += dx[0];
+            e1 += dx[1];
+            e2 += dx[2];
+            t += 1;
+        }
+        bits
+    }
+
+    /// The covered pixels `[lo, hi)` of the current row (empty when `lo >= hi`),
+    /// and moves on to the next row.
+    #[inline]
+    pub fn next_row(&mut self) -> (i32, i32) {
+        let w = self.x1 - self.x0;
+        let bits = match &mut self.rows {
+            Rows::Mask(m) => {
+                let row = (*m & ((1u64 << w) - 1)) as u32;
+                *m >>= w;
+                // The mask has what the edge functions would give: leave them.
+                return Self::run(self.x0, row);
+            }
+            Rows::Narrow => Self::row_bits(self.e, self.dx, w),
+            Rows::Wide(c) => {
+                let (x0, x1) = (self.x0 as i64, self.x1 as i64);
+                let (mut lo, mut hi) = (x0, x1);
+                for k in 0..3 {
+                    let d = self.dx[k];
+                    if d > 0 {
+                        // smallest t with e + d t >= 0: -floor(e / d)
+                        lo = lo.max(x0 - c[k].quot);
+                    } else if d < 0 {
+                        // largest t with e + d t >= 0: floor(e / -d)
+                        hi = hi.min(x0 + c[k].quot + 1);
+                    } else if self.e[k] < 0 {
+                        hi = x0;
+                    }
+                    c[k].step();
+                }
+                for k in 0..3 {
+                    self.e[k] += self.dy[k];
+                }
+                return (lo.min(x1) as i32, hi.max(x0) as i32);
+            }
+        };
+        for k in 0..3 {
+            self.e[k] += self.dy[k];
+        }
+        Self::run(self.x0, bits)
+    }
+
+    /// The run of set bits of `bits` (one run: the edge conditions are monotone
+    /// along a row) as pixels from `x0`.
+    #[inline(always)]
+    fn run(x0: i32, bits: u32) -> (i32, i32) {
+        if bits == 0 {
+            (0, 0)
+        } else {
+            (
+                x0 + bits.trailing_zeros() as i32,
+                x0 + 32 - bits.leading_zeros() as i32,
+            )
+        }
+    }
+
+    /// Skips the leading rows without a covered pixel, of the `rows` rows left;
+    /// returns how many it skipped (`rows` when none is covered). The next
+    /// [`Spans::next_row`] is then the first covered row.
+    #[inline]
+    pub fn skip_empty(&mut self, rows: i32) -> i32 {
+        let w = self.x1 - self.x0;
+        if let Rows::Mask(m) = &mut self.rows {
+            if *m == 0 {
+                return rows;
+            }
+            let row = (1u64 << w) - 1;
+            let mut skip = 0;
+            while *m & row == 0 {
+                *m >>= w;
+                skip += 1;
+            }
+            return skip;
+        }
+        for skip in 0..rows {
+            let mut probe = *self;
+            let (lo, hi) = probe.next_row();
+            if lo < hi {
+                return skip;
+            }
+            *self = probe;
+        }
+        rows
+    }
+}
+
+/// Pixels per step of the span loop.
+pub const LANES: usize = 8;
+
+/// How a [`Plain`] triangle's colour comes about.
+#[derive(Clone, Copy, Debug)]
+pub enum PlainColor {
+    /// The same RGBA8 value at every pixel.
+    Flat(u32),
+    /// Perspective-correct planes of `c/w` and (for the colour sum) `s/w`, and of `1/w`.
+    Smooth {
+        q: Plane<f32>,
+        color: Plane<Vec4>,
+        spec: Option<Plane<Vec4>>,
+    },
+}
+
+/// A triangle's fragment work in the common state (see the module docs).
+#[derive(Clone, Copy, Debug)]
+pub struct Plain {
+    /// Depth function, whether depth is written, and the depth buffer's size.
+    pub depth: Option<(CompareFunc, bool, u32)>,
+    pub z: Plane<f32>,
+    /// Bytes of the RGBA8 value the colour mask lets through (as a little-endian `u32`).
+    pub mask: u32,
+    pub color: PlainColor,
+}
+
+impl Plain {
+    /// The plain state for `ops`, or `None` when a fragment operation needs the
+    /// general path. `planes` builds the smooth colour's planes (only asked when
+    /// they are needed); `has_depth`: whether the target has a depth buffer.
+    #[inline(always)]
+    pub fn of(
+        ops: &FragmentOps,
+        shading: Shading,
+        z: Plane<f32>,
+        has_depth: bool,
+        depth_bits: u32,
+        planes: impl FnOnce() -> Option<(Plane<f32>, Plane<Vec4>, Option<Plane<Vec4>>)>,
+    ) -> Option<Plain> {
+        if !ops.early_depth()
+            || ops.stipple.is_some()
+            || ops.fog.is_some()
+            || ops.blend.is_some()
+            || (ops.depth_func.is_some() && !has_depth)
+        {
+            return None;
+        }
+        let color = match shading {
+            Shading::Flat { color, spec } => {
+                let c = ops.color_sum_of(color, spec);
+                PlainColor::Flat(u32::from_le_bytes(to_rgba8(c)))
+            }
+            Shading::Smooth => {
+                let (q, color, spec) = planes()?;
+                PlainColor::Smooth { q, color, spec }
+            }
+        };
+        let mut mask = 0u32;
+        for (k, &on) in ops.color_mask.iter().enumerate() {
+            if on {
+                mask |= 0xff << (8 * k);
+            }
+        }
+        Some(Plain {
+            depth: ops.depth_func.map(|f| (f, ops.depth_write, depth_bits)),
+            z,
+            mask,
+            color,
+        })
+    }
+
+    /// Runs the fragments of the covered runs of rows `r.y0..r.y1` into `fb`;
+    /// `simd`: whether the AVX2 build may run (the bytes are the same without).
+    pub fn fill<T: PixelTarget>(&self, fb: &mut T, spans: &mut Spans, r: Rect, simd: bool) {
+        if r.x1 - r.x0 < LANES as i32 {
+            // No run is long enough for the lanes: skip their set-up.
+            return self.fill_rows::<_, false>(fb, spans, r);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if simd && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked on this line), the only
+            // requirement of a `#[target_feature(enable = "avx2")]` function.
+            unsafe { self.fill_avx2(fb, spans, r) };
+            return;
+        }
+        self.fill_rows::<_, true>(fb, spans, r)
+    }
+
+    /// [`Plain::fill`] compiled for AVX2 (everything below is inlined into it).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn fill_avx2<T: PixelTarget>(&self, fb: &mut T, spans: &mut Spans, r: Rect) {
+        self.fill_rows::<_, true>(fb, spans, r)
+    }
+
+    /// `LANED`: whether runs are taken [`LANES`] pixels at a time.
+    #[inline(always)]
+    fn fill_rows<T: PixelTarget, const LANED: bool>(&self, fb: &mut T, spans: &mut Spans, r: Rect) {
+        let height = fb.height();
+        for py in r.y0..r.y1 {
+            let (lo, hi) = spans.next_row();
+            if lo >= hi {
+                continue;
+            }
+            let pyd = height - 1 - py;
+            let (colors, depths) = fb.span_mut(py, lo, hi);
+            self.span::<LANED>(pyd, lo, colors, depths);
+        }
+    }
+
+    /// The fragments of pixels `x0..x0 + colors.len()` of the row `pyd` rows from
+    /// the top; `depths` is empty without a depth test.
+    #[inline(always)]
+    fn span<const LANED: bool>(
+        &self,
+        pyd: i32,
+        x0: i32,
+        colors: &mut [[u8; 4]],
+        depths: &mut [u32],
+    ) {
+        let n = colors.len();
+        let has_depth = !depths.is_empty();
+        let mut i = 0;
+        while LANED && i + LANES <= n {
+            let c = (&mut colors[i..i + LANES]).try_into().unwrap();
+            let d = has_depth.then(|| (&mut depths[i..i + LANES]).try_into().unwrap());
+            self.lanes::<LANES>(pyd, x0 + i as i32, c, d);
+            i += LANES;
+        }
+        while i < n {
+            let d = has_depth.then(|| &mut depths[i]);
+            self.pixel(pyd, x0 + i as i32, &mut colors[i], d);
+            i += 1;
+        }
+    }
+
+    /// One pixel, with the general path's arithmetic on `Vec4`s.
+    #[inline(always)]
+    fn pixel(&self, pyd: i32, x: i32, color: &mut [u8; 4], depth: Option<&mut u32>) {
+        if let (Some((func, write, bits)), Some(d)) = (self.depth, depth) {
+            let z = self.z.at(x, pyd);
+            let zf = if bits == 16 {
+                depth_fixed16(z)
+            } else {
+                depth_fixed_scaled(depth_max(bits) as f64, z)
+            };
+            if !func.test(zf, *d) {
+                return;
+            }
+            if write {
+                *d = zf;
+            }
+        }
+        let rgba = match &self.color {
+            PlainColor::Flat(c) => *c,
+            PlainColor::Smooth { q, color, spec } => {
+                let inv_q = 1.0 / q.at(x, pyd);
+                let mut c = color.at(x, pyd) * inv_q;
+                if let Some(sp) = spec {
+                    let s = sp.at(x, pyd) * inv_q;
+                    c = (c + Vec4::new(s.x, s.y, s.z, 0.0)).min(Vec4::ONE);
+                }
+                u32::from_le_bytes(to_rgba8(c))
+            }
+        };
+        let old = u32::from_le_bytes(*color);
+        *color = ((old & !self.mask) | (rgba & self.mask)).to_le_bytes();
+    }
+
+    /// `N` pixels from `x` on: each lane is the general path's arithmetic for its pixel.
+    #[inline(always)]
+    fn lanes<const N: usize>(
+        &self,
+        pyd: i32,
+        x: i32,
+        colors: &mut [[u8; 4]; N],
+        depths: Option<&mut [u32; N]>,
+    ) {
+        let pxf: [f32; N] = std::array::from_fn(|l| (x + l as i32) as f32);
+        let pyf = pyd as f32;
+        // All bits set in the lanes that pass (masks rather than bools, so that
+        // the lanes stay in vector registers).
+        let mut pass = [u32::MAX; N];
+        if let (Some((func, write, bits)), Some(d)) = (self.depth, depths) {
+            let zp = &self.z;
+            let zy = zp.dy * pyf;
+            let z: [f32; N] = std::array::from_fn(|l| zp.a0 + zp.dx * pxf[l] + zy);
+            let zf: [u32; N] = if bits == 16 {
+                std::array::from_fn(|l| depth_fixed16(z[l]))
+            } else {
+                let max = depth_max(bits) as f64;
+                std::array::from_fn(|l| depth_fixed_scaled(max, z[l]))
+            };
+            pass = test_lanes(func, &zf, d);
+            if pass.iter().fold(0, |a, &m| a | m) == 0 {
+                return;
+            }
+            if write {
+                for l in 0..N {
+                    d[l] = (zf[l] & pass[l]) | (d[l] & !pass[l]);
+                }
+            }
+        }
+        let rgba: [u32; N] = match &self.color {
+            PlainColor::Flat(c) => [*c; N],
+            PlainColor::Smooth { q, color, spec } => {
+                let qy = q.dy * pyf;
+                let inv_q: [f32; N] = std::array::from_fn(|l| 1.0 / (q.a0 + q.dx * pxf[l] + qy));
+                let ch = |p: &Plane<Vec4>, k: usize| -> [f32; N] {
+                    let (a0, dx, dy) = (p.a0[k], p.dx[k], p.dy[k] * pyf);
+                    std::array::from_fn(|l| (a0 + dx * pxf[l] + dy) * inv_q[l])
+                };
+                let mut c = [ch(color, 0), ch(color, 1), ch(color, 2), ch(color, 3)];
+                if let Some(sp) = spec {
+                    // Colour sum (section 3.9): (c + (s.rgb, 0)) min 1, as `Vec4::min` does it.
+                    for k in 0..3 {
+                        let s = ch(sp, k);
+                        for l in 0..N {
+                            c[k][l] = min_ps(c[k][l] + s[l], 1.0);
+                        }
+                    }
+                    for l in 0..N {
+                        c[3][l] = min_ps(c[3][l] + 0.0, 1.0);
+                    }
+                }
+                std::array::from_fn(|l| {
+                    u32::from_le_bytes([
+                        to_unorm8(c[0][l]),
+                        to_unorm8(c[1][l]),
+                        to_unorm8(c[2][l]),
+                        to_unorm8(c[3][l]),
+                    ])
+                })
+            }
+        };
+        for l in 0..N {
+            let m = pass[l] & self.mask;
+            let old = u32::from_le_bytes(colors[l]);
+            colors[l] = ((old & !m) | (rgba[l] & m)).to_le_bytes();
+        }
+    }
+}
+
+/// `a min b` as SSE's `minps` (and so `glam::Vec4::min`) computes it: `b` unless `a < b`.
+#[inline(always)]
+fn min_ps(a: f32, b: f32) -> f32 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The depth test of every lane (`CompareFunc::test`, the function chosen once):
+/// all bits set where it passes.
+#[inline(always)]
+fn test_lanes<const N: usize>(func: CompareFunc, zf: &[u32; N], d: &[u32; N]) -> [u32; N] {
+    #[inline(always)]
+    fn each<const N: usize>(zf: &[u32; N], d: &[u32; N], t: impl Fn(u32, u32) -> bool) -> [u32; N] {
+        std::array::from_fn(|l| (t(zf[l], d[l]) as u32).wrapping_neg())
+    }
+    match func {
+        CompareFunc::Never => [0; N],
+        CompareFunc::Less => each(zf, d, |a, b| a < b),
+        CompareFunc::Equal => each(zf, d, |a, b| a == b),
+        CompareFunc::LessEqual => each(zf, d, |a, b| a <= b),
+        CompareFunc::Greater => each(zf, d, |a, b| a > b),
+        CompareFunc::NotEqual => each(zf, d, |a, b| a != b),
+        CompareFunc::GreaterEqual => each(zf, d, |a, b| a >= b),
+        CompareFunc::Always => [u32::MAX; N],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::triangle::{snapped_bounds, Edge};
+
+    /// xorshift64: deterministic cases without a crate.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        /// Uniform in `lo..=hi`.
+        fn int(&mut self, lo: i64, hi: i64) -> i64 {
+            lo + (self.next() % (hi - lo + 1) as u64) as i64
+        }
+    }
+
+    /// The row solve the rasterizer had before [`Spans`]: one floor division per
+    /// edge and row, the run as `lo..=hi` (written out independently of `Spans`).
+    fn division_solve(edges: &[Edge; 3], r: Rect, py: i32) -> Option<(i32, i32)> {
+        let one = 256i64;
+        let cy = py as i64 * one + one / 2;
+        let cx0 = r.x0 as i64 * one + one / 2;
+        let (mut lo, mut hi) = (r.x0 as i64, r.x1 as i64 - 1);
+        for ed in edges {
+            let (a, e0) = (ed.a * one, ed.at(cx0, cy));
+            if a > 0 {
+                lo = lo.max(r.x0 as i64 - e0.div_euclid(a));
+            } else if a < 0 {
+                hi = hi.min(r.x0 as i64 + e0.div_euclid(-a));
+            } else if e0 < 0 {
+                hi = lo - 1;
+            }
+        }
+        (lo <= hi).then_some((lo as i32, hi as i32 + 1))
+    }
+
+    /// Every pixel centre of the row tested against the three edges.
+    fn brute_force(edges: &[Edge; 3], r: Rect, py: i32) -> Option<(i32, i32)> {
+        let cy = py as i64 * 256 + 128;
+        let inside: Vec<i32> = (r.x0..r.x1)
+            .filter(|&px| edges.iter().all(|e| e.at(px as i64 * 256 + 128, cy) >= 0))
+            .collect();
+        let run = inside.first().map(|&lo| (lo, inside.last().unwrap() + 1));
+        if let Some((lo, hi)) = run {
+            assert_eq!(
+                (hi - lo) as usize,
+                inside.len(),
+                "covered pixels not one run"
+            );
+        }
+        run
+    }
+
+    fn run_of((lo, hi): (i32, i32)) -> Option<(i32, i32)> {
+        (lo < hi).then_some((lo, hi))
+    }
+
+    /// A random triangle in snapped coordinates (counter-clockwise, nonzero area)
+    /// and a clipped box with at most 300 rows, or `None`.
+    fn random_case(rng: &mut Rng, case: usize) -> Option<([Edge; 3], Rect)> {
+        // From sub-pixel triangles to ones reaching far beyond any viewport (the
+        // clipper's guard band ends well inside 2^20 pixels).
+        let scale = [3i64, 40, 300, 2_000, 40_000, 1 << 22, 1 << 28][case % 7];
+        let (cx, cy) = (
+            rng.int(-100 * 256, 700 * 256),
+            rng.int(-100 * 256, 700 * 256),
+        );
+        let mut xs = [0i64; 3];
+        let mut ys = [0i64; 3];
+        for k in 0..3 {
+            xs[k] = cx + rng.int(-scale, scale);
+            ys[k] = cy + rng.int(-scale, scale);
+            match rng.int(0, 9) {
+                // On pixel centres (ties), on pixel corners, or sharing a coordinate
+                // (axis-aligned edges).
+                0 => {
+                    xs[k] = (xs[k] >> 8 << 8) + 128;
+                    ys[k] = (ys[k] >> 8 << 8) + 128;
+                }
+                1 => xs[k] = xs[k] >> 8 << 8,
+                2 if k > 0 => xs[k] = xs[k - 1],
+                3 if k > 0 => ys[k] = ys[k - 1],
+                _ => {}
+            }
+        }
+        if rng.int(0, 7) == 0 {
+            // Nearly degenerate: the third vertex close to the line through the others.
+            let t = rng.int(-4, 4);
+            xs[2] = xs[0] + (xs[1] - xs[0]) * t + rng.int(-1, 1);
+            ys[2] = ys[0] + (ys[1] - ys[0]) * t + rng.int(-1, 1);
+        }
+        let lim = 1i64 << 28;
+        if xs.iter().chain(&ys).any(|c| c.abs() > lim) {
+            return None;
+        }
+        let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+        if area == 0 {
+            return None;
+        }
+        if area < 0 {
+            xs.swap(1, 2);
+            ys.swap(1, 2);
+        }
+        let edges = [
+            Edge::new(xs[0], ys[0], xs[1], ys[1]),
+            Edge::new(xs[1], ys[1], xs[2], ys[2]),
+            Edge::new(xs[2], ys[2], xs[0], ys[0]),
+        ];
+        let (x0, y0) = (rng.int(-200, 600) as i32, rng.int(-200, 600) as i32);
+        let clip = Rect {
+            x0,
+            y0,
+            x1: x0 + rng.int(1, 2000) as i32,
+            y1: y0 + rng.int(1, 300) as i32,
+        };
+        let r = snapped_bounds(&xs, &ys).intersect(&clip);
+        (!r.is_empty()).then_some((edges, r))
+    }
+
+    #[test]
+    fn spans_match_the_division_solve_on_random_triangles() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let (mut rows, mut covered, mut narrow) = (0, 0, 0);
+        for case in 0..40_000 {
+            let Some((edges, r)) = random_case(&mut rng, case) else {
+                continue;
+            };
+            let mut spans = Spans::new(&edges, r);
+            let small = r.x1 - r.x0 <= 64;
+            for py in r.y0..r.y1 {
+                let want = division_solve(&edges, r, py);
+                let got = run_of(spans.next_row());
+                assert_eq!(got, want, "case {case} row {py} box {r:?} edges {edges:?}");
+                if small {
+                    assert_eq!(brute_force(&edges, r, py), want, "case {case} row {py}");
+                }
+                rows += 1;
+                covered += want.is_some() as u32;
+                narrow += (r.x1 - r.x0 <= NARROW) as u32;
+            }
+            // Skipping the empty leading rows lands on the first covered one.
+            let mut s = Spans::new(&edges, r);
+            let h = r.y1 - r.y0;
+            let skip = s.skip_empty(h);
+            let first = (r.y0..r.y1).position(|py| division_solve(&edges, r, py).is_some());
+            assert_eq!(skip, first.map_or(h, |p| p as i32), "case {case}");
+            if skip < h {
+                let want = division_solve(&edges, r, r.y0 + skip);
+                assert_eq!(run_of(s.next_row()), want, "case {case}");
+            }
+        }
+        // The cases reach every mode, with and without coverage.
+        assert!(
+            rows > 100_000 && covered > 20_000 && narrow > 5_000,
+            "{rows} {covered} {narrow}"
+        );
+        assert!(rows - covered > 10_000, "{rows} {covered}");
+    }
+}
