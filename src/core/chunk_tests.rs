@@ -30,6 +30,8 @@ struct Setup {
     /// Zoom in so that primitives cross the view volume and get clipped, and
     /// mirror so that they face backwards.
     zoom: bool,
+    /// Cull this face.
+    cull: Option<Face>,
 }
 
 /// Vertex `i` of `n` of a primitive of type `prim`: spirals around the centre,
@@ -113,6 +115,10 @@ fn render_queued(
     }
     if s.flat {
         c.raster.shade_model = ShadeModel::Flat;
+    }
+    if let Some(face) = s.cull {
+        c.raster.cull_enabled = true;
+        c.raster.cull_face = face;
     }
     if let Some(m) = s.polygon_mode {
         c.raster.polygon_mode_front = m;
@@ -239,6 +245,32 @@ fn check(prim: Primitive, s: Setup) {
 fn all_primitives(s: Setup) {
     for prim in Primitive::ALL {
         check(prim, s);
+    }
+}
+
+/// Culling and two-sided lighting decided when queued triangles are drawn give
+/// the bytes of deciding them per batch, inside the view volume and clipped.
+#[test]
+fn culled_two_sided_primitives_are_identical_queued_or_not() {
+    for cull in [Face::Front, Face::Back] {
+        for zoom in [false, true] {
+            for flat in [false, true] {
+                let s = Setup {
+                    zoom,
+                    flat,
+                    cull: Some(cull),
+                    lit: true,
+                    two_side: true,
+                    ..Setup::default()
+                };
+                for prim in Primitive::ALL {
+                    let (queued, _, _) = render_queued(prim, 206, s, usize::MAX, true);
+                    let (unqueued, _, _) = render_queued(prim, 206, s, usize::MAX, false);
+                    let diff = queued.iter().zip(&unqueued).filter(|(a, b)| a != b).count();
+                    assert_eq!(diff, 0, "{prim:?} {s:?}: {diff} pixels differ");
+                }
+            }
+        }
     }
 }
 

@@ -18,8 +18,8 @@ use super::light::Materials;
 use super::lighting::approx::ApproxCache;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
 use super::matrix::inverse_or_identity;
-use super::types::{Face, FrontFace, PolygonMode, Primitive, ShadeModel};
-use crate::raster::bin::{TriangleBin, VertexId};
+use super::types::{PolygonMode, Primitive, ShadeModel};
+use crate::raster::bin::{Facing, TriangleBin, VertexId};
 use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
 use crate::raster::frame::FrameSlot;
 use crate::raster::framebuffer::Framebuffer;
@@ -643,6 +643,56 @@ fn rasterize<const N: usize>(
             });
         }
     }
+    // A queued vertex straight from the pipeline arrays (the same values as
+    // `Win::for_face` of the mapped clip vertex).
+    let win_vertex = |i: usize, back: bool| {
+        let (p, inv_w) = pos[i];
+        let c = if back { pipe.back[i] } else { pipe.front[i] };
+        WinVertex {
+            x: p.x,
+            y: p.y,
+            z: p.z,
+            inv_w,
+            color: c.primary,
+            spec: c.secondary,
+            fog: if fog_on { pipe.eye[i].z.abs() } else { 0.0 },
+            tex: pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
+        }
+    };
+    let indices = batch.indices.as_deref();
+    let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
+    let count = indices.map_or(batch.len(), |v| v.len());
+    // A queued batch of filled triangles entirely inside the view volume (and
+    // guard band) — nearly every batch — is recorded as a mesh: its vertices
+    // once per face, its triangles as indices; facing, culling and the face's
+    // colours are decided by whoever draws them (raster/bin.rs).
+    if let Some(bin) = queued.as_mut() {
+        let fill = raster.polygon_mode(true) == PolygonMode::Fill
+            && raster.polygon_mode(false) == PolygonMode::Fill;
+        if fill && !codes.is_empty() && codes.iter().all(|&c| c == 0) {
+            let facing = Facing {
+                front_face: raster.front_face,
+                cull: raster.cull_enabled.then_some(raster.cull_face),
+                two_side,
+                flat,
+            };
+            let mesh = bin.mesh(batch.len(), facing, win_vertex);
+            assemble(
+                prim,
+                count,
+                split,
+                |_| true,
+                |a| {
+                    if let Assembled::Triangle(t, p, _) = a {
+                        bin.mesh_triangle(mesh, [ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
+                    }
+                },
+            );
+            frame.queue(queued.take().expect("checked above"));
+            ctx.batch.stipple_end = line_stipple.counter;
+            return;
+        }
+    }
     let mut poly = Polygon {
         verts: [clip_vertex(0); MAX_POLY],
         edges: [false; MAX_POLY],
@@ -655,9 +705,6 @@ fn rasterize<const N: usize>(
     }; MAX_POLY];
     // An indexed batch (glDrawElements) lists each vertex once and assembles
     // primitives through its index stream.
-    let indices = batch.indices.as_deref();
-    let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
-    let count = indices.map_or(batch.len(), |v| v.len());
     assemble(
         prim,
         count,
@@ -737,18 +784,7 @@ fn rasterize<const N: usize>(
                         for (k, &i) in t.iter().enumerate() {
                             let slot = &mut ids[i][face];
                             if *slot == NO_ID {
-                                let (p, inv_w) = pos[i];
-                                let c = if back { pipe.back[i] } else { pipe.front[i] };
-                                *slot = bin.vertex(WinVertex {
-                                    x: p.x,
-                                    y: p.y,
-                                    z: p.z,
-                                    inv_w,
-                                    color: c.primary,
-                                    spec: c.secondary,
-                                    fog: if fog_on { pipe.eye[i].z.abs() } else { 0.0 },
-                                    tex: pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
-                                });
+                                *slot = bin.vertex(win_vertex(i, back));
                             }
                             vid[k] = *slot;
                         }
@@ -905,17 +941,11 @@ fn area3(a: Vec3, b: Vec3, c: Vec3) -> f32 {
 /// front-facing; `None` when it is not drawn (zero or non-finite area, or culled).
 #[inline]
 fn facing(area: f32, raster: &RasterState) -> Option<bool> {
-    if area == 0.0 || !area.is_finite() {
-        return None;
-    }
-    let front = (area > 0.0) == (raster.front_face == FrontFace::Ccw);
-    let culled = raster.cull_enabled
-        && match raster.cull_face {
-            Face::Front => front,
-            Face::Back => !front,
-            Face::FrontAndBack => true,
-        };
-    (!culled).then_some(front)
+    crate::raster::facing(
+        area,
+        raster.front_face,
+        raster.cull_enabled.then_some(raster.cull_face),
+    )
 }
 
 /// The framebuffer with every triangle recorded so far drawn into it (before a

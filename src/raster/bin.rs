@@ -23,8 +23,9 @@ use super::fragment::FragmentOps;
 use super::framebuffer::{Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
 use super::triangle::{draw_lit_triangle, pixel_bounds};
-use super::{pool, Rect, Shading, TexStage, WinVertex};
+use super::{area3, facing, pool, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
+use crate::core::types::{Face, FrontFace};
 use glam::Vec4;
 use rayon::prelude::*;
 use std::cell::RefCell;
@@ -42,11 +43,38 @@ pub type VertexId = u32;
 /// One recorded triangle.
 #[derive(Clone, Copy, Debug)]
 struct Tri {
+    /// The vertices (of a mesh triangle: those of the front face).
     v: [VertexId; 3],
-    /// Index into [`Storage::flats`] (flat shading), or `u32::MAX` (smooth).
+    /// Index into [`Storage::flats`] (flat shading), or `u32::MAX` (smooth); of
+    /// a mesh triangle, the provoking vertex (front face).
     flat: u32,
     /// Index into [`Storage::lits`], or `u32::MAX` without per-fragment lighting.
     lit: u32,
+    /// Index into [`Storage::meshes`] of a triangle whose facing is decided when
+    /// it is drawn, or `u32::MAX`.
+    mesh: u32,
+}
+
+/// How the triangles of a mesh ([`TriangleBin::mesh`]) are drawn: their facing
+/// is decided when they are drawn (section 3.5.1), from their window positions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Facing {
+    pub front_face: FrontFace,
+    /// The faces culled, when culling is enabled.
+    pub cull: Option<Face>,
+    /// Two-sided lighting: back-facing triangles take the back-face vertices.
+    pub two_side: bool,
+    /// Flat shading: a triangle takes the colours of its provoking vertex.
+    pub flat: bool,
+}
+
+/// The vertices of a mesh: vertex `i` of the front face is `front + i`, of the
+/// back face `back + i` (the same without two-sided lighting).
+#[derive(Clone, Copy, Debug)]
+struct Mesh {
+    front: VertexId,
+    back: VertexId,
+    facing: Facing,
 }
 
 /// Per-fragment lighting inputs of a recorded triangle.
@@ -65,6 +93,7 @@ struct Storage {
     /// Flat-shaded triangles' colours (primary, secondary).
     flats: Vec<(Vec4, Vec4)>,
     lits: Vec<LitTri>,
+    meshes: Vec<Mesh>,
     /// Clipped pixel bounds of each triangle (computed when banding).
     bounds: Vec<Rect>,
     /// Triangle indices per band.
@@ -77,6 +106,7 @@ impl Storage {
         self.tris.clear();
         self.flats.clear();
         self.lits.clear();
+        self.meshes.clear();
     }
 }
 
@@ -153,6 +183,51 @@ impl<'a> TriangleBin<'a> {
             v,
             flat,
             lit: u32::MAX,
+            mesh: u32::MAX,
+        });
+    }
+
+    /// Records the `n` vertices of a mesh, `vertex(i, back)` giving vertex `i`
+    /// for the front face (and, with two-sided lighting, the back face), for
+    /// [`TriangleBin::mesh_triangle`]. Returns the mesh's index.
+    pub fn mesh(
+        &mut self,
+        n: usize,
+        facing: Facing,
+        mut vertex: impl FnMut(usize, bool) -> WinVertex,
+    ) -> u32 {
+        let verts = &mut self.store.verts;
+        let front = verts.len() as VertexId;
+        verts.extend((0..n).map(|i| vertex(i, false)));
+        let back = if facing.two_side {
+            let back = verts.len() as VertexId;
+            verts.extend((0..n).map(|i| vertex(i, true)));
+            back
+        } else {
+            front
+        };
+        self.store.meshes.push(Mesh {
+            front,
+            back,
+            facing,
+        });
+        (self.store.meshes.len() - 1) as u32
+    }
+
+    /// Records triangle `v` of mesh `mesh` (vertex indices within the mesh, in
+    /// drawing order) with provoking vertex `provoking`; its facing, culling and
+    /// face are decided when it is drawn.
+    #[inline]
+    pub fn mesh_triangle(&mut self, mesh: u32, v: [usize; 3], provoking: usize) {
+        let Some(m) = self.store.meshes.get(mesh as usize) else {
+            return;
+        };
+        let id = |i: usize| m.front.saturating_add(i as VertexId);
+        self.store.tris.push(Tri {
+            v: v.map(id),
+            flat: id(provoking),
+            lit: u32::MAX,
+            mesh,
         });
     }
 
@@ -207,7 +282,12 @@ impl<'a> TriangleBin<'a> {
         };
         let ids = v.map(|w| self.vertex(*w));
         let flat = self.flat(shading);
-        self.store.tris.push(Tri { v: ids, flat, lit });
+        self.store.tris.push(Tri {
+            v: ids,
+            flat,
+            lit,
+            mesh: u32::MAX,
+        });
     }
 
     /// The vertices of a recorded triangle.
@@ -223,6 +303,10 @@ impl<'a> TriangleBin<'a> {
 
     /// Draws one recorded triangle into `fb`.
     fn draw<T: PixelTarget>(&self, fb: &mut T, t: &Tri) {
+        if let Some(m) = self.store.meshes.get(t.mesh as usize) {
+            self.draw_mesh_triangle(fb, t, m);
+            return;
+        }
         let Some(v) = self.vertices(t) else {
             return;
         };
@@ -249,6 +333,42 @@ impl<'a> TriangleBin<'a> {
             }
             _ => draw_lit_triangle(fb, &self.ops, self.clip, v, shading, self.tex, None),
         }
+    }
+
+    /// Draws a mesh triangle: facing from the front-face positions (the same
+    /// for both faces), then the face's vertices and colours.
+    fn draw_mesh_triangle<T: PixelTarget>(&self, fb: &mut T, t: &Tri, m: &Mesh) {
+        let Some(v) = self.vertices(t) else {
+            return;
+        };
+        let f = m.facing;
+        let Some(front) = facing(area3(v), f.front_face, f.cull) else {
+            return;
+        };
+        let back = f.two_side && !front;
+        let face = |i: VertexId| {
+            if back {
+                i.wrapping_sub(m.front).wrapping_add(m.back)
+            } else {
+                i
+            }
+        };
+        let verts = &self.store.verts;
+        let (Some(a), Some(b), Some(c)) = (
+            verts.get(face(t.v[0]) as usize),
+            verts.get(face(t.v[1]) as usize),
+            verts.get(face(t.v[2]) as usize),
+        ) else {
+            return;
+        };
+        let shading = match verts.get(face(t.flat) as usize) {
+            Some(p) if f.flat => Shading::Flat {
+                color: p.color,
+                spec: p.spec,
+            },
+            _ => Shading::Smooth,
+        };
+        draw_lit_triangle(fb, &self.ops, self.clip, [a, b, c], shading, self.tex, None);
     }
 
     /// Draws everything recorded into `fb` and empties the bin; returns whether

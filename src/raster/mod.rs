@@ -93,3 +93,35 @@ pub enum Shading {
     /// One colour for the whole primitive (the provoking vertex's).
     Flat { color: Vec4, spec: Vec4 },
 }
+
+/// Twice the signed window-space area of triangle `v` (counter-clockwise
+/// positive): the polygon sum `0 + ab + bc + ca` of section 3.5.1 (adding to 0
+/// changes nothing but the sign of a zero area, which is discarded).
+#[inline]
+pub fn area3(v: [&WinVertex; 3]) -> f32 {
+    let cross = |a: &WinVertex, b: &WinVertex| a.x * b.y - b.x * a.y;
+    cross(v[0], v[1]) + cross(v[1], v[2]) + cross(v[2], v[0])
+}
+
+/// Section 3.5.1: whether a polygon of (twice) signed window area `area` is
+/// front-facing; `None` when it is not drawn (zero or non-finite area, or
+/// culled: `cull` is the culled face when culling is enabled).
+#[inline]
+pub fn facing(
+    area: f32,
+    front_face: crate::core::types::FrontFace,
+    cull: Option<crate::core::types::Face>,
+) -> Option<bool> {
+    use crate::core::types::{Face, FrontFace};
+    if area == 0.0 || !area.is_finite() {
+        return None;
+    }
+    let front = (area > 0.0) == (front_face == FrontFace::Ccw);
+    let culled = match cull {
+        None => false,
+        Some(Face::Front) => front,
+        Some(Face::Back) => !front,
+        Some(Face::FrontAndBack) => true,
+    };
+    (!culled).then_some(front)
+}
