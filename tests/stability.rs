@@ -70,6 +70,8 @@
 mod api;
 #[path = "stability/bands.rs"]
 mod bands;
+#[path = "stability/current_slot.rs"]
+mod current_slot;
 #[path = "stability/geometry.rs"]
 mod geometry;
 #[path = "stability/lighting.rs"]

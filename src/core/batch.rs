@@ -42,6 +42,22 @@ pub struct Batch {
     pub stipple_resume: Option<i64>,
     /// The line stipple counter after the batch's last line, left by the pipeline.
     pub stipple_end: i64,
+    /// While set, the colours, texture coordinates and edge flags of the
+    /// vertices from `colors.len()` on all equal these values and are not
+    /// stored yet ([`Batch::push_pn`]); [`Batch::settle`] stores them. Only an
+    /// open immediate-mode primitive is armed, and it is settled before anything
+    /// but the vertex count is read.
+    uniform: Option<Uniform>,
+    /// The index vector of the last indexed batch, kept for its allocation.
+    spare_indices: Vec<u32>,
+}
+
+/// The colour, texture coordinates and edge flag shared by the tail of an armed batch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Uniform {
+    color: Vec4,
+    texcoord: Vec4,
+    edge: bool,
 }
 
 impl Batch {
@@ -52,16 +68,83 @@ impl Batch {
         self.texcoords.clear();
         self.edge_flags.clear();
         self.material_events.clear();
-        if let Some(v) = &mut self.indices {
+        if let Some(mut v) = self.indices.take() {
             v.clear();
+            self.spare_indices = v;
         }
-        self.indices = None;
         self.stipple_resume = None;
+        self.uniform = None;
+    }
+
+    /// An empty index vector, reusing the allocation of the last indexed batch.
+    pub fn take_spare_indices(&mut self) -> Vec<u32> {
+        let mut v = std::mem::take(&mut self.spare_indices);
+        v.clear();
+        v
+    }
+
+    /// Arms the batch: the vertices pushed from now on with [`Batch::push_pn`]
+    /// take `color`, `texcoord` and `edge`, stored only when the batch is settled.
+    /// The batch must be settled (every attribute array as long as `positions`).
+    #[inline]
+    pub fn arm(&mut self, color: Vec4, texcoord: Vec4, edge: bool) {
+        debug_assert!(self.is_settled());
+        self.uniform = Some(Uniform {
+            color,
+            texcoord,
+            edge,
+        });
+    }
+
+    /// True when the batch is armed (see [`Batch::arm`]).
+    #[inline(always)]
+    pub fn is_armed(&self) -> bool {
+        self.uniform.is_some()
+    }
+
+    /// Stores the colours, texture coordinates and edge flags an armed batch
+    /// left implicit, and disarms it; nothing for a batch not armed.
+    #[inline(always)]
+    pub fn settle(&mut self) {
+        if self.uniform.is_some() {
+            self.settle_armed();
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn settle_armed(&mut self) {
+        if let Some(u) = self.uniform.take() {
+            let n = self.positions.len();
+            self.colors.resize(n, u.color);
+            self.texcoords.resize(n, u.texcoord);
+            self.edge_flags.resize(n, u.edge);
+        }
+    }
+
+    /// True when every attribute array holds a value for every vertex.
+    pub fn is_settled(&self) -> bool {
+        let n = self.positions.len();
+        self.uniform.is_none()
+            && self.normals.len() == n
+            && self.colors.len() == n
+            && self.texcoords.len() == n
+            && self.edge_flags.len() == n
+    }
+
+    /// Appends a vertex to an armed batch: its position and normal; the other
+    /// attributes are the armed ones.
+    #[inline(always)]
+    pub fn push_pn(&mut self, pos: Vec4, normal: Vec3) {
+        debug_assert!(self.uniform.is_some());
+        self.positions.push(pos);
+        self.normals.push(normal);
     }
 
     /// Keeps only the vertices `keep` (ascending indices), moved to the front in
     /// that order; the material events are the caller's to renumber.
     pub fn retain_vertices(&mut self, keep: &[usize]) {
+        self.settle();
         fn gather<T: Copy>(v: &mut Vec<T>, keep: &[usize]) {
             for (j, &k) in keep.iter().enumerate() {
                 v[j] = v[k];
@@ -76,7 +159,7 @@ impl Batch {
         gather(&mut self.edge_flags, keep);
     }
 
-    /// The vertex `i` with all its attributes.
+    /// The vertex `i` with all its attributes (the batch must be settled).
     pub fn vertex(&self, i: usize) -> (Vec4, Vec3, Vec4, Vec4, bool) {
         (
             self.positions[i],
@@ -95,8 +178,10 @@ impl Batch {
         self.positions.is_empty()
     }
 
+    /// Appends a vertex with all its attributes (settling an armed batch first).
     #[inline(always)]
     pub fn push(&mut self, pos: Vec4, normal: Vec3, color: Vec4, texcoord: Vec4, edge: bool) {
+        self.settle();
         self.positions.push(pos);
         self.normals.push(normal);
         self.colors.push(color);

@@ -402,6 +402,7 @@ impl Context {
     // vertices it records) and record the change outside glBegin/glEnd.
 
     pub fn set_color(&mut self, c: Vec4) {
+        self.batch.settle();
         self.current.color = c;
         if self.open.is_none() {
             self.track_current_color();
@@ -413,10 +414,12 @@ impl Context {
     }
 
     pub fn set_texcoord(&mut self, t: Vec4) {
+        self.batch.settle();
         self.current.texcoord = t;
     }
 
     pub fn set_edge_flag(&mut self, e: bool) {
+        self.batch.settle();
         self.current.edge_flag = e;
     }
 
@@ -672,7 +675,19 @@ impl Context {
             };
         }
         self.open = Some(Open::new(prim));
+        if self.compiling.is_none() {
+            self.arm_batch();
+        }
         Ok(())
+    }
+
+    /// Arms the open batch with the current colour, texture coordinates and edge
+    /// flag (`Batch::arm`): until one of them changes, vertices store only their
+    /// position and normal.
+    #[inline]
+    fn arm_batch(&mut self) {
+        let c = &self.current;
+        self.batch.arm(c.color, c.texcoord, c.edge_flag);
     }
 
     /// `glVertex`: outside `glBegin`/`glEnd` it has no effect (the spec leaves it undefined).
@@ -691,6 +706,11 @@ impl Context {
             if self.batch.len() >= self.batch_chunk.max(MIN_BATCH_CHUNK) && self.compiling.is_none()
             {
                 self.flush_chunk();
+                self.batch
+                    .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
+                // The rest of the primitive is collected armed again.
+                self.arm_batch();
+                return;
             }
             self.batch
                 .push(p, c.normal, c.color, c.texcoord, c.edge_flag);
@@ -702,12 +722,19 @@ impl Context {
     /// compiled and the chunk not full, the vertex is appended with the current
     /// attributes and true returned; nothing here can fail or panic. Otherwise
     /// nothing happens and false is returned, for `vertex` to handle the call.
+    /// In an armed batch (`Batch::arm`) only the position and normal are stored.
     #[inline(always)]
     pub fn vertex_fast(&mut self, p: Vec4) -> bool {
-        if self.open.is_none()
-            || self.compiling.is_some()
-            || self.batch.len() >= self.batch_chunk.max(MIN_BATCH_CHUNK)
-        {
+        let limit = self.batch_chunk.max(MIN_BATCH_CHUNK);
+        if self.batch.is_armed() {
+            // Armed only inside glBegin/glEnd with no list being compiled.
+            if self.batch.len() >= limit {
+                return false;
+            }
+            self.batch.push_pn(p, self.current.normal);
+            return true;
+        }
+        if self.open.is_none() || self.compiling.is_some() || self.batch.len() >= limit {
             return false;
         }
         let c = &self.current;
@@ -734,6 +761,8 @@ impl Context {
         if self.compiling.is_some() || self.open.is_none() {
             return false;
         }
+        // The vertices so far keep the colour they were armed with.
+        self.batch.settle();
         self.current.color = v;
         true
     }
@@ -744,6 +773,8 @@ impl Context {
         if self.compiling.is_some() {
             return false;
         }
+        // The vertices so far keep the coordinates they were armed with.
+        self.batch.settle();
         self.current.texcoord = v;
         true
     }
@@ -754,6 +785,7 @@ impl Context {
     #[cold]
     #[inline(never)]
     fn flush_chunk(&mut self) {
+        self.batch.settle();
         let Some(mut open) = self.open else {
             return;
         };
@@ -841,12 +873,14 @@ impl Context {
         let Some(open) = self.open.take() else {
             return Err(GlError::InvalidOperation);
         };
+        self.batch.settle();
         if let Some(c) = &mut self.compiling {
             let mut rb = Box::new(RecordedBatch {
                 prim: open.prim,
                 batch: std::mem::take(&mut self.batch),
                 known_from: c.batch_known,
                 final_current: c.known,
+                filled_with: None,
             });
             if c.mode == ListMode::CompileAndExecute {
                 self.run_recorded(&mut rb);
@@ -886,6 +920,7 @@ impl Context {
     /// Draws `self.batch` as `prim`, then applies its `glMaterial` events and
     /// colour-material tracking to the current state.
     pub(crate) fn draw_current_batch(&mut self, prim: Primitive) {
+        self.batch.settle();
         super::pipeline::draw_batch(self, prim);
         for (_, face, param) in std::mem::take(&mut self.batch.material_events) {
             self.lighting.materials.apply(face, param);

@@ -11,9 +11,13 @@
 //! current value at execution time, as the spec requires; a recorded batch
 //! keeps, per attribute, the index of the first vertex whose value is known at
 //! compile time and fills the earlier ones when it runs.
+//!
+//! At `glEndList`, runs of triangle batches are also merged into one indexed
+//! batch with each distinct vertex once (`src/core/dlist_merge.rs`).
 
 use super::batch::Batch;
 use super::context::{Context, Current};
+pub use super::dlist_merge::MergedBatches;
 use super::error::{GlError, GlResult};
 use super::types::Primitive;
 use glam::{Vec3, Vec4};
@@ -32,6 +36,8 @@ pub enum ListItem {
     CallList(u32),
     /// `glCallLists`: the ids before adding the list base (added at execution).
     CallLists(Vec<u32>),
+    /// Consecutive triangle batches, with their merged form (`dlist_merge.rs`).
+    Merged(Box<MergedBatches>),
 }
 
 /// For each current attribute, the first vertex of a batch whose value was known
@@ -60,6 +66,9 @@ pub struct RecordedBatch {
     pub known_from: KnownFrom,
     /// Current attributes the list specified by the end of the batch, to become current after it.
     pub final_current: FinalCurrent,
+    /// The current attributes the unknown prefixes were last filled with
+    /// (`None` before the first run): an unchanged current needs no refill.
+    pub filled_with: Option<Current>,
 }
 
 /// Attributes a list leaves current, each `None` when the list never set it.
@@ -101,6 +110,9 @@ pub struct DisplayLists {
     reserved: std::collections::BTreeMap<u64, u64>,
     pub base: u32,
     pub depth: usize,
+    /// Keeps the batches of lists defined from now on apart (no merged form);
+    /// for tests comparing the merged and the separate draws.
+    pub(crate) keep_batches_apart: bool,
 }
 
 impl DisplayLists {
@@ -231,7 +243,12 @@ impl Context {
         let Some(c) = self.compiling.take() else {
             return Err(GlError::InvalidOperation);
         };
-        self.lists.define(c.id, c.items);
+        let items = if self.lists.keep_batches_apart {
+            c.items
+        } else {
+            super::dlist_merge::merge_items(c.items)
+        };
+        self.lists.define(c.id, items);
         Ok(())
     }
 
@@ -325,6 +342,10 @@ impl Context {
                     self.run_recorded(b);
                     Ok(())
                 }
+                ListItem::Merged(m) => {
+                    self.run_merged(m);
+                    Ok(())
+                }
                 ListItem::CallList(id) => self.execute_list(*id),
                 ListItem::CallLists(ids) => {
                     let base = self.lists.base;
@@ -351,10 +372,13 @@ impl Context {
         let n = rb.batch.len();
         let cur = self.current;
         let k = rb.known_from;
-        fill_prefix(&mut rb.batch.colors, k.color.min(n), cur.color);
-        fill_prefix(&mut rb.batch.normals, k.normal.min(n), cur.normal);
-        fill_prefix(&mut rb.batch.texcoords, k.texcoord.min(n), cur.texcoord);
-        fill_prefix(&mut rb.batch.edge_flags, k.edge_flag.min(n), cur.edge_flag);
+        if !rb.filled_with.is_some_and(|f| same_bits(&f, &cur)) {
+            fill_prefix(&mut rb.batch.colors, k.color.min(n), cur.color);
+            fill_prefix(&mut rb.batch.normals, k.normal.min(n), cur.normal);
+            fill_prefix(&mut rb.batch.texcoords, k.texcoord.min(n), cur.texcoord);
+            fill_prefix(&mut rb.batch.edge_flags, k.edge_flag.min(n), cur.edge_flag);
+            rb.filled_with = Some(cur);
+        }
         // Material events are consumed by drawing; keep the recorded ones.
         let events = rb.batch.material_events.clone();
         std::mem::swap(&mut self.batch, &mut rb.batch);
@@ -369,12 +393,25 @@ impl Context {
             self.current.normal = nrm;
         }
         if let Some(t) = f.texcoord {
-            self.current.texcoord = t;
+            self.set_texcoord(t);
         }
         if let Some(e) = f.edge_flag {
-            self.current.edge_flag = e;
+            self.set_edge_flag(e);
         }
     }
+}
+
+/// True when `a` and `b` hold the same bits (unlike `==`: 0 and -0 differ, NaN equals itself).
+fn same_bits(a: &Current, b: &Current) -> bool {
+    let bits = |c: &Current| {
+        let mut v = [0u32; 12];
+        v[..4].copy_from_slice(&c.color.to_array().map(f32::to_bits));
+        v[4..7].copy_from_slice(&c.normal.to_array().map(f32::to_bits));
+        v[7..11].copy_from_slice(&c.texcoord.to_array().map(f32::to_bits));
+        v[11] = c.edge_flag as u32;
+        v
+    };
+    bits(a) == bits(b)
 }
 
 fn fill_prefix<T: Copy + PartialEq>(v: &mut [T], upto: usize, value: T) {
@@ -470,6 +507,42 @@ mod tests {
             c.fb.color.iter().any(|p| p[0] > 0),
             "vertex 0 took the red current at execution"
         );
+    }
+
+    #[test]
+    fn unset_attributes_follow_the_current_values_at_every_call() {
+        let mut c = ctx();
+        c.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0).unwrap();
+        c.new_list(4, ListMode::Compile).unwrap();
+        for _ in 0..2 {
+            c.begin(Primitive::TriangleStrip).unwrap();
+            for v in [[-1.0, -1.0], [1.0, -1.0], [-1.0, 1.0], [1.0, 1.0]] {
+                c.vertex(glam::Vec4::new(v[0], v[1], 0.0, 1.0));
+            }
+            c.end().unwrap();
+        }
+        c.end_list().unwrap();
+        let red = glam::Vec4::new(1.0, 0.0, 0.0, 1.0);
+        let green = glam::Vec4::new(0.0, 1.0, 0.0, 1.0);
+        // The recorded prefixes are refilled whenever the current values changed
+        // since the last call, also by a change of sign of zero.
+        for (colour, want) in [(red, [255, 0, 0]), (green, [0, 255, 0]), (red, [255, 0, 0])] {
+            c.set_color(colour);
+            c.call_list(4).unwrap();
+            assert_eq!(c.fb.color[8 * 16 + 8][..3], want);
+            let before = c.current;
+            c.set_texcoord(glam::Vec4::new(-0.0, 0.0, 0.0, 1.0));
+            c.call_list(4).unwrap();
+            let items = c.lists.take(4).unwrap();
+            for item in &items {
+                if let ListItem::Merged(m) = item {
+                    let t = m.merged.batch.texcoords[0];
+                    assert_eq!(t.x.to_bits(), (-0.0f32).to_bits());
+                }
+            }
+            c.lists.restore(4, items);
+            c.set_texcoord(before.texcoord);
+        }
     }
 
     #[test]

@@ -10,6 +10,7 @@ pub mod batch;
 pub mod clip;
 pub mod context;
 pub mod dlist;
+mod dlist_merge;
 pub mod error;
 pub mod light;
 pub mod lighting;

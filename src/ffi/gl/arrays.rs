@@ -2,10 +2,12 @@
 //! calls that read them.
 //!
 //! Array state holds raw client pointers, so it lives here in the C layer, not in
-//! the core. Every array element is decoded (with the component conversions of
-//! table 2.9) into the same current-attribute and `glVertex` path immediate mode
-//! uses, so drawing, lighting and display-list compilation ("arrays compiled into
-//! a list take their values at compile time") behave exactly as for `glBegin`.
+//! the core. Every array element is decoded with the component conversions of
+//! table 2.9. A draw fills the batch one attribute array at a time (the common
+//! float layouts read directly); while a display list is compiled the elements go
+//! through the same current-attribute and `glVertex` path immediate mode uses
+//! ("arrays compiled into a list take their values at compile time"), so drawing,
+//! lighting and compilation behave exactly as for `glBegin`.
 
 use super::*;
 use crate::core::types::Primitive;
@@ -390,10 +392,157 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
     })
 }
 
-/// Draws `indices` (array element numbers) as `mode`. With `indexed`, each
-/// referenced vertex is fetched, transformed and lit once (Mesa's vertex cache
-/// does the same) and the primitives are assembled through the index stream.
-fn draw(name: &str, mode: GLenum, count: i32, indexed: bool, indices: impl Fn(usize) -> usize) {
+/// Where a draw call's array elements come from.
+#[derive(Clone, Copy)]
+enum Source {
+    /// `glDrawArrays`: elements `first ..`.
+    Range(usize),
+    /// `glDrawElements`: an index array of type `ty` (checked by the caller).
+    Indices(*const u8, GLenum),
+}
+
+impl Source {
+    /// The element number of vertex `k` of the draw.
+    ///
+    /// # Safety
+    /// For `Indices`, the array must hold more than `k` indices.
+    unsafe fn element(self, k: usize) -> usize {
+        match self {
+            Source::Range(first) => first + k,
+            // SAFETY: forwarded caller contract.
+            Source::Indices(p, ty) => unsafe { index_at(p, ty, k) },
+        }
+    }
+}
+
+/// The elements the vertices of a batch are fetched from, in order.
+#[derive(Clone, Copy)]
+enum Fetch<'a> {
+    /// `count` consecutive elements from `first`.
+    Range(usize, usize),
+    /// The listed elements.
+    List(&'a [u32]),
+}
+
+impl Fetch<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Fetch::Range(_, n) => *n,
+            Fetch::List(l) => l.len(),
+        }
+    }
+
+    #[inline(always)]
+    fn for_each(self, mut f: impl FnMut(usize)) {
+        match self {
+            Fetch::Range(first, n) => (first..first + n).for_each(f),
+            Fetch::List(l) => l.iter().for_each(|&i| f(i as usize)),
+        }
+    }
+}
+
+impl ClientArray {
+    /// Appends the elements of `fetch` to `out`, each as [`ClientArray::read`]
+    /// decodes it and `conv` converts it; the common float layouts are read
+    /// directly, without the per-component type dispatch.
+    ///
+    /// # Safety
+    /// The array's pointer must cover every element of `fetch`.
+    unsafe fn gather<T>(
+        &self,
+        fetch: Fetch,
+        normalized: bool,
+        default: [f32; 4],
+        out: &mut Vec<T>,
+        conv: impl Fn([f32; 4]) -> T,
+    ) {
+        out.reserve(fetch.len());
+        let step = self.step();
+        let at = |i: usize| self.ptr.wrapping_add(i * step);
+        // SAFETY (each read): forwarded caller contract; unaligned reads of the
+        // element's components, which lie in the client's array.
+        match (self.ty, self.size) {
+            (GL_FLOAT, 3) => fetch.for_each(|i| {
+                let v = unsafe { (at(i) as *const [f32; 3]).read_unaligned() };
+                out.push(conv([v[0], v[1], v[2], default[3]]));
+            }),
+            (GL_FLOAT, 4) => fetch.for_each(|i| {
+                let v = unsafe { (at(i) as *const [f32; 4]).read_unaligned() };
+                out.push(conv(v));
+            }),
+            (GL_FLOAT, 2) => fetch.for_each(|i| {
+                let v = unsafe { (at(i) as *const [f32; 2]).read_unaligned() };
+                out.push(conv([v[0], v[1], default[2], default[3]]));
+            }),
+            _ => fetch.for_each(|i| out.push(conv(unsafe { self.read(i, normalized, default) }))),
+        }
+    }
+}
+
+/// Reads `n` indices of type `ty` into `out`, returning the smallest and largest.
+///
+/// # Safety
+/// `p` must hold `n` indices of type `ty`.
+unsafe fn read_indices(p: *const u8, ty: GLenum, n: usize, out: &mut Vec<u32>) -> (u32, u32) {
+    out.clear();
+    out.reserve(n);
+    // SAFETY (each read): forwarded caller contract.
+    match ty {
+        GL_UNSIGNED_BYTE => out.extend((0..n).map(|k| unsafe { *p.add(k) } as u32)),
+        GL_UNSIGNED_SHORT => out.extend(
+            (0..n).map(|k| unsafe { (p.add(2 * k) as *const u16).read_unaligned() } as u32),
+        ),
+        _ => out.extend((0..n).map(|k| unsafe { (p.add(4 * k) as *const u32).read_unaligned() })),
+    }
+    min_max(out)
+}
+
+/// The smallest and largest of `v` (`(u32::MAX, 0)` when empty).
+fn min_max(v: &[u32]) -> (u32, u32) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        return unsafe { min_max_avx2(v) };
+    }
+    min_max_plain(v)
+}
+
+/// [`min_max`] as plain loops: lane-wise minima and maxima the compiler
+/// vectorizes where unsigned 32-bit minimum instructions exist.
+#[inline(always)]
+fn min_max_plain(v: &[u32]) -> (u32, u32) {
+    let (mut lo, mut hi) = ([u32::MAX; 8], [0u32; 8]);
+    let chunks = v.chunks_exact(8);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for k in 0..8 {
+            lo[k] = lo[k].min(c[k]);
+            hi[k] = hi[k].max(c[k]);
+        }
+    }
+    for (k, &i) in rest.iter().enumerate() {
+        lo[k] = lo[k].min(i);
+        hi[k] = hi[k].max(i);
+    }
+    (
+        lo.iter().fold(u32::MAX, |a, &b| a.min(b)),
+        hi.iter().fold(0, |a, &b| a.max(b)),
+    )
+}
+
+/// [`min_max_plain`] compiled for AVX2 (x86-64's baseline SSE2 has no unsigned
+/// 32-bit minimum).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn min_max_avx2(v: &[u32]) -> (u32, u32) {
+    min_max_plain(v)
+}
+
+/// Draws `count` vertices from `src` as `mode`. An indexed draw whose
+/// referenced elements are compact fetches each of them once (Mesa's vertex
+/// cache does the same: each is transformed and lit once) and assembles the
+/// primitives through the index stream.
+fn draw(name: &str, mode: GLenum, count: i32, src: Source) {
     with_os(name, |os| {
         let prim = Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         if count < 0 {
@@ -412,61 +561,17 @@ fn draw(name: &str, mode: GLenum, count: i32, indexed: bool, indices: impl Fn(us
         // leaves them undefined after a vertex-array draw).
         let saved = c.current;
         c.begin(prim)?;
+        let n = count as usize;
         if c.is_compiling() {
-            for k in 0..count as usize {
+            for k in 0..n {
                 // SAFETY: the GL contract for DrawArrays/DrawElements: every enabled
                 // array covers every element the call references.
-                unsafe { arrays.element(c, indices(k)) };
+                unsafe { arrays.element(c, src.element(k)) };
             }
         } else {
-            // Straight into the batch: disabled arrays take the current values.
-            let cur = c.current;
-            let n = count as usize;
-            let (lo, hi) = if indexed {
-                (0..n)
-                    .map(&indices)
-                    .fold((usize::MAX, 0), |(lo, hi), i| (lo.min(i), hi.max(i)))
-            } else {
-                (0, 0)
-            };
-            // Index only when the referenced range is compact enough to be worth it.
-            let use_indices = indexed && hi - lo < 4 * n + 64;
-            let fetch: Box<dyn Iterator<Item = usize>> = if use_indices {
-                Box::new(lo..=hi)
-            } else {
-                Box::new((0..n).map(&indices))
-            };
-            if use_indices {
-                c.batch.indices = Some((0..n).map(|k| (indices(k) - lo) as u32).collect());
-            }
-            for i in fetch {
-                // SAFETY: as above, every enabled array covers element i.
-                unsafe {
-                    let color = if arrays.color.enabled {
-                        Vec4::from_array(arrays.color.read(i, true, [0.0, 0.0, 0.0, 1.0]))
-                    } else {
-                        cur.color
-                    };
-                    let normal = if arrays.normal.enabled {
-                        let n = arrays.normal.read(i, true, [0.0; 4]);
-                        Vec3::new(n[0], n[1], n[2])
-                    } else {
-                        cur.normal
-                    };
-                    let tex = if arrays.texcoord.enabled {
-                        Vec4::from_array(arrays.texcoord.read(i, false, [0.0, 0.0, 0.0, 1.0]))
-                    } else {
-                        cur.texcoord
-                    };
-                    let edge = if arrays.edge_flag.enabled {
-                        *arrays.edge_flag.ptr.add(i * arrays.edge_flag.step()) != 0
-                    } else {
-                        cur.edge_flag
-                    };
-                    let pos = Vec4::from_array(arrays.vertex.read(i, false, [0.0, 0.0, 0.0, 1.0]));
-                    c.batch.push(pos, normal, color, tex, edge);
-                }
-            }
+            // SAFETY: as above, the index array holds `count` indices and every
+            // enabled array covers every element referenced.
+            unsafe { gather_batch(c, &arrays, src, n) };
         }
         let r = c.end();
         if !c.is_compiling() {
@@ -474,6 +579,83 @@ fn draw(name: &str, mode: GLenum, count: i32, indexed: bool, indices: impl Fn(us
         }
         r
     })
+}
+
+/// Fills the open batch of `c` with the `n` vertices of `src`, one attribute
+/// array at a time; disabled arrays take the current values.
+///
+/// # Safety
+/// For `Source::Indices` the index array holds `n` indices; every enabled array
+/// covers every element referenced.
+unsafe fn gather_batch(c: &mut Context, arrays: &ClientArrays, src: Source, n: usize) {
+    let cur = c.current;
+    c.batch.settle();
+    let mut list = Vec::new();
+    let fetch = match src {
+        Source::Range(first) => Fetch::Range(first, n),
+        Source::Indices(p, ty) => {
+            list = c.batch.take_spare_indices();
+            // SAFETY: forwarded caller contract.
+            let (lo, hi) = unsafe { read_indices(p, ty, n, &mut list) };
+            // Index only when the referenced range is compact enough to be worth it.
+            if ((hi - lo) as usize) < 4 * n + 64 {
+                if lo != 0 {
+                    list.iter_mut().for_each(|i| *i -= lo);
+                }
+                Fetch::Range(lo as usize, (hi - lo) as usize + 1)
+            } else {
+                Fetch::List(&list)
+            }
+        }
+    };
+    let m = fetch.len();
+    let b = &mut c.batch;
+    // SAFETY (each gather): forwarded caller contract.
+    unsafe {
+        arrays.vertex.gather(
+            fetch,
+            false,
+            [0.0, 0.0, 0.0, 1.0],
+            &mut b.positions,
+            Vec4::from_array,
+        );
+        if arrays.normal.enabled {
+            arrays
+                .normal
+                .gather(fetch, true, [0.0; 4], &mut b.normals, |n| {
+                    Vec3::new(n[0], n[1], n[2])
+                });
+        } else {
+            b.normals.resize(m, cur.normal);
+        }
+        if arrays.color.enabled {
+            let d = [0.0, 0.0, 0.0, 1.0];
+            arrays
+                .color
+                .gather(fetch, true, d, &mut b.colors, Vec4::from_array);
+        } else {
+            b.colors.resize(m, cur.color);
+        }
+        if arrays.texcoord.enabled {
+            let d = [0.0, 0.0, 0.0, 1.0];
+            arrays
+                .texcoord
+                .gather(fetch, false, d, &mut b.texcoords, Vec4::from_array);
+        } else {
+            b.texcoords.resize(m, cur.texcoord);
+        }
+        if arrays.edge_flag.enabled {
+            let e = &arrays.edge_flag;
+            let step = e.step();
+            b.edge_flags.reserve(m);
+            fetch.for_each(|i| b.edge_flags.push(*e.ptr.add(i * step) != 0));
+        } else {
+            b.edge_flags.resize(m, cur.edge_flag);
+        }
+    }
+    if matches!(fetch, Fetch::Range(..)) && matches!(src, Source::Indices(..)) {
+        b.indices = Some(list);
+    }
 }
 
 /// # Safety
@@ -484,7 +666,7 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
         outside("glDrawArrays", |_| Err::<(), _>(GlError::InvalidValue));
         return;
     }
-    draw("glDrawArrays", mode, count, false, |k| first as usize + k)
+    draw("glDrawArrays", mode, count, Source::Range(first as usize))
 }
 
 /// Reads index `k` of an index array of type `ty`.
@@ -519,11 +701,12 @@ pub unsafe extern "C" fn glDrawElements(
         outside("glDrawElements", |_| Err::<(), _>(GlError::InvalidValue));
         return;
     }
-    let p = indices as *const u8;
-    // SAFETY: indices holds count indices of type ty per the caller's contract.
-    draw("glDrawElements", mode, count, true, |k| unsafe {
-        index_at(p, ty, k)
-    })
+    draw(
+        "glDrawElements",
+        mode,
+        count,
+        Source::Indices(indices as *const u8, ty),
+    )
 }
 
 /// # Safety
@@ -816,6 +999,95 @@ mod tests {
         assert_eq!(v[0], 1.0);
         assert_eq!(v[1], -1.0);
         assert_eq!(v[2], 1.0 / 255.0);
+    }
+
+    #[test]
+    fn gather_reads_what_read_reads_for_every_layout() {
+        // 12 elements' worth of bytes: each layout reads its elements from it.
+        let bytes: Vec<u8> = (0..12 * 32).map(|i| (i * 37 % 251) as u8).collect();
+        let floats: Vec<u8> = (0..12 * 8)
+            .flat_map(|i| (i as f32 * 0.37 - 3.0).to_ne_bytes())
+            .collect();
+        let lists: [&[u32]; 2] = [&[3, 0, 7, 7, 2], &[]];
+        for (ty, data) in [
+            (GL_FLOAT, &floats),
+            (GL_BYTE, &bytes),
+            (GL_UNSIGNED_SHORT, &bytes),
+            (GL_INT, &bytes),
+            (GL_DOUBLE, &bytes),
+        ] {
+            for size in 2..=4 {
+                for stride in [0, 28] {
+                    let a = array(size, ty, stride, data);
+                    for normalized in [false, true] {
+                        let d = [0.5, 0.25, 0.125, 2.0];
+                        let mut fetches = vec![Fetch::Range(0, 8), Fetch::Range(2, 3)];
+                        fetches.extend(lists.iter().map(|l| Fetch::List(l)));
+                        for fetch in fetches {
+                            let mut got = Vec::new();
+                            // SAFETY: every element fetched lies inside `data`.
+                            unsafe { a.gather(fetch, normalized, d, &mut got, |v| v) };
+                            let mut want = Vec::new();
+                            // SAFETY: as above.
+                            fetch.for_each(|i| want.push(unsafe { a.read(i, normalized, d) }));
+                            let bits = |v: &[[f32; 4]]| {
+                                v.iter().map(|e| e.map(f32::to_bits)).collect::<Vec<_>>()
+                            };
+                            assert_eq!(
+                                bits(&got),
+                                bits(&want),
+                                "{ty:#x} size {size} stride {stride}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn indices_are_read_with_their_range() {
+        let b = [5u8, 2, 9, 2];
+        let s: Vec<u8> = [700u16, 3, 65535]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let i: Vec<u8> = [4_000_000_000u32, 7]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let mut out = vec![99];
+        // SAFETY: each array holds the number of indices read.
+        unsafe {
+            assert_eq!(
+                read_indices(b.as_ptr(), GL_UNSIGNED_BYTE, 4, &mut out),
+                (2, 9)
+            );
+            assert_eq!(out, [5, 2, 9, 2]);
+            // Misaligned index arrays read the same values.
+            let mut s1 = vec![0u8];
+            s1.extend_from_slice(&s);
+            let mut i1 = vec![0u8];
+            i1.extend_from_slice(&i);
+            let mut out2 = Vec::new();
+            let r = read_indices(s1.as_ptr().add(1), GL_UNSIGNED_SHORT, 3, &mut out2);
+            assert_eq!((r, &out2[..]), ((3, 65535), &[700, 3, 65535][..]));
+            let r = read_indices(i1.as_ptr().add(1), GL_UNSIGNED_INT, 2, &mut out2);
+            assert_eq!(
+                (r, &out2[..]),
+                ((7, 4_000_000_000), &[4_000_000_000, 7][..])
+            );
+            assert_eq!(
+                read_indices(s.as_ptr().wrapping_add(0), GL_UNSIGNED_SHORT, 3, &mut out),
+                (3, 65535)
+            );
+            assert_eq!(out, [700, 3, 65535]);
+            assert_eq!(
+                read_indices(i.as_ptr(), GL_UNSIGNED_INT, 2, &mut out),
+                (7, 4_000_000_000)
+            );
+            assert_eq!(out, [4_000_000_000, 7]);
+        }
     }
 
     #[test]
