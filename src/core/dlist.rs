@@ -529,7 +529,7 @@ mod tests {
         for (colour, want) in [(red, [255, 0, 0]), (green, [0, 255, 0]), (red, [255, 0, 0])] {
             c.set_color(colour);
             c.call_list(4).unwrap();
-            assert_eq!(c.fb.color[8 * 16 + 8][..3], want);
+            assert_eq!(c.fb.get().color[8 * 16 + 8][..3], want);
             let before = c.current;
             c.set_texcoord(glam::Vec4::new(-0.0, 0.0, 0.0, 1.0));
             c.call_list(4).unwrap();

@@ -157,10 +157,10 @@ fn context(s: &State) -> Context {
 /// What a list leaves: the colour and depth buffers and the current attributes.
 type Outcome = (Vec<[u8; 4]>, Vec<u32>, String);
 
-fn outcome(c: &Context) -> Outcome {
+fn outcome(c: &mut Context) -> Outcome {
     (
-        c.fb.color.clone(),
-        c.fb.depth.clone(),
+        c.fb.get().color.clone(),
+        c.fb.get().depth.clone(),
         format!("{:?}", c.current),
     )
 }
@@ -182,7 +182,7 @@ fn run(g: &Geometry, s: &State, merge: bool, mode: ListMode) -> (Outcome, usize)
         .filter(|i| matches!(i, ListItem::Merged(_)))
         .count();
     c.lists.restore(1, items);
-    (outcome(&c), merged)
+    (outcome(&mut c), merged)
 }
 
 /// Asserts that the merged list draws as the separate batches do, and that it
@@ -358,7 +358,7 @@ fn a_command_between_batches_ends_a_run_and_material_inside_is_never_merged() {
             assert_eq!(kinds, ["merged", "command", "merged", "batch"]);
         }
         c.lists.restore(1, items);
-        outcomes.push(outcome(&c));
+        outcomes.push(outcome(&mut c));
     }
     assert!(outcomes[0] == outcomes[1]);
 }
@@ -387,7 +387,7 @@ fn nested_lists_and_state_after_the_list_match() {
         c.end_list().unwrap();
         c.call_list(2).unwrap();
         assert_eq!(c.current.color, RED, "the list's colour stays current");
-        outcomes.push(outcome(&c));
+        outcomes.push(outcome(&mut c));
     }
     assert!(outcomes[0] == outcomes[1]);
 }

@@ -216,7 +216,7 @@ fn draw(
         }
     }
     c.end().unwrap();
-    (c.fb.color.clone(), format!("{:?}", c.current))
+    (c.fb.get().color.clone(), format!("{:?}", c.current))
 }
 
 #[test]
