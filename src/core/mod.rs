@@ -17,6 +17,7 @@ pub mod matrix;
 pub mod pipeline;
 pub mod rasterpos;
 pub mod texture;
+pub mod transform;
 pub mod types;
 
 pub use context::Context;

@@ -89,41 +89,31 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
 
 fn transform(ctx: &Context, pipe: &mut PipelineBuffers) {
     let mv = *ctx.modelview.top();
-    let proj = *ctx.projection.top();
-    pipe.eye.clear();
-    pipe.eye.extend(ctx.batch.positions.iter().map(|p| mv * *p));
     // Clip coordinates from the combined matrix, as Mesa's fixed-function
     // vertex program computes them (the rounding matters to depth ties).
-    let mvp = proj * mv;
-    pipe.clip.clear();
-    pipe.clip
-        .extend(ctx.batch.positions.iter().map(|p| mvp * *p));
+    let mvp = *ctx.projection.top() * mv;
+    super::transform::positions(
+        &mv,
+        &mvp,
+        &ctx.batch.positions,
+        &mut pipe.eye,
+        &mut pipe.clip,
+    );
 }
 
 /// Section 2.11.3: normals by the inverse transpose of the modelview's upper 3x3,
 /// then normalized or rescaled. A zero normal stays zero under `GL_NORMALIZE`
 /// (Mesa: lighting then gives emission and ambient terms only).
 fn transform_normals(ctx: &Context, pipe: &mut PipelineBuffers) {
-    let inv = inverse_or_identity(ctx.modelview.top());
-    let m = Mat3::from_mat4(inv).transpose();
-    pipe.normals.clear();
-    if ctx.normalize {
-        pipe.normals
-            .extend(ctx.batch.normals.iter().map(|n| normalize_or_zero(m * *n)));
+    let nm = ctx.scratch.normal_matrix.get(ctx.modelview.top());
+    let mode = if ctx.normalize {
+        super::transform::NormalMode::Normalize
     } else if ctx.rescale_normal {
-        let row = inv.row(2).truncate();
-        let len = row.length();
-        let f = if len > 0.0 && len.is_finite() {
-            1.0 / len
-        } else {
-            1.0
-        };
-        pipe.normals
-            .extend(ctx.batch.normals.iter().map(|n| (m * *n) * f));
+        super::transform::NormalMode::Rescale
     } else {
-        pipe.normals
-            .extend(ctx.batch.normals.iter().map(|n| m * *n));
-    }
+        super::transform::NormalMode::AsIs
+    };
+    super::transform::normals(&nm, mode, &ctx.batch.normals, &mut pipe.normals);
 }
 
 /// Lights every vertex, splitting the batch where `glMaterial` was called inside it.

@@ -74,10 +74,13 @@ pub struct CompiledLighting {
 }
 
 /// The block kernel's working blocks, reused across batches (allocated once,
-/// at the first batch; nothing is allocated per vertex or per batch).
+/// at the first batch; nothing is allocated per vertex or per batch), and the
+/// vertex stage's normal matrix, kept while the modelview matrix stays the same.
 #[derive(Default, Debug)]
 pub struct Scratch {
     blocks: Vec<Block>,
+    terms: Vec<Terms>,
+    pub(crate) normal_matrix: crate::core::transform::NormalMatrixCache,
 }
 
 /// Which build of the block kernel runs (chosen at run time by CPU features).
@@ -250,6 +253,16 @@ impl CompiledLighting {
     ) {
         let tracked = self.tracked(back);
         let sign = if back { -1.0 } else { 1.0 };
+        // Everything that depends on the light and the material only, once per batch.
+        let power = Power::new(mat.shininess);
+        let constant = tracked.is_none().then_some(mat);
+        scratch.terms.clear();
+        scratch.terms.extend(
+            self.lights
+                .iter()
+                .map(|l| Terms::new(l, constant, self.local_viewer)),
+        );
+        let terms = &scratch.terms;
         let group_len = LANES * GROUP;
         if scratch.blocks.len() < GROUP {
             scratch.blocks.resize(GROUP, Block::EMPTY);
@@ -273,19 +286,8 @@ impl CompiledLighting {
             }
             // Light-outer, block-inner: the blocks are independent, so the
             // processor overlaps their long square-root and division chains.
-            for light in &self.lights {
-                // Without colour material the material is the same for every
-                // vertex: its products with the light's colours are computed once.
-                let constant = tracked.is_none().then(|| {
-                    [
-                        mat.ambient * light.ambient,
-                        mat.diffuse * light.diffuse,
-                        mat.specular * light.specular,
-                    ]
-                });
-                for b in &mut blocks[..nb] {
-                    b.light(light, constant, self.local_viewer, mat.shininess);
-                }
+            for t in terms {
+                t.light_blocks(&mut blocks[..nb], power);
             }
             for (k, b) in blocks[..nb].iter().enumerate() {
                 let (s, e) = (start + k * LANES, (start + (k + 1) * LANES).min(end));
@@ -304,22 +306,204 @@ const GROUP: usize = 16;
 mod lanes;
 use lanes::{F8, LANES, V3};
 
-/// `spec_power` of every lane: the same squaring steps for a whole exponent,
-/// `powf` (scalar, lane by lane) otherwise.
-#[inline(always)]
-fn spec_power_lanes(x: F8, shininess: f32) -> F8 {
-    if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
-        let (mut n, mut x, mut r) = (shininess as u32, x, F8::ONE);
-        while n != 0 {
-            if n & 1 != 0 {
-                r = r * x;
+/// The specular exponent, classified once per batch: `spec_power` of every
+/// lane as the same squaring steps for a whole exponent, `powf` (scalar, lane
+/// by lane) otherwise.
+#[derive(Clone, Copy, Debug)]
+enum Power {
+    /// Exponent 0: `spec_power` gives exactly 1.
+    Zero,
+    /// A whole exponent `2^tz * (2 * rest + 1)`.
+    Whole {
+        tz: u32,
+        rest: u32,
+    },
+    Real(f32),
+}
+
+impl Power {
+    fn new(shininess: f32) -> Power {
+        if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
+            let n = shininess as u32;
+            if n == 0 {
+                Power::Zero
+            } else {
+                let tz = n.trailing_zeros();
+                Power::Whole {
+                    tz,
+                    rest: n >> tz >> 1,
+                }
             }
-            n >>= 1;
-            x = x * x;
+        } else {
+            Power::Real(shininess)
         }
-        r
-    } else {
-        x.map(|v| spec_power(v, shininess))
+    }
+
+    /// The products of `spec_power` in its order, less its two exact
+    /// identities: the first product is `1 * x` (x is never NaN here: it comes
+    /// from `max(_, 0)`), and the squaring after the last bit is unused.
+    #[inline(always)]
+    fn eval(self, x: F8) -> F8 {
+        match self {
+            Power::Zero => F8::ONE,
+            Power::Whole { tz, rest } => {
+                let mut x = x;
+                for _ in 0..tz {
+                    x = x * x;
+                }
+                let (mut r, mut n) = (x, rest);
+                while n != 0 {
+                    x = x * x;
+                    if n & 1 != 0 {
+                        r = r * x;
+                    }
+                    n >>= 1;
+                }
+                r
+            }
+            Power::Real(s) => x.map(|v| spec_power(v, s)),
+        }
+    }
+}
+
+/// One light's constants for a batch, splatted across the lanes, and which
+/// of the block kernel's specializations evaluates it.
+#[derive(Clone, Copy, Debug)]
+struct Terms {
+    positional: bool,
+    attenuated: bool,
+    spotlight: bool,
+    local_viewer: bool,
+    /// The material is the same for every vertex (no colour material): `colors`
+    /// are its products with the light's colours, else the light's colours.
+    constant: bool,
+    /// Ambient, diffuse and specular, red to blue.
+    colors: [[F8; 3]; 3],
+    /// Directional: unit `vp`, spot factor, half vector (infinite viewer).
+    vp: V3,
+    spot: F8,
+    half: V3,
+    /// Positional: the light's eye-space point, attenuation, spot cone.
+    p: V3,
+    k: [F8; 3],
+    k1: bool,
+    k2: bool,
+    spot_dir: V3,
+    cos_cut: F8,
+    exponent: f32,
+}
+
+impl Terms {
+    const NONE: Terms = Terms {
+        positional: false,
+        attenuated: false,
+        spotlight: false,
+        local_viewer: false,
+        constant: false,
+        colors: [[F8::ZERO; 3]; 3],
+        vp: V3::ZERO,
+        spot: F8::ZERO,
+        half: V3::ZERO,
+        p: V3::ZERO,
+        k: [F8::ZERO; 3],
+        k1: false,
+        k2: false,
+        spot_dir: V3::ZERO,
+        cos_cut: F8::ZERO,
+        exponent: 0.0,
+    };
+
+    fn new(light: &CompiledLight, constant: Option<&Material>, local_viewer: bool) -> Terms {
+        // Without colour material the material is the same for every vertex:
+        // its products with the light's colours are computed once.
+        let colors = match constant {
+            Some(mat) => [
+                mat.ambient * light.ambient,
+                mat.diffuse * light.diffuse,
+                mat.specular * light.specular,
+            ],
+            None => [light.ambient, light.diffuse, light.specular],
+        }
+        .map(|c| [F8::splat(c.x), F8::splat(c.y), F8::splat(c.z)]);
+        let mut t = Terms {
+            local_viewer,
+            constant: constant.is_some(),
+            colors,
+            ..Terms::NONE
+        };
+        match light.shape {
+            Shape::Directional { vp, spot, half } => {
+                t.vp = V3::splat(vp);
+                t.spot = F8::splat(spot);
+                t.half = V3::splat(half.unwrap_or(Vec3::ZERO));
+                // `half` is None exactly under a local viewer.
+                t.local_viewer = half.is_none();
+            }
+            Shape::Positional { p, atten, spot } => {
+                t.positional = true;
+                t.p = V3::splat(p);
+                if let Some(k) = atten {
+                    t.attenuated = true;
+                    t.k = k.map(F8::splat);
+                    t.k1 = k[1] != 0.0;
+                    t.k2 = k[2] != 0.0;
+                }
+                if let Some(s) = spot {
+                    t.spotlight = true;
+                    t.spot_dir = V3::splat(s.dir);
+                    t.cos_cut = F8::splat(s.cos_cut);
+                    t.exponent = s.exponent;
+                }
+            }
+        }
+        t
+    }
+
+    /// Adds this light's terms to every block, through the specialization
+    /// for its kind (the tests on the kind run once per light, not per block).
+    #[inline(always)]
+    fn light_blocks(&self, blocks: &mut [Block], power: Power) {
+        if self.positional {
+            match (self.attenuated, self.spotlight) {
+                (false, false) => self.by_viewer::<true, false, false>(blocks, power),
+                (true, false) => self.by_viewer::<true, true, false>(blocks, power),
+                (false, true) => self.by_viewer::<true, false, true>(blocks, power),
+                (true, true) => self.by_viewer::<true, true, true>(blocks, power),
+            }
+        } else {
+            self.by_viewer::<false, false, false>(blocks, power)
+        }
+    }
+
+    #[inline(always)]
+    fn by_viewer<const POS: bool, const ATT: bool, const SPOT: bool>(
+        &self,
+        blocks: &mut [Block],
+        power: Power,
+    ) {
+        match (self.local_viewer, self.constant) {
+            (false, false) => self.each::<POS, ATT, SPOT, false, false>(blocks, power),
+            (false, true) => self.each::<POS, ATT, SPOT, false, true>(blocks, power),
+            (true, false) => self.each::<POS, ATT, SPOT, true, false>(blocks, power),
+            (true, true) => self.each::<POS, ATT, SPOT, true, true>(blocks, power),
+        }
+    }
+
+    #[inline(always)]
+    fn each<
+        const POS: bool,
+        const ATT: bool,
+        const SPOT: bool,
+        const LOCAL: bool,
+        const CONST: bool,
+    >(
+        &self,
+        blocks: &mut [Block],
+        power: Power,
+    ) {
+        for b in blocks {
+            b.light::<POS, ATT, SPOT, LOCAL, CONST>(self, power);
+        }
     }
 }
 
@@ -355,6 +539,27 @@ impl Block {
         alpha: F8::ZERO,
     };
 
+    /// The normals and eye points of a block of fewer than `LANES` vertices
+    /// (the rest of the lanes zero).
+    #[inline(always)]
+    fn load_partial(&mut self, cl: &CompiledLighting, sign: f32, eye: &[Vec4], normals: &[Vec3]) {
+        let b = self;
+        for i in 0..LANES {
+            let nn = normals.get(i).map_or(Vec3::ZERO, |n| *n * sign);
+            b.n.x.0[i] = nn.x;
+            b.n.y.0[i] = nn.y;
+            b.n.z.0[i] = nn.z;
+        }
+        if cl.needs_eye_point {
+            for i in 0..LANES {
+                let p = eye.get(i).map_or(Vec3::ZERO, |e| eye_point(*e));
+                b.p.x.0[i] = p.x;
+                b.p.y.0[i] = p.y;
+                b.p.z.0[i] = p.z;
+            }
+        }
+    }
+
     /// Fills the block from up to `LANES` vertices (the rest of the lanes zero).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
@@ -372,19 +577,28 @@ impl Block {
         // a reused block needs no clearing first.
         let b = self;
         let len = eye.len();
-        for i in 0..LANES {
-            let nn = normals.get(i).map_or(Vec3::ZERO, |n| *n * sign);
-            b.n.x.0[i] = nn.x;
-            b.n.y.0[i] = nn.y;
-            b.n.z.0[i] = nn.z;
-        }
-        if cl.needs_eye_point {
-            for i in 0..LANES {
-                let p = eye.get(i).map_or(Vec3::ZERO, |e| eye_point(*e));
-                b.p.x.0[i] = p.x;
-                b.p.y.0[i] = p.y;
-                b.p.z.0[i] = p.z;
+        if let (Ok(eye), Ok(normals)) = (
+            <&[Vec4; LANES]>::try_from(eye),
+            <&[Vec3; LANES]>::try_from(normals),
+        ) {
+            // A full block (all but the last of a batch): straight-line lane loops.
+            let n = lanes::from_vec4s(&normals.map(|n| n.extend(0.0)));
+            let s = F8::splat(sign);
+            b.n = V3 {
+                x: n[0] * s,
+                y: n[1] * s,
+                z: n[2] * s,
+            };
+            if cl.needs_eye_point {
+                // eye_point lane by lane: the division where w is neither 0 nor 1.
+                let e = lanes::from_vec4s(eye);
+                let divide = e[3].ne(F8::ZERO) & e[3].ne(F8::ONE);
+                b.p.x = F8::select(divide, e[0] / e[3], e[0]);
+                b.p.y = F8::select(divide, e[1] / e[3], e[1]);
+                b.p.z = F8::select(divide, e[2] / e[3], e[2]);
             }
+        } else {
+            b.load_partial(cl, sign, eye, normals);
         }
         if cl.local_viewer {
             // The same for every light: computed once per vertex.
@@ -394,6 +608,13 @@ impl Block {
         b.primary = [F8::ZERO; 4];
         b.alpha = F8::ZERO;
         match tracked {
+            None if len == LANES => {
+                let base = mat.emission + mat.ambient * cl.model_ambient;
+                for c in 0..4 {
+                    b.primary[c] = F8::splat(base[c]);
+                }
+                b.alpha = F8::splat(mat.diffuse.w);
+            }
             None => {
                 // The per-lane material is not read: `light` gets constant products.
                 let base = mat.emission + mat.ambient * cl.model_ambient;
@@ -441,83 +662,84 @@ impl Block {
 
     /// Adds one light's terms to every lane: the operations of
     /// `general::light_vertex` for that light, minus those the state makes exact
-    /// identities.
+    /// identities. The constants say which kind of light `t` is (positional,
+    /// attenuated, spotlight), whether the viewer is local, and whether
+    /// `t.colors` are the constant material products (no colour material).
     #[inline(always)]
-    /// `constant` holds the material-times-light ambient, diffuse and specular
-    /// products when they are the same for every vertex (no colour material).
-    fn light(
+    fn light<
+        const POS: bool,
+        const ATT: bool,
+        const SPOT: bool,
+        const LOCAL: bool,
+        const CONST: bool,
+    >(
         &mut self,
-        light: &CompiledLight,
-        constant: Option<[Vec4; 3]>,
-        local_viewer: bool,
-        shininess: f32,
+        t: &Terms,
+        power: Power,
     ) {
-        let (vp, factor, half) = match light.shape {
-            Shape::Directional { vp, spot, half } => {
-                let vp = V3::splat(vp);
-                let half = match half {
-                    Some(h) => V3::splat(h),
-                    None => (vp + self.v).normalize_or_zero(),
-                };
-                (vp, F8::splat(spot), half)
-            }
-            Shape::Positional { p, atten, spot } => {
-                // to_light: unit vector and distance to the light.
-                let d = V3::splat(p) - self.p;
-                let len2 = d.dot(d);
-                let dist = len2.sqrt();
-                let ok = len2.positive_finite();
-                let vp = d.scale(F8::ONE / dist).masked(ok);
-                let mut factor = F8::ONE;
-                if let Some(k) = atten {
-                    // attenuation(k, dist), its coefficient tests hoisted.
-                    let mut denom = F8::splat(k[0]);
-                    if k[1] != 0.0 {
-                        denom += F8::splat(k[1]) * dist;
-                    }
-                    if k[2] != 0.0 {
-                        denom += F8::splat(k[2]) * (dist * dist);
-                    }
-                    let a = F8::ONE / denom;
-                    factor = F8::select(a.is_nan(), F8::ZERO, a.min(F8::splat(f32::MAX)));
+        let (vp, factor, half) = if !POS {
+            let half = if LOCAL {
+                (t.vp + self.v).normalize_or_zero()
+            } else {
+                t.half
+            };
+            (t.vp, t.spot, half)
+        } else {
+            // to_light: unit vector and distance to the light.
+            let d = t.p - self.p;
+            let len2 = d.dot(d);
+            let dist = len2.sqrt();
+            let ok = len2.positive_finite();
+            let vp = d.scale(F8::ONE / dist).masked(ok);
+            let mut factor = F8::ONE;
+            if ATT {
+                // attenuation(k, dist), its coefficient tests hoisted.
+                let mut denom = t.k[0];
+                if t.k1 {
+                    denom += t.k[1] * dist;
                 }
-                if let Some(s) = spot {
-                    // spot_factor: zero outside (and on) the cone.
-                    let c = (-vp).dot(V3::splat(s.dir));
-                    let inside = c.gt(F8::splat(s.cos_cut));
-                    let sf = F8::select(inside, c.map(|c| c.powf(s.exponent)), F8::ZERO);
-                    factor = factor * sf;
+                if t.k2 {
+                    denom += t.k[2] * (dist * dist);
                 }
-                let h = if local_viewer {
-                    vp + self.v
-                } else {
-                    // vp + (0, 0, 1), literally (x + 0 turns -0 into +0).
-                    vp + V3::splat(Vec3::Z)
-                };
-                (vp, factor, h.normalize_or_zero())
+                let a = F8::ONE / denom;
+                factor = F8::select(a.is_nan(), F8::ZERO, a.min(F8::splat(f32::MAX)));
             }
+            if SPOT {
+                // spot_factor: zero outside (and on) the cone.
+                let c = (-vp).dot(t.spot_dir);
+                let inside = c.gt(t.cos_cut);
+                let e = t.exponent;
+                let sf = F8::select(inside, c.map(|c| c.powf(e)), F8::ZERO);
+                factor = factor * sf;
+            }
+            let h = if LOCAL {
+                vp + self.v
+            } else {
+                // vp + (0, 0, 1), literally (x + 0 turns -0 into +0).
+                vp + V3::splat(Vec3::Z)
+            };
+            (vp, factor, h.normalize_or_zero())
         };
         let ndotl = self.n.dot(vp).max(F8::ZERO);
         // Red, green and blue only: `finish` replaces both alphas (with the
         // diffuse alpha and with 0), so the alpha sums are never used.
         for c in 0..3 {
-            let (ambient, diffuse) = match constant {
-                Some(k) => (F8::splat(k[0][c]), F8::splat(k[1][c])),
-                None => (
-                    self.ma[c] * F8::splat(light.ambient[c]),
-                    self.md[c] * F8::splat(light.diffuse[c]),
-                ),
+            let (ambient, diffuse) = if CONST {
+                (t.colors[0][c], t.colors[1][c])
+            } else {
+                (self.ma[c] * t.colors[0][c], self.md[c] * t.colors[1][c])
             };
             self.primary[c] += (ambient + diffuse * ndotl) * factor;
         }
         let ndoth = self.n.dot(half).max(F8::ZERO);
-        let power = spec_power_lanes(ndoth, shininess) * factor;
+        let power = power.eval(ndoth) * factor;
         // Only where n . VP > 0 (the f_i of equation 2.5).
         let lit = ndotl.gt(F8::ZERO);
         for c in 0..3 {
-            let specular = match constant {
-                Some(k) => F8::splat(k[2][c]),
-                None => self.ms[c] * F8::splat(light.specular[c]),
+            let specular = if CONST {
+                t.colors[2][c]
+            } else {
+                self.ms[c] * t.colors[2][c]
             };
             let sum = self.secondary[c] + specular * power;
             self.secondary[c] = F8::select(lit, sum, self.secondary[c]);
@@ -540,9 +762,22 @@ impl Block {
             p[c] = p[c].max(F8::ZERO).min(F8::ONE);
             s[c] = s[c].max(F8::ZERO).min(F8::ONE);
         }
-        for (i, o) in out.iter_mut().enumerate() {
-            o.primary = Vec4::new(p[0].0[i], p[1].0[i], p[2].0[i], p[3].0[i]);
-            o.secondary = Vec4::new(s[0].0[i], s[1].0[i], s[2].0[i], s[3].0[i]);
+        let (mut po, mut so) = ([Vec4::ZERO; LANES], [Vec4::ZERO; LANES]);
+        lanes::to_vec4s(&p, &mut po);
+        lanes::to_vec4s(&s, &mut so);
+        if let Ok(out) = <&mut [LitColor; LANES]>::try_from(&mut *out) {
+            // A full block: fixed-length stores.
+            for i in 0..LANES {
+                out[i] = LitColor {
+                    primary: po[i],
+                    secondary: so[i],
+                };
+            }
+        } else {
+            for (i, o) in out.iter_mut().enumerate() {
+                o.primary = po[i];
+                o.secondary = so[i];
+            }
         }
     }
 }

@@ -224,3 +224,116 @@ fn mismatched_slice_lengths_light_only_the_common_prefix() {
         assert!(out[5..].iter().all(|c| *c == sentinel));
     }
 }
+
+/// Lights `n` random vertices with both kernels and both faces and compares
+/// each colour with the reference equation.
+fn check_against_general(s: &LightingState, n: usize, rng: &mut Rng, what: &str) {
+    let compiled = CompiledLighting::compile(s);
+    let eye: Vec<Vec4> = (0..n).map(|_| eye_vertex(rng, &s.lights)).collect();
+    let normals: Vec<Vec3> = (0..n).map(|_| normal(rng)).collect();
+    let colors: Vec<Vec4> = (0..n).map(|_| rng.color()).collect();
+    let mut scratch = Scratch::default();
+    for back in [false, true] {
+        let mat = if back {
+            &s.materials.back
+        } else {
+            &s.materials.front
+        };
+        for kernel in kernels() {
+            let mut out = vec![
+                LitColor {
+                    primary: Vec4::ZERO,
+                    secondary: Vec4::ZERO,
+                };
+                n
+            ];
+            compiled.run_with(
+                kernel,
+                mat,
+                back,
+                &eye,
+                &normals,
+                &colors,
+                &mut scratch,
+                &mut out,
+            );
+            for k in 0..n {
+                let mut m = s.materials;
+                if s.color_material.enabled {
+                    m.apply_color(s.color_material.face, s.color_material.mode, colors[k]);
+                }
+                let (mm, nn) = if back {
+                    (&m.back, -normals[k])
+                } else {
+                    (&m.front, normals[k])
+                };
+                let want = light_vertex(&s.lights, &s.model, mm, eye[k], nn);
+                assert_eq!(
+                    bits(&out[k]),
+                    bits(&want),
+                    "{what}: {kernel:?} vertex {k} of {n}, back {back}: {:?} vs {:?}",
+                    out[k],
+                    want
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_whole_specular_exponent_matches_general() {
+    // The block kernel splits a whole exponent into its trailing zeros and the
+    // rest; every exponent from 0 to 128 (and a few real ones) must give the
+    // reference's bits.
+    let mut rng = Rng(0x5DEE_CE66_D1CE_4E5B);
+    let exponents = (0..=128).map(|e| e as f32).chain([0.5, 7.25, 127.9, 128.5]);
+    for e in exponents {
+        let mut s = state(&mut rng);
+        s.materials.front.shininess = e;
+        s.materials.back.shininess = e;
+        // At least one light, so the specular term is evaluated.
+        s.lights[0].enabled = true;
+        check_against_general(&s, 11, &mut rng, &format!("shininess {e}"));
+    }
+}
+
+#[test]
+fn long_batches_across_block_groups_match_general() {
+    // A strip of a sphere (130 vertices) and batches longer than one group of
+    // blocks, under every kind of light the kernel specializes.
+    let mut rng = Rng(0xA076_1D64_78BD_642F);
+    for round in 0..24 {
+        let mut s = state(&mut rng);
+        for (i, l) in s.lights.iter_mut().enumerate() {
+            // Rounds cycle through directional, positional, attenuated
+            // (each coefficient alone and together) and spot lights.
+            l.enabled = i <= round % 8;
+            match (round + i) % 5 {
+                0 => l.position.w = 0.0,
+                1 => l.position.w = 1.0,
+                2 => {
+                    l.position.w = 1.0;
+                    (
+                        l.constant_attenuation,
+                        l.linear_attenuation,
+                        l.quadratic_attenuation,
+                    ) = (1.0, 0.05, 0.0);
+                }
+                3 => {
+                    l.position.w = 1.0;
+                    (
+                        l.constant_attenuation,
+                        l.linear_attenuation,
+                        l.quadratic_attenuation,
+                    ) = (0.5, 0.0, 0.2);
+                }
+                _ => {
+                    l.spot_cutoff = 30.0;
+                    l.spot_exponent = 2.0;
+                }
+            }
+        }
+        let n = [130, 129, 136, 300][round % 4];
+        check_against_general(&s, n, &mut rng, &format!("round {round}"));
+    }
+}

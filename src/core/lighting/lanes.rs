@@ -82,6 +82,12 @@ impl F8 {
         self.test(o, |a, b| a > b)
     }
 
+    /// `a != b` lane by lane (true where either is NaN).
+    #[inline(always)]
+    pub fn ne(self, o: F8) -> M8 {
+        self.test(o, |a, b| a != b)
+    }
+
     #[inline(always)]
     pub fn is_nan(self) -> M8 {
         self.test(self, |a, b| a != b)
@@ -151,6 +157,33 @@ impl Neg for F8 {
     #[inline(always)]
     fn neg(self) -> F8 {
         self.map(|a| -a)
+    }
+}
+
+/// Eight 4-vectors as four lane sets (`[x, y, z, w]`), by two 4x4 transposes
+/// (glam's `Mat4::transpose`: shuffles on x86-64, no arithmetic).
+#[inline(always)]
+pub fn from_vec4s(v: &[glam::Vec4; LANES]) -> [F8; 4] {
+    let mut r = [F8::ZERO; 4];
+    for h in 0..2 {
+        let t =
+            glam::Mat4::from_cols(v[4 * h], v[4 * h + 1], v[4 * h + 2], v[4 * h + 3]).transpose();
+        for c in 0..4 {
+            r[c].0[4 * h..4 * h + 4].copy_from_slice(&t.col(c).to_array());
+        }
+    }
+    r
+}
+
+/// Four lane sets as up to eight 4-vectors (`out.len()` of them).
+#[inline(always)]
+pub fn to_vec4s(c: &[F8; 4], out: &mut [glam::Vec4]) {
+    for h in 0..2 {
+        let col = |k: usize| glam::Vec4::from_slice(&c[k].0[4 * h..4 * h + 4]);
+        let t = glam::Mat4::from_cols(col(0), col(1), col(2), col(3)).transpose();
+        for (k, o) in out.iter_mut().skip(4 * h).take(4).enumerate() {
+            *o = t.col(k);
+        }
     }
 }
 

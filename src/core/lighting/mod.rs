@@ -166,6 +166,6 @@ pub(crate) fn clamp01(c: Vec4) -> Vec4 {
 }
 
 #[cfg(test)]
-mod test_rng;
+pub(crate) mod test_rng;
 #[cfg(test)]
 mod tests;
