@@ -23,8 +23,13 @@ use rayon::ThreadPool;
 use std::sync::mpsc::{channel, Receiver};
 use std::sync::Arc;
 
-/// A queued bin is handed to the worker once it holds this many triangles.
+/// A queued bin is handed to the worker once it holds this many triangles and
+/// the worker is idle...
 pub const SUBMIT_TRIANGLES: usize = 4096;
+/// ...or, whatever the worker is doing, this many. While the worker is busy
+/// (the frame is fill-bound) bins grow, and each band of the framebuffer then
+/// takes more layers of triangles while it is in cache.
+pub const MAX_QUEUED_TRIANGLES: usize = 64 * 1024;
 
 /// A framebuffer region of at least this many pixels is cleared by the workers,
 /// band by band.
@@ -202,7 +207,9 @@ impl FrameSlot {
     pub fn queue(&mut self, bin: TriangleBin<'static>) {
         if bin.is_empty() {
             self.spare = Some(bin);
-        } else if bin.len() >= SUBMIT_TRIANGLES {
+        } else if bin.len() >= MAX_QUEUED_TRIANGLES
+            || (bin.len() >= SUBMIT_TRIANGLES && self.idle())
+        {
             self.submit(bin);
         } else {
             self.queued = Some(bin);
@@ -249,13 +256,22 @@ impl FrameSlot {
             .take()
             .unwrap_or_else(|| Framebuffer::new(self.width, self.height, self.depth_bits));
         let (tx, rx) = channel();
-        let inner = pool.clone();
-        pool.spawn(move || {
-            let bin = job(&mut fb, &inner);
+        let run: pool::Job = Box::new(move || {
+            let bin = job(&mut fb, &pool);
             // The receiver is gone only if the slot was dropped without waiting,
             // which `Drop` does not do.
             let _ = tx.send((fb, bin));
         });
+        // The queue's own thread, not a pool worker: an idle pool worker would
+        // spin for work beside the calling thread. Without it, run here.
+        match pool::queue_thread() {
+            Some(queue) => {
+                if let Err(std::sync::mpsc::SendError(run)) = queue.send(run) {
+                    run();
+                }
+            }
+            None => run(),
+        }
         self.busy = Some(rx);
     }
 
@@ -267,6 +283,30 @@ impl FrameSlot {
             .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits));
         bin.flush(fb);
         self.spare = Some(bin);
+    }
+
+    /// Whether no job is running (taking the framebuffer back from one that
+    /// has finished).
+    fn idle(&mut self) -> bool {
+        let Some(rx) = &self.busy else {
+            return true;
+        };
+        match rx.try_recv() {
+            Ok((fb, bin)) => {
+                self.busy = None;
+                self.fb = Some(fb);
+                if bin.is_some() {
+                    self.spare = bin;
+                }
+                true
+            }
+            Err(std::sync::mpsc::TryRecvError::Empty) => false,
+            // The worker panicked; `get` starts a new framebuffer.
+            Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                self.busy = None;
+                true
+            }
+        }
     }
 
     /// Waits for the worker and takes the framebuffer back.

@@ -88,6 +88,35 @@ pub fn pool(n: usize) -> Option<Arc<rayon::ThreadPool>> {
     Some(p)
 }
 
+/// A unit of work for [`queue_thread`].
+pub type Job = Box<dyn FnOnce() + Send>;
+
+/// The thread that draws the frames' queued triangles (`raster/frame.rs`),
+/// one job after another in the order sent; created on first use (again in a
+/// child made by `fork`, which has none of its parent's threads). `None` if it
+/// cannot be created.
+pub fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
+    static QUEUE: Mutex<Option<(u32, std::sync::mpsc::Sender<Job>)>> = Mutex::new(None);
+    let mut guard = QUEUE.lock().unwrap_or_else(|e| e.into_inner());
+    let me = std::process::id();
+    if let Some((pid, tx)) = &*guard {
+        if *pid == me {
+            return Some(tx.clone());
+        }
+    }
+    let (tx, rx) = std::sync::mpsc::channel::<Job>();
+    std::thread::Builder::new()
+        .name("gl_lite-queue".into())
+        .spawn(move || {
+            for job in rx {
+                job();
+            }
+        })
+        .ok()?;
+    *guard = Some((me, tx.clone()));
+    Some(tx)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
