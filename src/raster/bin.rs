@@ -446,7 +446,12 @@ impl<'a> TriangleBin<'a> {
     /// rectangle and `fb` (from the unsnapped vertices; NaN counts as nothing):
     /// decides whether banding pays, never what is drawn.
     fn estimate(&self, fb: &Framebuffer) -> f32 {
-        let clip = self.clip.intersect(&fb.bounds());
+        self.estimate_within(fb.bounds())
+    }
+
+    /// [`TriangleBin::estimate`] within `bounds` (a framebuffer's).
+    pub fn estimate_within(&self, bounds: Rect) -> f32 {
+        let clip = self.clip.intersect(&bounds);
         let (cx0, cy0, cx1, cy1) = (
             clip.x0 as f32,
             clip.y0 as f32,

@@ -30,6 +30,11 @@ pub const SUBMIT_TRIANGLES: usize = 4096;
 /// (the frame is fill-bound) bins grow, and each band of the framebuffer then
 /// takes more layers of triangles while it is in cache.
 pub const MAX_QUEUED_TRIANGLES: usize = 64 * 1024;
+/// Bins of small triangles gain nothing from growing (each pixel sees few of
+/// them) and stop at this many, waiting for the worker if need be.
+pub const MAX_QUEUED_SMALL_TRIANGLES: usize = 8 * 1024;
+/// Triangles whose bounds average at least this many pixels are large.
+pub const LARGE_TRIANGLE_PIXELS: f32 = 64.0;
 
 /// A framebuffer region of at least this many pixels is cleared by the workers,
 /// band by band.
@@ -122,6 +127,8 @@ pub struct FrameSlot {
     queued: Option<TriangleBin<'static>>,
     /// An emptied bin kept for its storage.
     spare: Option<TriangleBin<'static>>,
+    /// Whether the queued bin's triangles are large (measured once it is big).
+    large: Option<bool>,
     width: i32,
     height: i32,
     depth_bits: u32,
@@ -138,6 +145,7 @@ impl FrameSlot {
             busy: None,
             queued: None,
             spare: None,
+            large: None,
         }
     }
 
@@ -207,13 +215,33 @@ impl FrameSlot {
     pub fn queue(&mut self, bin: TriangleBin<'static>) {
         if bin.is_empty() {
             self.spare = Some(bin);
-        } else if bin.len() >= MAX_QUEUED_TRIANGLES
-            || (bin.len() >= SUBMIT_TRIANGLES && self.idle())
-        {
+        } else if self.full(&bin) {
             self.submit(bin);
         } else {
             self.queued = Some(bin);
         }
+    }
+
+    /// Whether `bin` is to be handed to the worker now: when it holds
+    /// [`SUBMIT_TRIANGLES`] and the worker is idle; while the worker is busy,
+    /// at [`MAX_QUEUED_SMALL_TRIANGLES`] of small triangles or
+    /// [`MAX_QUEUED_TRIANGLES`] of large ones.
+    fn full(&mut self, bin: &TriangleBin<'static>) -> bool {
+        let n = bin.len();
+        if n < SUBMIT_TRIANGLES {
+            return false;
+        }
+        if n >= MAX_QUEUED_TRIANGLES || self.idle() {
+            return true;
+        }
+        if n < MAX_QUEUED_SMALL_TRIANGLES {
+            return false;
+        }
+        // Measured once per bin, when it first reaches the small limit.
+        let bounds = self.bounds();
+        !*self
+            .large
+            .get_or_insert_with(|| bin.estimate_within(bounds) >= LARGE_TRIANGLE_PIXELS * n as f32)
     }
 
     /// Clears (after everything queued before) on a worker while the caller goes
@@ -234,6 +262,7 @@ impl FrameSlot {
     /// Draws `bin` on a worker while the caller goes on; on one thread (or
     /// without a pool) draws it at once.
     fn submit(&mut self, mut bin: TriangleBin<'static>) {
+        self.large = None;
         match worker_pool() {
             Some(pool) => self.spawn(pool, move |fb, pool| {
                 bin.flush_in(fb, Some(pool));
