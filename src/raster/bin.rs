@@ -36,6 +36,11 @@ pub const BAND_ROWS: i32 = 16;
 /// Bins whose triangles' bounds (clipped) add up to fewer pixels are drawn on
 /// the calling thread.
 pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
+/// Bins whose triangles' bounds average fewer pixels are drawn on the calling
+/// thread too.
+pub const PARALLEL_MIN_MEAN_PIXELS: f32 = 64.0;
+/// How many triangles [`TriangleBin::mean_area`] looks at.
+pub const MEAN_SAMPLE: usize = 512;
 
 /// The index of a recorded vertex ([`TriangleBin::vertex`]).
 pub type VertexId = u32;
@@ -392,8 +397,12 @@ impl<'a> TriangleBin<'a> {
     ) -> bool {
         let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
         let pool = pool.filter(|_| nbands > 1 && !self.store.tris.is_empty());
+        // Banding pays for many pixels in triangles large enough that their
+        // bounds and band lists cost little beside filling them.
         let parallel = pool.is_some_and(|_| {
-            self.estimate(fb) >= PARALLEL_MIN_PIXELS as f32 && {
+            let mean = self.mean_area(fb.bounds());
+            let pixels = mean * self.store.tris.len() as f32;
+            pixels >= PARALLEL_MIN_PIXELS as f32 && mean >= PARALLEL_MIN_MEAN_PIXELS && {
                 self.measure(fb);
                 true
             }
@@ -442,15 +451,11 @@ impl<'a> TriangleBin<'a> {
         parallel
     }
 
-    /// About how many pixels the triangles' bounds cover within the clip
-    /// rectangle and `fb` (from the unsnapped vertices; NaN counts as nothing):
-    /// decides whether banding pays, never what is drawn.
-    fn estimate(&self, fb: &Framebuffer) -> f32 {
-        self.estimate_within(fb.bounds())
-    }
-
-    /// [`TriangleBin::estimate`] within `bounds` (a framebuffer's).
-    pub fn estimate_within(&self, bounds: Rect) -> f32 {
+    /// About how many pixels the bounds of a triangle cover on average within
+    /// the clip rectangle and `bounds` (a framebuffer's), from the unsnapped
+    /// vertices of at most [`MEAN_SAMPLE`] triangles spread over the bin (NaN counts as nothing):
+    /// decides how to schedule the drawing, never what is drawn.
+    pub fn mean_area(&self, bounds: Rect) -> f32 {
         let clip = self.clip.intersect(&bounds);
         let (cx0, cy0, cx1, cy1) = (
             clip.x0 as f32,
@@ -460,7 +465,12 @@ impl<'a> TriangleBin<'a> {
         );
         let verts = &self.store.verts;
         let mut total = 0.0f32;
-        for t in &self.store.tris {
+        // Evenly spread over the bin (a sphere's first triangles are its pole's).
+        let tris = &self.store.tris;
+        let step = tris.len().div_ceil(MEAN_SAMPLE).max(1);
+        let mut count = 0usize;
+        for t in tris.iter().step_by(step) {
+            count += 1;
             let mut b = [
                 f32::INFINITY,
                 f32::INFINITY,
@@ -476,7 +486,7 @@ impl<'a> TriangleBin<'a> {
             let h = (b[3].min(cy1) - b[1].max(cy0) + 1.0).max(0.0);
             total += w * h;
         }
-        total
+        total / count.max(1) as f32
     }
 
     /// Computes every triangle's pixel bounds within the clip rectangle and `fb`

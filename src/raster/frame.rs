@@ -241,7 +241,7 @@ impl FrameSlot {
         let bounds = self.bounds();
         !*self
             .large
-            .get_or_insert_with(|| bin.estimate_within(bounds) >= LARGE_TRIANGLE_PIXELS * n as f32)
+            .get_or_insert_with(|| bin.mean_area(bounds) >= LARGE_TRIANGLE_PIXELS)
     }
 
     /// Clears (after everything queued before) on a worker while the caller goes
