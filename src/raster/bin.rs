@@ -22,7 +22,7 @@
 use super::fragment::FragmentOps;
 use super::framebuffer::{Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
-use super::triangle::{draw_lit_triangle, pixel_bounds};
+use super::triangle::draw_lit_triangle;
 use super::{area3, facing, pool, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
 use crate::core::types::{Face, FrontFace};
@@ -99,7 +99,7 @@ struct Storage {
     flats: Vec<(Vec4, Vec4)>,
     lits: Vec<LitTri>,
     meshes: Vec<Mesh>,
-    /// Clipped pixel bounds of each triangle (computed when banding).
+    /// Rows of each triangle (computed when banding).
     bounds: Vec<Rect>,
     /// Triangle indices per band.
     bands: Vec<Vec<u32>>,
@@ -489,24 +489,33 @@ impl<'a> TriangleBin<'a> {
         total / count.max(1) as f32
     }
 
-    /// Computes every triangle's pixel bounds within the clip rectangle and `fb`
-    /// into [`Storage::bounds`]; returns their total area.
-    fn measure(&mut self, fb: &Framebuffer) -> u64 {
+    /// Computes, for every triangle, rows (within the clip rectangle and `fb`)
+    /// holding all it can cover into [`Storage::bounds`] (whole rows: bands are
+    /// rows), from its unsnapped vertices.
+    fn measure(&mut self, fb: &Framebuffer) {
         let clip = self.clip.intersect(&fb.bounds());
         let mut bounds = std::mem::take(&mut self.store.bounds);
         bounds.clear();
-        let mut pixels = 0u64;
+        let verts = &self.store.verts;
         for t in &self.store.tris {
-            let r = self
-                .vertices(t)
-                .and_then(pixel_bounds)
-                .map_or(Rect::EMPTY, |b| b.intersect(&clip));
-            let r = if r.is_empty() { Rect::EMPTY } else { r };
-            pixels += (r.x1 - r.x0) as u64 * (r.y1 - r.y0) as u64;
-            bounds.push(r);
+            let ys = t.v.map(|i| verts.get(i as usize).map_or(f32::NAN, |v| v.y));
+            // Rows a covered pixel centre can lie in: snapping moves a vertex by at
+            // most 1/512 of a pixel, so one pixel of margin holds them all. A
+            // vertex that is not finite gives the whole clip rectangle.
+            let (lo, hi) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
+            let r = if ys.iter().all(|y| y.is_finite()) {
+                Rect {
+                    x0: clip.x0,
+                    y0: ((lo - 1.0).floor() as i32).max(clip.y0),
+                    x1: clip.x1,
+                    y1: ((hi + 1.0).ceil() as i32).saturating_add(1).min(clip.y1),
+                }
+            } else {
+                clip
+            };
+            bounds.push(if r.is_empty() { Rect::EMPTY } else { r });
         }
         self.store.bounds = bounds;
-        pixels
     }
 }
 
