@@ -66,6 +66,16 @@ struct AssemblyScratch {
     ids: Vec<[VertexId; 2]>,
 }
 
+/// The outcode of `v` against `planes`, all bits for a vertex that is not finite.
+#[inline]
+fn outcode<const N: usize>(planes: &ClipPlanes, v: &ClipVertex<N>) -> u16 {
+    if v.clip.is_finite() {
+        planes.outcode(v)
+    } else {
+        u16::MAX
+    }
+}
+
 /// A batch vertex not recorded in the queued bin yet.
 const NO_ID: VertexId = VertexId::MAX;
 
@@ -601,11 +611,7 @@ fn rasterize<const N: usize>(
                 attrs: [],
                 dist: dist(i),
             };
-            let code = if v.clip.is_finite() {
-                planes.outcode(&v)
-            } else {
-                u16::MAX
-            };
+            let code = outcode(&planes, &v);
             codes.push(code);
             pos.push(if code == 0 {
                 map.map(v.clip)
@@ -616,11 +622,7 @@ fn rasterize<const N: usize>(
     } else {
         for i in 0..batch.len() {
             let v = clip_vertex(i);
-            let code = if v.clip.is_finite() {
-                planes.outcode(&v)
-            } else {
-                u16::MAX
-            };
+            let code = outcode(&planes, &v);
             codes.push(code);
             pre.push(if code == 0 {
                 to_win(&v)

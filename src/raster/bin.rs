@@ -528,35 +528,37 @@ impl Drop for TriangleBin<'_> {
     }
 }
 
+/// Triangles for the tests of the bins and the frame queue.
 #[cfg(test)]
-mod tests {
+pub(crate) mod test_support {
     use super::*;
-    use crate::core::types::CompareFunc;
-    use glam::Vec4;
 
-    /// A deterministic pseudo-random stream in [0, 1).
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f32 {
-            self.0 = self
-                .0
+    /// `n` deterministic pseudo-random triangles within `w` x `h` (some reaching
+    /// outside), triangle `i` about `size(i)` pixels across, from `seed`.
+    pub fn triangles(
+        n: usize,
+        w: f32,
+        h: f32,
+        seed: u64,
+        size: impl Fn(usize) -> f32,
+    ) -> Vec<[WinVertex; 3]> {
+        let mut s = seed;
+        let mut next = move || {
+            s = s
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
-            (self.0 >> 40) as f32 / (1u64 << 24) as f32
-        }
-    }
-
-    fn triangles(n: usize, w: f32, h: f32, size: f32) -> Vec<[WinVertex; 3]> {
-        let mut r = Lcg(7);
+            (s >> 40) as f32 / (1u64 << 24) as f32
+        };
         (0..n)
-            .map(|_| {
-                let (cx, cy) = (r.next() * w, r.next() * h);
+            .map(|i| {
+                let size = size(i);
+                let (cx, cy) = (next() * w, next() * h);
                 [0; 3].map(|_| WinVertex {
-                    x: cx + (r.next() - 0.5) * size,
-                    y: cy + (r.next() - 0.5) * size,
-                    z: r.next(),
-                    inv_w: 0.5 + r.next(),
-                    color: Vec4::new(r.next(), r.next(), r.next(), 1.0),
+                    x: cx + (next() - 0.5) * size,
+                    y: cy + (next() - 0.5) * size,
+                    z: next(),
+                    inv_w: 0.5 + next(),
+                    color: Vec4::new(next(), next(), next(), 1.0),
                     spec: Vec4::ZERO,
                     fog: 0.0,
                     tex: Vec4::ZERO,
@@ -565,13 +567,34 @@ mod tests {
             .collect()
     }
 
+    /// Draws triangle `t` at once, smooth-shaded, the reference the bins are
+    /// compared with.
+    pub fn draw_now(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, t: &[WinVertex; 3]) {
+        draw_lit_triangle(
+            fb,
+            ops,
+            clip,
+            [&t[0], &t[1], &t[2]],
+            Shading::Smooth,
+            None,
+            None,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::test_support::{draw_now, triangles};
+    use super::*;
+    use crate::core::types::CompareFunc;
+
     #[test]
     fn banded_drawing_equals_drawing_each_triangle_in_order() {
         let ops = FragmentOps::simple(Some(CompareFunc::LessEqual));
         let (w, h) = (300, 203);
         // Big overlapping triangles, then many small ones; some reach outside the target.
-        let mut tris = triangles(40, w as f32, h as f32, 400.0);
-        tris.extend(triangles(3000, w as f32, h as f32, 6.0));
+        let mut tris = triangles(40, w as f32, h as f32, 7, |_| 400.0);
+        tris.extend(triangles(3000, w as f32, h as f32, 8, |_| 6.0));
         let clip = Rect {
             x0: -5,
             y0: 3,
@@ -581,15 +604,7 @@ mod tests {
         let mut want = Framebuffer::new(w, h, 24);
         want.clear_depth(want.bounds(), 1.0);
         for t in &tris {
-            draw_lit_triangle(
-                &mut want,
-                &ops,
-                clip,
-                [&t[0], &t[1], &t[2]],
-                Shading::Smooth,
-                None,
-                None,
-            );
+            draw_now(&mut want, &ops, clip, t);
         }
         assert!(want.color.iter().filter(|p| p[3] != 0).count() > 40000);
         for threads in [1, 2, 3, 7] {
@@ -615,7 +630,7 @@ mod tests {
         let ops = FragmentOps::simple(None);
         let mut fb = Framebuffer::new(64, 64, 0);
         let mut bin = TriangleBin::new(ops, fb.bounds(), None);
-        let t = triangles(4, 64.0, 64.0, 10.0);
+        let t = triangles(4, 64.0, 64.0, 7, |_| 10.0);
         for t in &t {
             bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
         }

@@ -16,7 +16,7 @@
 
 use super::bin::TriangleBin;
 use super::fragment::FragmentOps;
-use super::framebuffer::Framebuffer;
+use super::framebuffer::{fill_masked, Framebuffer};
 use super::{pool, Rect};
 use rayon::prelude::*;
 use rayon::ThreadPool;
@@ -84,19 +84,7 @@ fn clear_in(fb: &mut Framebuffer, clear: &Clear, pool: Option<&Arc<ThreadPool>>)
                 if let Some((value, mask)) = clear.color {
                     fb.color[rows.clone()]
                         .par_chunks_mut(BAND * w)
-                        .for_each(|band| {
-                            if mask == [true; 4] {
-                                band.fill(value);
-                            } else {
-                                for px in band {
-                                    for c in 0..4 {
-                                        if mask[c] {
-                                            px[c] = value[c];
-                                        }
-                                    }
-                                }
-                            }
-                        });
+                        .for_each(|band| fill_masked(band, value, mask));
                 }
                 if let Some(v) = depth {
                     fb.depth[rows.clone()]
@@ -375,35 +363,12 @@ impl std::fmt::Debug for FrameSlot {
 mod tests {
     use super::*;
     use crate::core::types::CompareFunc;
-    use crate::raster::triangle::draw_lit_triangle;
+    use crate::raster::bin::test_support::{draw_now, triangles as random_triangles};
     use crate::raster::{Shading, WinVertex};
-    use glam::Vec4;
 
     /// Deterministic triangles: big overlapping ones among many small ones.
     fn triangles(n: usize, w: f32, h: f32) -> Vec<[WinVertex; 3]> {
-        let mut s = 99u64;
-        let mut next = move || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 40) as f32 / (1u64 << 24) as f32
-        };
-        (0..n)
-            .map(|i| {
-                let size = if i % 97 == 0 { 300.0 } else { 5.0 };
-                let (cx, cy) = (next() * w, next() * h);
-                [0; 3].map(|_| WinVertex {
-                    x: cx + (next() - 0.5) * size,
-                    y: cy + (next() - 0.5) * size,
-                    z: next(),
-                    inv_w: 0.5 + next(),
-                    color: Vec4::new(next(), next(), next(), 1.0),
-                    spec: Vec4::ZERO,
-                    fog: 0.0,
-                    tex: Vec4::ZERO,
-                })
-            })
-            .collect()
+        random_triangles(n, w, h, 99, |i| if i % 97 == 0 { 300.0 } else { 5.0 })
     }
 
     /// Drawing through the slot, in "batches" of varying size with a state change
@@ -432,15 +397,7 @@ mod tests {
         want.clear_depth(want.bounds(), 1.0);
         let mut snapshot = Vec::new();
         for (i, t) in tris.iter().enumerate() {
-            draw_lit_triangle(
-                &mut want,
-                &ops_of(i),
-                clip,
-                [&t[0], &t[1], &t[2]],
-                Shading::Smooth,
-                None,
-                None,
-            );
+            draw_now(&mut want, &ops_of(i), clip, t);
             if i == 6999 {
                 snapshot = want.color.clone();
             }
@@ -529,15 +486,7 @@ mod tests {
                     want.clear_depth(c.rect, d);
                 }
             }
-            draw_lit_triangle(
-                &mut want,
-                &ops,
-                clip,
-                [&t[0], &t[1], &t[2]],
-                Shading::Smooth,
-                None,
-                None,
-            );
+            draw_now(&mut want, &ops, clip, t);
         }
         for threads in [1, 2, 3] {
             pool::set_thread_count(Some(threads));

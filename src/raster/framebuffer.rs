@@ -17,6 +17,21 @@ pub struct Framebuffer {
     pub depth_bits: u32,
 }
 
+/// Sets the channels `mask` lets through of every pixel of `pixels` to `value`.
+pub fn fill_masked(pixels: &mut [[u8; 4]], value: [u8; 4], mask: [bool; 4]) {
+    if mask == [true; 4] {
+        pixels.fill(value);
+    } else {
+        for px in pixels {
+            for c in 0..4 {
+                if mask[c] {
+                    px[c] = value[c];
+                }
+            }
+        }
+    }
+}
+
 impl Framebuffer {
     pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
         let n = (width.max(0) as usize) * (height.max(0) as usize);
@@ -88,21 +103,10 @@ impl Framebuffer {
             return;
         }
         let w = self.width as usize;
-        let all = mask == [true; 4];
         for y in r.y0..r.y1 {
             let row =
                 &mut self.color[y as usize * w + r.x0 as usize..y as usize * w + r.x1 as usize];
-            if all {
-                row.fill(value);
-            } else {
-                for px in row {
-                    for c in 0..4 {
-                        if mask[c] {
-                            px[c] = value[c];
-                        }
-                    }
-                }
-            }
+            fill_masked(row, value, mask);
         }
     }
 
