@@ -383,9 +383,24 @@ impl<'a> TriangleBin<'a> {
             self.store.clear();
             return false;
         }
+        // The pool only when banding is wanted (creating it starts its threads).
         let threads = pool::thread_count();
-        let pool = (threads > 1).then(|| pool::pool(threads)).flatten();
+        let pool = (threads > 1 && self.wants_bands(fb))
+            .then(|| pool::pool(threads))
+            .flatten();
         self.flush_in(fb, pool.as_ref())
+    }
+
+    /// Whether the bin is worth drawing in bands: many pixels, in triangles
+    /// large enough that their band lists cost little beside filling them.
+    fn wants_bands(&self, fb: &Framebuffer) -> bool {
+        let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
+        if nbands <= 1 || self.store.tris.is_empty() {
+            return false;
+        }
+        let mean = self.mean_area(fb.bounds());
+        mean * self.store.tris.len() as f32 >= PARALLEL_MIN_PIXELS as f32
+            && mean >= PARALLEL_MIN_MEAN_PIXELS
     }
 
     /// [`TriangleBin::flush`] on `pool` (`None`: on the calling thread); a worker
@@ -396,17 +411,10 @@ impl<'a> TriangleBin<'a> {
         pool: Option<&Arc<rayon::ThreadPool>>,
     ) -> bool {
         let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
-        let pool = pool.filter(|_| nbands > 1 && !self.store.tris.is_empty());
-        // Banding pays for many pixels in triangles large enough that their
-        // bounds and band lists cost little beside filling them.
-        let parallel = pool.is_some_and(|_| {
-            let mean = self.mean_area(fb.bounds());
-            let pixels = mean * self.store.tris.len() as f32;
-            pixels >= PARALLEL_MIN_PIXELS as f32 && mean >= PARALLEL_MIN_MEAN_PIXELS && {
-                self.measure(fb);
-                true
-            }
-        });
+        let parallel = pool.is_some() && self.wants_bands(fb) && {
+            self.measure(fb);
+            true
+        };
         match pool.filter(|_| parallel) {
             None => {
                 for t in &self.store.tris {

@@ -36,6 +36,11 @@ pub const MAX_QUEUED_SMALL_TRIANGLES: usize = 8 * 1024;
 /// Triangles whose bounds average at least this many pixels are large.
 pub const LARGE_TRIANGLE_PIXELS: f32 = 64.0;
 
+/// Bins are drawn on the calling thread until a framebuffer has had this many
+/// triangles: starting the queue thread and the pool costs more than a small
+/// frame (about 1.5 ms of a 6 ms process that draws one 256 x 256 frame).
+pub const ASYNC_AFTER_TRIANGLES: u64 = 64 * 1024;
+
 /// A framebuffer region of at least this many pixels is cleared by the workers,
 /// band by band.
 pub const PARALLEL_CLEAR_PIXELS: usize = 256 * 1024;
@@ -117,6 +122,10 @@ pub struct FrameSlot {
     spare: Option<TriangleBin<'static>>,
     /// Whether the queued bin's triangles are large (measured once it is big).
     large: Option<bool>,
+    /// Triangles handed on so far, and how many make the slot use the queue
+    /// thread ([`ASYNC_AFTER_TRIANGLES`]; tests lower it).
+    submitted: u64,
+    async_after: u64,
     width: i32,
     height: i32,
     depth_bits: u32,
@@ -134,6 +143,8 @@ impl FrameSlot {
             queued: None,
             spare: None,
             large: None,
+            submitted: 0,
+            async_after: ASYNC_AFTER_TRIANGLES,
         }
     }
 
@@ -238,20 +249,35 @@ impl FrameSlot {
         if let Some(bin) = self.queued.take() {
             self.submit(bin);
         }
-        match worker_pool() {
-            Some(pool) => self.spawn(pool, move |fb, pool| {
-                clear_in(fb, &clear, Some(pool));
-                None
-            }),
-            None => clear_in(self.get(), &clear, None),
+        if self.warm() {
+            if let Some(pool) = worker_pool() {
+                self.spawn(pool, move |fb, pool| {
+                    clear_in(fb, &clear, Some(pool));
+                    None
+                });
+                return;
+            }
         }
+        let r = clear.rect.intersect(&self.bounds());
+        let big = !r.is_empty()
+            && (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= PARALLEL_CLEAR_PIXELS;
+        let pool = if big { worker_pool() } else { None };
+        clear_in(self.get(), &clear, pool.as_ref());
+    }
+
+    /// Whether this framebuffer has had enough triangles that the queue thread
+    /// pays: a small program (one small frame, then exit) never starts it.
+    fn warm(&self) -> bool {
+        self.submitted >= self.async_after
     }
 
     /// Draws `bin` on a worker while the caller goes on; on one thread (or
     /// without a pool) draws it at once.
     fn submit(&mut self, mut bin: TriangleBin<'static>) {
         self.large = None;
-        match worker_pool() {
+        let warm = self.warm();
+        self.submitted = self.submitted.saturating_add(bin.len() as u64);
+        match warm.then(worker_pool).flatten() {
             Some(pool) => self.spawn(pool, move |fb, pool| {
                 bin.flush_in(fb, Some(pool));
                 Some(bin)
@@ -292,13 +318,20 @@ impl FrameSlot {
         self.busy = Some(rx);
     }
 
-    /// Draws `bin` on the calling thread (with the pool for large bins).
+    /// Draws `bin` on the calling thread (with the pool for large bins once the
+    /// slot is warm).
     fn draw_here(&mut self, mut bin: TriangleBin<'static>) {
         self.wait();
+        let warm = self.warm();
         let fb = self
             .fb
             .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits));
-        bin.flush(fb);
+        // No pool (no threads started) before the slot is warm.
+        if warm {
+            bin.flush(fb);
+        } else {
+            bin.flush_in(fb, None);
+        }
         self.spare = Some(bin);
     }
 
@@ -405,6 +438,7 @@ mod tests {
         for threads in [1, 2, 3, 7] {
             pool::set_thread_count(Some(threads));
             let mut slot = FrameSlot::new(w, h, 16);
+            slot.async_after = 0;
             let b = slot.bounds();
             slot.get().clear_depth(b, 1.0);
             let mut i = 0;
@@ -491,6 +525,7 @@ mod tests {
         for threads in [1, 2, 3] {
             pool::set_thread_count(Some(threads));
             let mut slot = FrameSlot::new(w, h, 24);
+            slot.async_after = 0;
             for (k, chunk) in tris.chunks(2500).enumerate() {
                 slot.clear(clears[k]);
                 for part in chunk.chunks(1000) {
@@ -505,6 +540,51 @@ mod tests {
             assert!(fb.color == want.color, "colour, {threads} threads");
             assert!(fb.depth == want.depth, "depth, {threads} threads");
         }
+        pool::set_thread_count(None);
+    }
+
+    /// A slot draws on the calling thread until it has had
+    /// [`ASYNC_AFTER_TRIANGLES`] triangles, then hands bins to the queue thread;
+    /// the bytes are those of drawing at once either way.
+    #[test]
+    fn small_frames_stay_on_the_calling_thread() {
+        let (w, h) = (128, 128);
+        let tris = triangles(80_000, w as f32, h as f32);
+        let ops = FragmentOps::simple(Some(CompareFunc::Less));
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: w,
+            y1: h,
+        };
+        let mut want = Framebuffer::new(w, h, 16);
+        want.clear_depth(want.bounds(), 1.0);
+        for t in &tris {
+            draw_now(&mut want, &ops, clip, t);
+        }
+        pool::set_thread_count(Some(2));
+        let mut slot = FrameSlot::new(w, h, 16);
+        let b = slot.bounds();
+        slot.get().clear_depth(b, 1.0);
+        let mut went_async = false;
+        for (k, part) in tris.chunks(500).enumerate() {
+            let mut bin = slot.bin(ops, clip);
+            for t in part {
+                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+            }
+            slot.queue(bin);
+            if (k + 1) * 500 < ASYNC_AFTER_TRIANGLES as usize {
+                assert!(
+                    slot.busy.is_none(),
+                    "handed on after {} triangles",
+                    (k + 1) * 500
+                );
+            }
+            went_async |= slot.busy.is_some();
+        }
+        assert!(went_async, "never used the queue thread");
+        let fb = slot.get();
+        assert!(fb.color == want.color && fb.depth == want.depth);
         pool::set_thread_count(None);
     }
 }
