@@ -404,6 +404,18 @@ mod tests {
         random_triangles(n, w, h, 99, |i| if i % 97 == 0 { 300.0 } else { 5.0 })
     }
 
+    /// `n` triangles over a `w` x `h` framebuffer, depth-tested, clipped to it.
+    fn scene(w: i32, h: i32, n: usize) -> (Vec<[WinVertex; 3]>, FragmentOps, Rect) {
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: w,
+            y1: h,
+        };
+        let ops = FragmentOps::simple(Some(CompareFunc::Less));
+        (triangles(n, w as f32, h as f32), ops, clip)
+    }
+
     /// Drawing through the slot, in "batches" of varying size with a state change
     /// in the middle and the framebuffer read in between, gives the bytes of
     /// drawing every triangle at once, in order, for any thread count.
@@ -474,14 +486,7 @@ mod tests {
     #[test]
     fn clears_are_ordered_with_triangles_and_equal_direct_clears() {
         let (w, h) = (700, 500);
-        let tris = triangles(9000, w as f32, h as f32);
-        let ops = FragmentOps::simple(Some(CompareFunc::Less));
-        let clip = Rect {
-            x0: 0,
-            y0: 0,
-            x1: w,
-            y1: h,
-        };
+        let (tris, ops, clip) = scene(w, h, 9000);
         let clears = [
             Clear {
                 rect: clip,
@@ -549,14 +554,7 @@ mod tests {
     #[test]
     fn small_frames_stay_on_the_calling_thread() {
         let (w, h) = (128, 128);
-        let tris = triangles(80_000, w as f32, h as f32);
-        let ops = FragmentOps::simple(Some(CompareFunc::Less));
-        let clip = Rect {
-            x0: 0,
-            y0: 0,
-            x1: w,
-            y1: h,
-        };
+        let (tris, ops, clip) = scene(w, h, 80_000);
         let mut want = Framebuffer::new(w, h, 16);
         want.clear_depth(want.bounds(), 1.0);
         for t in &tris {
