@@ -16,7 +16,7 @@
 use gl_lite::core::light::{Light, LightModel, LightingState, Material};
 use gl_lite::core::lighting::compiled::{CompiledLighting, Kernel, Scratch};
 use gl_lite::core::lighting::general::light_vertex;
-use gl_lite::core::lighting::LitColor;
+use gl_lite::core::lighting::{LitColor, Vertices};
 use gl_lite::core::types::CompareFunc;
 use gl_lite::raster::fragment::FragmentOps;
 use gl_lite::raster::framebuffer::Framebuffer;
@@ -158,9 +158,7 @@ fn vertex_stage(filter: &Option<String>) {
                 kernel,
                 &mat,
                 false,
-                &eye,
-                &normals,
-                &colors,
+                Vertices::new(&eye, &normals, &colors),
                 &mut scratch,
                 &mut out,
             );
@@ -179,7 +177,13 @@ fn vertex_stage(filter: &Option<String>) {
         n,
         || {
             transform(&mut eye, &mut clip, &mut normals);
-            compiled.run(&mat, false, &eye, &normals, &colors, &mut scratch, &mut out);
+            compiled.run(
+                &mat,
+                false,
+                Vertices::new(&eye, &normals, &colors),
+                &mut scratch,
+                &mut out,
+            );
             black_box((&clip, &out));
         },
     );

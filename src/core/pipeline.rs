@@ -16,7 +16,7 @@ use super::clip::{
 use super::context::{Cap, Context, LightingPath, RasterState};
 use super::light::Materials;
 use super::lighting::approx::ApproxCache;
-use super::lighting::{clamp01, general, normalize_or_zero, LitColor};
+use super::lighting::{clamp01, general, normalize_or_zero, LitColor, Vertices};
 use super::matrix::inverse_or_identity;
 use super::types::{PolygonMode, Primitive, ShadeModel};
 use crate::raster::bin::{Facing, TriangleBin, VertexId};
@@ -206,9 +206,7 @@ fn light_segment(
             compiled.run(
                 &mats.front,
                 false,
-                eye,
-                normals,
-                colors,
+                Vertices::new(eye, normals, colors),
                 scratch,
                 &mut pipe.front[s..e],
             );
@@ -216,9 +214,7 @@ fn light_segment(
                 compiled.run(
                     &mats.back,
                     true,
-                    eye,
-                    normals,
-                    colors,
+                    Vertices::new(eye, normals, colors),
                     scratch,
                     &mut pipe.back[s..e],
                 );
@@ -230,13 +226,16 @@ fn light_segment(
             approx.run(
                 &mats.front,
                 false,
-                eye,
-                normals,
-                colors,
+                Vertices::new(eye, normals, colors),
                 &mut pipe.front[s..e],
             );
             if two_side {
-                approx.run(&mats.back, true, eye, normals, colors, &mut pipe.back[s..e]);
+                approx.run(
+                    &mats.back,
+                    true,
+                    Vertices::new(eye, normals, colors),
+                    &mut pipe.back[s..e],
+                );
             }
         }
         // PerPixel lights the vertices too (flat shading, lines and points use those

@@ -74,7 +74,7 @@
 //! a discontinuity of the equation itself).
 
 use super::general::eye_point;
-use super::{cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor};
+use super::{cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor, Vertices};
 use crate::core::light::{LightingState, Material, MAX_LIGHTS};
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
@@ -432,9 +432,7 @@ impl ApproxLighting {
         mat: &Material,
         shininess: &PowTable,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
@@ -445,9 +443,7 @@ impl ApproxLighting {
             mat,
             shininess,
             back,
-            eye,
-            normals,
-            colors,
+            v,
             scratch,
             out,
         );
@@ -463,18 +459,12 @@ impl ApproxLighting {
         mat: &Material,
         shininess: &PowTable,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
-        let n = eye
-            .len()
-            .min(normals.len())
-            .min(colors.len())
-            .min(out.len());
-        let (eye, normals, colors, out) = (&eye[..n], &normals[..n], &colors[..n], &mut out[..n]);
+        let n = v.len().min(out.len());
+        let (v, out) = (v.cut(n), &mut out[..n]);
         let tracked = self.tracked(back);
         let terms: [Option<Terms>; MAX_LIGHTS] =
             std::array::from_fn(|i| self.lights.get(i).map(|l| Terms::new(l, mat, tracked)));
@@ -485,9 +475,9 @@ impl ApproxLighting {
             mat,
             tracked,
             sign: if back { -1.0 } else { 1.0 },
-            eye,
-            normals,
-            colors,
+            eye: v.eye,
+            normals: v.normals,
+            colors: v.colors,
         };
         let blocks = &mut scratch.blocks[..GROUP];
         match (kernel, norm) {
@@ -1163,18 +1153,10 @@ impl ApproxCache {
 
     /// Lights one face of a batch (see [`ApproxLighting::run`]); [`Self::prepare`]
     /// or [`Self::prepare_at`] must have been called for the current state.
-    pub fn run(
-        &mut self,
-        mat: &Material,
-        back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
-        out: &mut [LitColor],
-    ) {
+    pub fn run(&mut self, mat: &Material, back: bool, v: Vertices<'_>, out: &mut [LitColor]) {
         let kernel = Kernel::detect();
         let norm = Normalize::preferred(kernel);
-        self.run_with(kernel, norm, mat, back, eye, normals, colors, out);
+        self.run_with(kernel, norm, mat, back, v, out);
     }
 
     /// [`Self::run`] with an explicit kernel and normalization.
@@ -1185,9 +1167,7 @@ impl ApproxCache {
         norm: Normalize,
         mat: &Material,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         out: &mut [LitColor],
     ) {
         let t = self.shininess_table(mat.shininess);
@@ -1200,9 +1180,7 @@ impl ApproxCache {
             mat,
             &self.shininess[t],
             back,
-            eye,
-            normals,
-            colors,
+            v,
             &mut self.scratch,
             out,
         );

@@ -23,7 +23,7 @@
 //! states for both kernels.
 
 use super::general::eye_point;
-use super::{cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor};
+use super::{cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor, Vertices};
 use crate::core::light::{LightingState, Material};
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
@@ -170,22 +170,11 @@ impl CompiledLighting {
         &self,
         mat: &Material,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
-        self.run_with(
-            Kernel::detect(),
-            mat,
-            back,
-            eye,
-            normals,
-            colors,
-            scratch,
-            out,
-        );
+        self.run_with(Kernel::detect(), mat, back, v, scratch, out);
     }
 
     /// [`Self::run`] with an explicit kernel (tests compare every kernel the CPU has).
@@ -195,26 +184,20 @@ impl CompiledLighting {
         kernel: Kernel,
         mat: &Material,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
-        let n = eye
-            .len()
-            .min(normals.len())
-            .min(colors.len())
-            .min(out.len());
-        let (eye, normals, colors, out) = (&eye[..n], &normals[..n], &colors[..n], &mut out[..n]);
+        let n = v.len().min(out.len());
+        let (v, out) = (v.cut(n), &mut out[..n]);
         match kernel {
             #[cfg(target_arch = "x86_64")]
             Kernel::Avx2 if std::arch::is_x86_feature_detected!("avx2") => {
                 // SAFETY: the CPU supports AVX2 (checked on this line), the only
                 // requirement of a `#[target_feature(enable = "avx2")]` function.
-                unsafe { self.run_avx2(mat, back, eye, normals, colors, scratch, out) }
+                unsafe { self.run_avx2(mat, back, v, scratch, out) }
             }
-            _ => self.run_blocks(mat, back, eye, normals, colors, scratch, out),
+            _ => self.run_blocks(mat, back, v, scratch, out),
         }
     }
 
@@ -226,13 +209,11 @@ impl CompiledLighting {
         &self,
         mat: &Material,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
-        self.run_blocks(mat, back, eye, normals, colors, scratch, out)
+        self.run_blocks(mat, back, v, scratch, out)
     }
 
     /// Lights the vertices `LANES` at a time: up to `GROUP` blocks are loaded
@@ -245,12 +226,11 @@ impl CompiledLighting {
         &self,
         mat: &Material,
         back: bool,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
+        let eye = v.eye;
         let tracked = self.tracked(back);
         let sign = if back { -1.0 } else { 1.0 };
         // Everything that depends on the light and the material only, once per batch.
@@ -274,15 +254,7 @@ impl CompiledLighting {
             let nb = (end - start).div_ceil(LANES);
             for (k, b) in blocks[..nb].iter_mut().enumerate() {
                 let (s, e) = (start + k * LANES, (start + (k + 1) * LANES).min(end));
-                b.load(
-                    self,
-                    mat,
-                    tracked,
-                    sign,
-                    &eye[s..e],
-                    &normals[s..e],
-                    &colors[s..e],
-                );
+                b.load(self, mat, tracked, sign, v.range(s..e));
             }
             // Light-outer, block-inner: the blocks are independent, so the
             // processor overlaps their long square-root and division chains.
@@ -569,10 +541,13 @@ impl Block {
         mat: &Material,
         tracked: Option<ColorMaterialMode>,
         sign: f32,
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
+        v: Vertices<'_>,
     ) {
+        let Vertices {
+            eye,
+            normals,
+            colors,
+        } = v;
         // Every lane that is read is written (zeros past the batch's end), so
         // a reused block needs no clearing first.
         let b = self;

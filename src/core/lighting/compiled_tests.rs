@@ -7,6 +7,7 @@ use super::{CompiledLighting, Kernel, Scratch};
 use crate::core::light::{Light, LightModel, LightingState, Material};
 use crate::core::lighting::general::light_vertex;
 use crate::core::lighting::LitColor;
+use crate::core::lighting::Vertices;
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
 
@@ -173,9 +174,7 @@ fn block_kernels_equal_general_bit_for_bit_on_any_batch_length() {
                     kernel,
                     mat,
                     back,
-                    &eye,
-                    &normals,
-                    &colors,
+                    Vertices::new(&eye, &normals, &colors),
                     &mut scratch,
                     &mut out,
                 );
@@ -214,9 +213,7 @@ fn mismatched_slice_lengths_light_only_the_common_prefix() {
             kernel,
             &s.materials.front,
             false,
-            &eye,
-            &normals,
-            &colors,
+            Vertices::new(&eye, &normals, &colors),
             &mut Scratch::default(),
             &mut out,
         );
@@ -251,9 +248,7 @@ fn check_against_general(s: &LightingState, n: usize, rng: &mut Rng, what: &str)
                 kernel,
                 mat,
                 back,
-                &eye,
-                &normals,
-                &colors,
+                Vertices::new(&eye, &normals, &colors),
                 &mut scratch,
                 &mut out,
             );

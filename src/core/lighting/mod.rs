@@ -169,3 +169,52 @@ pub(crate) fn clamp01(c: Vec4) -> Vec4 {
 pub(crate) mod test_rng;
 #[cfg(test)]
 mod tests;
+
+/// The per-vertex inputs of a lighting kernel (section 2.14.1): eye-space
+/// positions, normals and current colours (for colour material), of one length.
+#[derive(Clone, Copy, Debug)]
+pub struct Vertices<'a> {
+    pub eye: &'a [glam::Vec4],
+    pub normals: &'a [glam::Vec3],
+    pub colors: &'a [glam::Vec4],
+}
+
+impl<'a> Vertices<'a> {
+    /// The three arrays, cut to the shortest.
+    pub fn new(eye: &'a [glam::Vec4], normals: &'a [glam::Vec3], colors: &'a [glam::Vec4]) -> Self {
+        let n = eye.len().min(normals.len()).min(colors.len());
+        Vertices {
+            eye: &eye[..n],
+            normals: &normals[..n],
+            colors: &colors[..n],
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.eye.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.eye.is_empty()
+    }
+
+    /// Vertices `r` (within bounds).
+    pub fn range(self, r: std::ops::Range<usize>) -> Self {
+        let r = r.start.min(self.len())..r.end.min(self.len()).max(r.start.min(self.len()));
+        Vertices {
+            eye: &self.eye[r.clone()],
+            normals: &self.normals[r.clone()],
+            colors: &self.colors[r],
+        }
+    }
+
+    /// The first `n` vertices (all of them if there are fewer).
+    pub fn cut(self, n: usize) -> Self {
+        let n = n.min(self.len());
+        Vertices {
+            eye: &self.eye[..n],
+            normals: &self.normals[..n],
+            colors: &self.colors[..n],
+        }
+    }
+}

@@ -5,6 +5,7 @@ use super::compiled::{CompiledLighting, Scratch};
 use super::general::light_vertex;
 use super::LitColor;
 use crate::core::light::{Light, LightModel, LightingState, Material};
+use crate::core::lighting::Vertices;
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
 
@@ -269,9 +270,7 @@ fn two_sided_back_face_uses_negated_normal_and_back_material() {
     compiled.run(
         &s.materials.back,
         true,
-        &eye,
-        &n,
-        &colors,
+        Vertices::new(&eye, &n, &colors),
         &mut Scratch::default(),
         &mut out,
     );
@@ -283,9 +282,7 @@ fn two_sided_back_face_uses_negated_normal_and_back_material() {
     compiled.run(
         &s.materials.front,
         false,
-        &eye,
-        &n,
-        &colors,
+        Vertices::new(&eye, &n, &colors),
         &mut Scratch::default(),
         &mut out,
     );
@@ -347,9 +344,7 @@ fn each_color_material_mode_replaces_its_terms() {
         compiled.run(
             &s.materials.front,
             false,
-            &eye,
-            &[Vec3::Z],
-            &[color],
+            Vertices::new(&eye, &[Vec3::Z], &[color]),
             &mut Scratch::default(),
             &mut out,
         );
@@ -496,7 +491,13 @@ fn compiled_lighting_equals_general_on_random_states_bit_for_bit() {
                 };
                 n
             ];
-            compiled.run(mat, back, &eye, &normals, &colors, &mut scratch, &mut out);
+            compiled.run(
+                mat,
+                back,
+                Vertices::new(&eye, &normals, &colors),
+                &mut scratch,
+                &mut out,
+            );
             for k in 0..n {
                 let mut m = s.materials;
                 if s.color_material.enabled {
@@ -529,6 +530,7 @@ mod approx_path {
     use super::super::LitColor;
     use super::{random_state, Rng};
     use crate::core::light::{LightModel, LightingState, Material};
+    use crate::core::lighting::Vertices;
     use glam::{Vec3, Vec4};
 
     /// Absolute differences in 8-bit levels over the seven lit channels
@@ -608,7 +610,14 @@ mod approx_path {
                 };
                 n
             ];
-            cache.run_with(kernel, norm, mat, back, eye, normals, colors, &mut out);
+            cache.run_with(
+                kernel,
+                norm,
+                mat,
+                back,
+                Vertices::new(eye, normals, colors),
+                &mut out,
+            );
             for k in 0..n {
                 let mut m = s.materials;
                 if s.color_material.enabled {
@@ -925,7 +934,7 @@ mod approx_path {
                 } else {
                     &s.materials.front
                 };
-                cache.run(mat, back, &eye, &normals, &colors, &mut out);
+                cache.run(mat, back, Vertices::new(&eye, &normals, &colors), &mut out);
                 for c in &out {
                     for v in [c.primary, c.secondary] {
                         assert!(
@@ -975,7 +984,12 @@ mod approx_path {
         let mut cache = ApproxCache::default();
         let mut lit = |cache: &mut ApproxCache, s: &LightingState, generation| {
             cache.prepare_at(s, generation);
-            cache.run(&s.materials.front, false, &eye, &normals, &colors, &mut out);
+            cache.run(
+                &s.materials.front,
+                false,
+                Vertices::new(&eye, &normals, &colors),
+                &mut out,
+            );
             out[0].primary.x
         };
         let on = lit(&mut cache, &s, 7);
@@ -1016,11 +1030,21 @@ mod approx_path {
         }];
         let mut cache = ApproxCache::default();
         cache.prepare(&s);
-        cache.run(&s.materials.front, false, &eye, &normals, &colors, &mut out);
+        cache.run(
+            &s.materials.front,
+            false,
+            Vertices::new(&eye, &normals, &colors),
+            &mut out,
+        );
         let lit = out[0].primary;
         s.lights[0].enabled = false;
         cache.prepare(&s);
-        cache.run(&s.materials.front, false, &eye, &normals, &colors, &mut out);
+        cache.run(
+            &s.materials.front,
+            false,
+            Vertices::new(&eye, &normals, &colors),
+            &mut out,
+        );
         let dark = out[0].primary;
         assert!(lit.x > dark.x + 0.5, "{lit:?} {dark:?}");
         s.lights[0].enabled = true;
@@ -1029,7 +1053,7 @@ mod approx_path {
             m.shininess = k as f32;
             m.specular = Vec4::ONE;
             cache.prepare(&s);
-            cache.run(&m, false, &eye, &normals, &colors, &mut out);
+            cache.run(&m, false, Vertices::new(&eye, &normals, &colors), &mut out);
             let g = light_vertex(&s.lights, &s.model, &m, eye[0], normals[0]);
             assert!((out[0].primary - g.primary).abs().max_element() * 255.0 <= MAX_ERROR_LEVELS);
         }
