@@ -58,6 +58,7 @@
 //! | NULL pointer arguments | GL_INVALID_VALUE, nothing read or written; OSMesa calls return GL_FALSE | project rule | `null_pointers_*` |
 //! | invalid enums | GL_INVALID_ENUM, state unchanged, nothing written (also glLightf/glMaterialf with a vector pname, where Mesa raises nothing, and glReadPixels with a bad format, where Mesa raises GL_INVALID_OPERATION) | spec 2.5 | `invalid_enums_*`, `only_the_first_error_*` |
 //! | commands between glBegin and glEnd | GL_INVALID_OPERATION, state unchanged, the primitive still drawn; attributes and glMaterial allowed | spec 2.6.3, Mesa | `commands_not_allowed_*`, `attributes_and_material_*`, `end_without_begin_*` |
+//! | `fork` while the queue thread draws a bin of the context's triangles | the child goes on rendering in the context and gets the parent's image: a `pthread_atfork` handler waits until the queue is idle and holds new jobs back through the fork (src/ffi/fork.rs, src/raster/pool.rs); without it the child waited forever for the parent's thread | project rule | `fork::a_child_forked_*` |
 //! | gl* with no current context | nothing happens, nothing written, glGetError 0 | Mesa, documented | `calls_without_a_current_context_*`, `destroying_the_current_context_*` |
 //! | two contexts in two threads | each image identical to the scene rendered alone | thread-local current context | `two_contexts_in_two_threads_*`, C `edge_two_threads` |
 //! | same scene twice | identical bytes (same and fresh context) | determinism | `the_same_scene_rendered_twice_*` |
@@ -72,6 +73,8 @@ mod api;
 mod bands;
 #[path = "stability/current_slot.rs"]
 mod current_slot;
+#[path = "stability/fork.rs"]
+mod fork;
 #[path = "stability/geometry.rs"]
 mod geometry;
 #[path = "stability/lighting.rs"]

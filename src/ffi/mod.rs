@@ -10,6 +10,7 @@
 
 pub mod current;
 pub mod enums;
+pub mod fork;
 pub mod gl;
 pub mod osmesa;
 pub mod procs;

@@ -148,6 +148,7 @@ fn create(
         d if d <= 24 => 24,
         _ => 32,
     };
+    super::fork::register();
     let mut gl = Context::new(0, 0, depth_bits as u32);
     // GL_LITE_LIGHTING selects the lighting method (compiled, general, approx,
     // perpixel); an unknown name keeps the default and says so once.

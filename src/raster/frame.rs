@@ -307,13 +307,8 @@ impl FrameSlot {
         });
         // The queue's own thread, not a pool worker: an idle pool worker would
         // spin for work beside the calling thread. Without it, run here.
-        match pool::queue_thread() {
-            Some(queue) => {
-                if let Err(std::sync::mpsc::SendError(run)) = queue.send(run) {
-                    run();
-                }
-            }
-            None => run(),
+        if let Err(run) = pool::send_job(run) {
+            run();
         }
         self.busy = Some(rx);
     }

@@ -10,7 +10,7 @@
 //! count: every pixel is written by one worker, in primitive order.
 
 use std::cell::Cell;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 
 /// Largest thread count honoured (from the environment or [`set_thread_count`]).
 pub const MAX_THREADS: usize = 64;
@@ -60,15 +60,14 @@ pub fn thread_count() -> usize {
 
 /// The pools made so far, with the process they were made in.
 type Pools = (u32, Vec<(usize, Arc<rayon::ThreadPool>)>);
+static POOLS: Mutex<Pools> = Mutex::new((0, Vec::new()));
 
 /// The pool of `n` (at least 2) worker threads, created on first use; `None` if
 /// the threads cannot be created (then drawing stays on the calling thread).
 /// A child process made by `fork` has none of its parent's threads, so it makes
 /// its own pools (the parent's are left alone, never waited for).
 pub fn pool(n: usize) -> Option<Arc<rayon::ThreadPool>> {
-    static POOLS: Mutex<Pools> = Mutex::new((0, Vec::new()));
-    // A panic elsewhere while the lock was held leaves the list itself intact.
-    let mut guard = POOLS.lock().unwrap_or_else(|e| e.into_inner());
+    let mut guard = lock(&POOLS);
     let (pid, pools) = &mut *guard;
     let me = std::process::id();
     if *pid != me {
@@ -88,16 +87,62 @@ pub fn pool(n: usize) -> Option<Arc<rayon::ThreadPool>> {
     Some(p)
 }
 
-/// A unit of work for [`queue_thread`].
+/// A unit of work for the queue thread ([`send_job`]).
 pub type Job = Box<dyn FnOnce() + Send>;
 
-/// The thread that draws the frames' queued triangles (`raster/frame.rs`),
-/// one job after another in the order sent; created on first use (again in a
-/// child made by `fork`, which has none of its parent's threads). `None` if it
-/// cannot be created.
-pub fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
+/// Jobs sent to the queue thread and not yet finished, and the signal that the
+/// count went to zero.
+static PENDING: (Mutex<usize>, Condvar) = (Mutex::new(0), Condvar::new());
+/// Held while a job is sent, and by [`fork_prepare`] from the moment the queue
+/// is idle until the fork is over, so that no job starts in between.
+static GATE: Mutex<()> = Mutex::new(());
+
+thread_local! {
+    /// The gate (and pool list) [`fork_prepare`] holds through a `fork`, on the
+    /// forking thread, until [`fork_done`] (in the parent and in the child).
+    static FORK_HELD: std::cell::RefCell<Option<ForkHeld>> = const { std::cell::RefCell::new(None) };
+}
+
+type ForkHeld = (MutexGuard<'static, ()>, MutexGuard<'static, Pools>);
+
+fn lock<T>(m: &'static Mutex<T>) -> MutexGuard<'static, T> {
+    // A panic elsewhere while a lock was held leaves the data itself intact.
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Counts one finished job when dropped (also if the job panics).
+struct Finished;
+
+impl Drop for Finished {
+    fn drop(&mut self) {
+        let mut n = lock(&PENDING.0);
+        *n -= 1;
+        if *n == 0 {
+            PENDING.1.notify_all();
+        }
+    }
+}
+
+/// Runs `job` on the thread that draws the frames' queued triangles
+/// (`raster/frame.rs`), after every job sent before it. The thread is created
+/// on first use (again in a child made by `fork`, which has none of its
+/// parent's threads). Gives the job back if there is no such thread.
+pub fn send_job(job: Job) -> Result<(), Job> {
+    let _gate = lock(&GATE);
+    let Some(queue) = queue_thread() else {
+        return Err(job);
+    };
+    *lock(&PENDING.0) += 1;
+    queue.send(job).map_err(|std::sync::mpsc::SendError(job)| {
+        drop(Finished);
+        job
+    })
+}
+
+/// The queue thread's sender; `None` if the thread cannot be created.
+fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
     static QUEUE: Mutex<Option<(u32, std::sync::mpsc::Sender<Job>)>> = Mutex::new(None);
-    let mut guard = QUEUE.lock().unwrap_or_else(|e| e.into_inner());
+    let mut guard = lock(&QUEUE);
     let me = std::process::id();
     if let Some((pid, tx)) = &*guard {
         if *pid == me {
@@ -109,12 +154,37 @@ pub fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
         .name("gl_lite-queue".into())
         .spawn(move || {
             for job in rx {
+                let _done = Finished;
                 job();
             }
         })
         .ok()?;
     *guard = Some((me, tx.clone()));
     Some(tx)
+}
+
+/// Before `fork` (a `pthread_atfork` prepare handler, registered by the C
+/// boundary): waits until the queue thread has finished every job sent, and
+/// keeps new jobs and pool creation out until [`fork_done`]. A job's results
+/// are then in the memory the child inherits, so a child that goes on
+/// rendering in a context finds its framebuffer there instead of waiting for a
+/// thread it does not have.
+pub fn fork_prepare() {
+    let gate = lock(&GATE);
+    let mut n = lock(&PENDING.0);
+    while *n > 0 {
+        n = PENDING.1.wait(n).unwrap_or_else(|e| e.into_inner());
+    }
+    drop(n);
+    let pools = lock(&POOLS);
+    FORK_HELD.with(|h| *h.borrow_mut() = Some((gate, pools)));
+}
+
+/// After `fork`, in the parent and in the child: lets jobs through again.
+pub fn fork_done() {
+    // Dropped outside the borrow: the guards only unlock.
+    let held = FORK_HELD.with(|h| h.borrow_mut().take());
+    drop(held);
 }
 
 #[cfg(test)]

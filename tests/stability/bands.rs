@@ -234,17 +234,6 @@ fn fill_and_lines() {
     glEnd();
 }
 
-/// Sends enough (zero-area) triangles that the context's framebuffer hands its
-/// bins to the queue thread and the pool from then on, as a long-running
-/// program's does (`raster/frame.rs`, `ASYNC_AFTER_TRIANGLES`); draws nothing.
-fn warm_up() {
-    glBegin(GL_TRIANGLE_STRIP);
-    for _ in 0..70_000 {
-        glVertex2f(0.25, 0.25);
-    }
-    glEnd();
-}
-
 fn render_with(threads: usize, scene: fn()) -> Image {
     set_thread_count(Some(threads));
     let t = Target::new(W, H);

@@ -172,3 +172,14 @@ pub fn assert_between(img: &Image, lo: [u8; 3], hi: [u8; 3], tol: u8, what: &str
         );
     }
 }
+
+/// Sends enough (zero-area) triangles that the context's framebuffer hands its
+/// bins to the queue thread and the pool from then on, as a long-running
+/// program's does (`raster/frame.rs`, `ASYNC_AFTER_TRIANGLES`); draws nothing.
+pub fn warm_up() {
+    glBegin(GL_TRIANGLE_STRIP);
+    for _ in 0..70_000 {
+        glVertex2f(0.25, 0.25);
+    }
+    glEnd();
+}
