@@ -128,6 +128,66 @@ pub fn assemble(
     }
 }
 
+/// The triangles [`assemble`] emits for a polygon primitive `prim` of `n`
+/// vertices, in its order, each as its vertices and provoking vertex (edge
+/// flags, which only matter to the `GL_LINE` and `GL_POINT` polygon modes,
+/// are left out): the one pass that records a filled mesh (section 2.6.1).
+/// Points and lines give nothing.
+#[inline(always)]
+pub fn triangles(
+    prim: Primitive,
+    n: usize,
+    split: QuadSplit,
+    mut emit: impl FnMut([usize; 3], usize),
+) {
+    match prim {
+        Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => {}
+        Primitive::Triangles => {
+            for t in 0..n / 3 {
+                let i = 3 * t;
+                emit([i, i + 1, i + 2], i + 2);
+            }
+        }
+        Primitive::TriangleStrip => {
+            // Odd triangles swap their first two vertices (keeping the winding).
+            for i in 0..n.saturating_sub(2) {
+                let odd = i & 1;
+                emit([i + odd, i + 1 - odd, i + 2], i + 2);
+            }
+        }
+        Primitive::TriangleFan => {
+            for i in 0..n.saturating_sub(2) {
+                emit([0, i + 1, i + 2], i + 2);
+            }
+        }
+        Primitive::Quads => {
+            for q in 0..n / 4 {
+                let i = 4 * q;
+                if split == QuadSplit::Diagonal02 {
+                    emit([i, i + 1, i + 2], i + 3);
+                    emit([i, i + 2, i + 3], i + 3);
+                } else {
+                    emit([i, i + 1, i + 3], i + 3);
+                    emit([i + 1, i + 2, i + 3], i + 3);
+                }
+            }
+        }
+        Primitive::QuadStrip => {
+            let mut i = 0;
+            while i + 3 < n {
+                emit([i + 2, i, i + 3], i + 3);
+                emit([i, i + 1, i + 3], i + 3);
+                i += 2;
+            }
+        }
+        Primitive::Polygon => {
+            for i in 0..n.saturating_sub(2) {
+                emit([i + 1, i + 2, 0], 0);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -136,6 +196,45 @@ mod tests {
         let mut v = Vec::new();
         assemble(prim, n, QuadSplit::Diagonal02, |_| true, |a| v.push(a));
         v
+    }
+
+    /// `triangles` is `assemble`'s triangles (vertices, provoking vertex, order)
+    /// for every primitive, length and quad split.
+    #[test]
+    fn triangles_are_the_assembled_triangles() {
+        use Primitive::*;
+        for prim in [
+            Points,
+            Lines,
+            LineStrip,
+            LineLoop,
+            Triangles,
+            TriangleStrip,
+            TriangleFan,
+            Quads,
+            QuadStrip,
+            Polygon,
+        ] {
+            for split in [QuadSplit::Diagonal02, QuadSplit::Diagonal13] {
+                for n in 0..23 {
+                    let mut want = Vec::new();
+                    assemble(
+                        prim,
+                        n,
+                        split,
+                        |_| true,
+                        |a| {
+                            if let Assembled::Triangle(v, p, _) = a {
+                                want.push((v, p));
+                            }
+                        },
+                    );
+                    let mut got = Vec::new();
+                    triangles(prim, n, split, |v, p| got.push((v, p)));
+                    assert_eq!(got, want, "{prim:?} {split:?} {n}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! buffers that live in the context and are reused across batches (no
 //! per-vertex allocation).
 
-use super::assemble::{assemble, Assembled, QuadSplit};
+use super::assemble::{assemble, triangles, Assembled, QuadSplit};
 use super::clip::{
     clip_line, clip_triangle, ClipPlanes, ClipVertex, Polygon, MAX_CLIP_PLANES, MAX_POLY,
     NUM_ATTRS, NUM_LIT_ATTRS,
@@ -19,7 +19,7 @@ use super::lighting::approx::ApproxCache;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor, Vertices};
 use super::matrix::inverse_or_identity;
 use super::types::{PolygonMode, Primitive, ShadeModel};
-use crate::raster::bin::{Facing, TriangleBin, VertexId};
+use crate::raster::bin::{Facing, MeshTriangles, TriangleBin, VertexId};
 use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
 use crate::raster::frame::FrameSlot;
 use crate::raster::framebuffer::Framebuffer;
@@ -667,18 +667,35 @@ fn rasterize<const N: usize>(
                 two_side,
                 flat,
             };
-            let mesh = bin.mesh(batch.len(), facing, win_vertex);
-            assemble(
-                prim,
-                count,
-                split,
-                |_| true,
-                |a| {
-                    if let Assembled::Triangle(t, p, _) = a {
-                        bin.mesh_triangle(mesh, [ix(t[0]), ix(t[1]), ix(t[2])], ix(p));
+            // Without fog and texture coordinates (nearly always) the vertices are
+            // the window positions and colours alone (`win_vertex`'s values then),
+            // from arrays cut to the batch so that no index is checked.
+            let n = batch.len();
+            let mesh = if !fog_on && pipe.texcoords.is_empty() {
+                let (pos, front) = (&pos[..n], &pipe.front[..n]);
+                let back = if two_side { &pipe.back[..n] } else { front };
+                bin.mesh(n, facing, |i, b| {
+                    let (p, inv_w) = pos[i];
+                    let c = if b { back[i] } else { front[i] };
+                    WinVertex {
+                        x: p.x,
+                        y: p.y,
+                        z: p.z,
+                        inv_w,
+                        color: c.primary,
+                        spec: c.secondary,
+                        fog: 0.0,
+                        tex: Vec4::ZERO,
                     }
-                },
-            );
+                })
+            } else {
+                bin.mesh(n, facing, win_vertex)
+            };
+            // The triangles straight into the bin, one pass (reserved for the
+            // most a primitive of `count` vertices makes).
+            if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
+                record_triangles(&mut tris, prim, count, split, indices);
+            }
             frame.queue(queued.take().expect("checked above"));
             ctx.batch.stipple_end = line_stipple.counter;
             return;
@@ -913,6 +930,24 @@ fn rasterize<const N: usize>(
         bin.flush(frame.get());
     }
     ctx.batch.stipple_end = line_stipple.counter;
+}
+
+/// Records the triangles of `count` vertices of `prim` (through `indices`, for
+/// an indexed batch) into a mesh: a small loop of its own, out of line.
+#[inline(never)]
+fn record_triangles(
+    tris: &mut MeshTriangles<'_>,
+    prim: Primitive,
+    count: usize,
+    split: QuadSplit,
+    indices: Option<&[u32]>,
+) {
+    match indices {
+        None => triangles(prim, count, split, |t, p| tris.push(t, p)),
+        Some(ix) => triangles(prim, count, split, |t, p| {
+            tris.push(t.map(|k| ix[k] as usize), ix[p] as usize)
+        }),
+    }
 }
 
 /// Twice the signed window-space area of a polygon's edge term `a -> b`.

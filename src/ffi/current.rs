@@ -202,32 +202,23 @@ pub(crate) fn with_ctx<R: Default>(
 }
 
 /// The immediate-mode fast path (section 2.7: the attribute and vertex calls made
-/// between `glBegin` and `glEnd`, hundreds of thousands a frame): one thread-local
-/// access, then `fast`, which handles the call and returns true when it can do so
-/// without any error or panic possible (it only stores values and appends to the
-/// batch below its chunk size); otherwise `slow` runs as [`with_ctx`] would run it.
+/// between `glBegin` and `glEnd`, hundreds of thousands a frame): one current
+/// context lookup, then `fast`, which handles the call and returns true when it
+/// can do so without any error or panic possible (it only stores values and
+/// appends to the batch below its chunk size). False means the caller runs the
+/// full command (through [`with_ctx`], from a function of its own kept out of
+/// line, so that this path stays small). With no current context the call does
+/// nothing and true is returned.
 #[inline(always)]
-pub(crate) fn with_ctx_fast(
-    name: &str,
-    fast: impl FnOnce(&mut Context) -> bool,
-    slow: impl FnOnce(&mut Context) -> Result<(), GlError>,
-) {
+pub(crate) fn try_fast(fast: impl FnOnce(&mut Context) -> bool) -> bool {
     let p = current_ptr();
     if p.is_null() {
-        return;
+        return true;
     }
     // SAFETY: as in `with_os`: a non-null current pointer is a live boxed context,
     // current on this thread only, so this is the only live reference.
     let os = unsafe { &mut *p };
-    if !fast(&mut os.gl) {
-        slow_path(os, name, slow);
-    }
-}
-
-/// [`with_ctx_fast`]'s guarded fallback, kept out of line so the fast path stays small.
-#[inline(never)]
-fn slow_path(os: &mut OsContext, name: &str, f: impl FnOnce(&mut Context) -> Result<(), GlError>) {
-    guarded(os, name, |os| f(&mut os.gl))
+    fast(&mut os.gl)
 }
 
 /// Runs `f` on the current GL context; `GL_INVALID_OPERATION` between `glBegin` and `glEnd`.

@@ -82,6 +82,29 @@ struct Mesh {
     facing: Facing,
 }
 
+/// Records the triangles of one mesh ([`TriangleBin::mesh_triangles`]).
+pub struct MeshTriangles<'b> {
+    tris: &'b mut Vec<Tri>,
+    front: VertexId,
+    mesh: u32,
+}
+
+impl MeshTriangles<'_> {
+    /// Records triangle `v` (vertex indices within the mesh, in drawing order)
+    /// with provoking vertex `provoking`, as [`TriangleBin::mesh_triangle`].
+    #[inline(always)]
+    pub fn push(&mut self, v: [usize; 3], provoking: usize) {
+        let front = self.front;
+        let id = |i: usize| front.saturating_add(i as VertexId);
+        self.tris.push(Tri {
+            v: v.map(id),
+            flat: id(provoking),
+            lit: u32::MAX,
+            mesh: self.mesh,
+        });
+    }
+}
+
 /// Per-fragment lighting inputs of a recorded triangle.
 #[derive(Clone, Copy, Debug)]
 struct LitTri {
@@ -234,6 +257,20 @@ impl<'a> TriangleBin<'a> {
             lit: u32::MAX,
             mesh,
         });
+    }
+
+    /// A writer of the triangles of mesh `mesh`, with room reserved for
+    /// `count`: [`MeshTriangles::push`] records what [`TriangleBin::mesh_triangle`]
+    /// does, the mesh looked up once. `None` for a mesh that is not recorded.
+    #[inline]
+    pub fn mesh_triangles(&mut self, mesh: u32, count: usize) -> Option<MeshTriangles<'_>> {
+        let front = self.store.meshes.get(mesh as usize)?.front;
+        self.store.tris.reserve(count);
+        Some(MeshTriangles {
+            tris: &mut self.store.tris,
+            front,
+            mesh,
+        })
     }
 
     /// The [`Tri::flat`] index of `shading`.

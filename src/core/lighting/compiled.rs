@@ -61,8 +61,11 @@ struct CompiledLight {
 }
 
 /// Lighting state reduced to what evaluation needs.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct CompiledLighting {
+    /// Unique to this compilation (clones share it, being equal): the key of
+    /// the per-light terms a [`Scratch`] keeps across batches.
+    serial: u64,
     lights: Vec<CompiledLight>,
     model_ambient: Vec4,
     local_viewer: bool,
@@ -79,9 +82,42 @@ pub struct CompiledLighting {
 #[derive(Default, Debug)]
 pub struct Scratch {
     blocks: Vec<Block>,
-    terms: Vec<Terms>,
+    /// The per-light terms of the last batch lit for each face (front, back),
+    /// with what they were computed from: batches under the same compiled
+    /// lighting and the same material (every strip of an object) reuse them.
+    terms: [Vec<Terms>; 2],
+    terms_of: [Option<TermsKey>; 2],
     pub(crate) normal_matrix: crate::core::transform::NormalMatrixCache,
 }
+
+/// What one face's [`Terms`] depend on: the compilation (lights, light model,
+/// colour material) and, without colour material, the material's ambient,
+/// diffuse and specular colours (bit for bit).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct TermsKey {
+    serial: u64,
+    material: Option<[u32; 12]>,
+}
+
+impl TermsKey {
+    fn new(serial: u64, constant: Option<&Material>) -> TermsKey {
+        TermsKey {
+            serial,
+            material: constant.map(|m| {
+                let mut bits = [0u32; 12];
+                for (k, c) in [m.ambient, m.diffuse, m.specular].iter().enumerate() {
+                    for (b, x) in bits[4 * k..4 * k + 4].iter_mut().zip(c.to_array()) {
+                        *b = x.to_bits();
+                    }
+                }
+                bits
+            }),
+        }
+    }
+}
+
+/// The next [`CompiledLighting::serial`].
+static SERIAL: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 /// Which build of the block kernel runs (chosen at run time by CPU features).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -147,6 +183,7 @@ impl CompiledLighting {
                 .iter()
                 .any(|l| matches!(l.shape, Shape::Positional { .. }));
         CompiledLighting {
+            serial: SERIAL.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             lights,
             model_ambient: model.ambient,
             local_viewer: model.local_viewer,
@@ -236,13 +273,19 @@ impl CompiledLighting {
         // Everything that depends on the light and the material only, once per batch.
         let power = Power::new(mat.shininess);
         let constant = tracked.is_none().then_some(mat);
-        scratch.terms.clear();
-        scratch.terms.extend(
-            self.lights
-                .iter()
-                .map(|l| Terms::new(l, constant, self.local_viewer)),
-        );
-        let terms = &scratch.terms;
+        let face = back as usize;
+        let key = TermsKey::new(self.serial, constant);
+        if scratch.terms_of[face] != Some(key) {
+            let terms = &mut scratch.terms[face];
+            terms.clear();
+            terms.extend(
+                self.lights
+                    .iter()
+                    .map(|l| Terms::new(l, constant, self.local_viewer)),
+            );
+            scratch.terms_of[face] = Some(key);
+        }
+        let terms = &scratch.terms[face];
         let group_len = LANES * GROUP;
         if scratch.blocks.len() < GROUP {
             scratch.blocks.resize(GROUP, Block::EMPTY);
@@ -760,3 +803,7 @@ impl Block {
 #[cfg(test)]
 #[path = "compiled_tests.rs"]
 mod tests;
+
+#[cfg(test)]
+#[path = "terms_cache_tests.rs"]
+mod terms_cache_tests;

@@ -7,7 +7,7 @@
 use super::*;
 use crate::core::types::Primitive;
 use crate::core::GlError;
-use crate::ffi::current::{outside, with_ctx, with_ctx_fast};
+use crate::ffi::current::{outside, try_fast, with_ctx};
 use glam::{Vec3, Vec4};
 
 #[no_mangle]
@@ -22,60 +22,94 @@ pub extern "C" fn glEnd() {
     with_ctx("glEnd", |c| c.end())
 }
 
+/// An attribute call: its fast path inline (`Context::*_fast`), else `$slow`,
+/// a function of its own that takes the values by value (so that the fast
+/// path needs no stack frame) and runs the full command as `with_ctx` does.
+macro_rules! attribute_call {
+    ($fast:ident, $slow:ident, $command:ident, $name:literal, $t:ty, $($a:ident),*) => {
+        #[inline(always)]
+        fn $fast($($a: f32),*) {
+            if !try_fast(
+                #[inline(always)]
+                |c| c.$fast(<$t>::new($($a),*)),
+            ) {
+                $slow($($a),*);
+            }
+        }
+
+        #[cold]
+        #[inline(never)]
+        fn $slow($($a: f32),*) {
+            with_ctx($name, |c| {
+                c.$command(<$t>::new($($a),*));
+                Ok(())
+            })
+        }
+    };
+}
+
+attribute_call!(
+    vertex_fast,
+    vertex_slow,
+    vertex,
+    "glVertex",
+    Vec4,
+    x,
+    y,
+    z,
+    w
+);
+attribute_call!(
+    normal_fast,
+    normal_slow,
+    normal_command,
+    "glNormal",
+    Vec3,
+    x,
+    y,
+    z
+);
+attribute_call!(
+    color_fast,
+    color_slow,
+    color_command,
+    "glColor",
+    Vec4,
+    r,
+    g,
+    b,
+    a
+);
+attribute_call!(
+    texcoord_fast,
+    texcoord_slow,
+    texcoord_command,
+    "glTexCoord",
+    Vec4,
+    s,
+    t,
+    r,
+    q
+);
+
 #[inline(always)]
 fn vertex(x: f32, y: f32, z: f32, w: f32) {
-    let v = Vec4::new(x, y, z, w);
-    with_ctx_fast(
-        "glVertex",
-        #[inline(always)]
-        |c| c.vertex_fast(v),
-        |c| {
-            c.vertex(v);
-            Ok(())
-        },
-    )
+    vertex_fast(x, y, z, w)
 }
 
 #[inline(always)]
 fn normal(x: f32, y: f32, z: f32) {
-    let v = Vec3::new(x, y, z);
-    with_ctx_fast(
-        "glNormal",
-        #[inline(always)]
-        |c| c.normal_fast(v),
-        |c| {
-            c.normal_command(v);
-            Ok(())
-        },
-    )
+    normal_fast(x, y, z)
 }
 
 #[inline(always)]
 fn color(r: f32, g: f32, b: f32, a: f32) {
-    let v = Vec4::new(r, g, b, a);
-    with_ctx_fast(
-        "glColor",
-        #[inline(always)]
-        |c| c.color_fast(v),
-        |c| {
-            c.color_command(v);
-            Ok(())
-        },
-    )
+    color_fast(r, g, b, a)
 }
 
 #[inline(always)]
 fn texcoord(s: f32, t: f32, r: f32, q: f32) {
-    let v = Vec4::new(s, t, r, q);
-    with_ctx_fast(
-        "glTexCoord",
-        #[inline(always)]
-        |c| c.texcoord_fast(v),
-        |c| {
-            c.texcoord_command(v);
-            Ok(())
-        },
-    )
+    texcoord_fast(s, t, r, q)
 }
 
 /// Reads `N` components from `v`, or raises `GL_INVALID_VALUE` for a null pointer.
@@ -87,9 +121,16 @@ unsafe fn components<T: Copy, const N: usize>(name: &str, v: *const T) -> Option
     // SAFETY: forwarded caller contract.
     let r = unsafe { crate::ffi::current::read_array::<T, N>(v) };
     if r.is_none() {
-        with_ctx(name, |_| Err::<(), _>(GlError::InvalidValue));
+        null_array(name);
     }
     r
+}
+
+/// `GL_INVALID_VALUE` for a null array pointer (out of line: never the common case).
+#[cold]
+#[inline(never)]
+fn null_array(name: &str) {
+    with_ctx(name, |_| Err::<(), _>(GlError::InvalidValue));
 }
 
 // Positions: plain numeric conversion; missing components are z = 0, w = 1.
