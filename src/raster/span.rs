@@ -14,8 +14,8 @@
 //! depth size), colour mask, colour sum, smooth or flat colour. Its span loop
 //! works on [`LANES`] pixels at a time, each lane running exactly the scalar
 //! operations of the general per-pixel path (same functions, same order, no fused
-//! multiply-add), so results are bit-identical; compiled for AVX2 when the CPU
-//! has it, the lanes become SIMD instructions.
+//! multiply-add), so results are bit-identical; when the CPU has AVX2 the loop of
+//! [`avx2`] runs instead, the same operations written as intrinsics.
 
 // Indexed loops over the lanes are the shape the vectorizer is known to handle.
 #![allow(clippy::needless_range_loop)]
@@ -262,6 +262,9 @@ impl Spans {
 /// Pixels per step of the span loop.
 pub const LANES: usize = 8;
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
+
 /// How a [`Plain`] triangle's colour comes about.
 #[derive(Clone, Copy, Debug)]
 pub enum PlainColor {
@@ -332,26 +335,21 @@ impl Plain {
     }
 
     /// Runs the fragments of the covered runs of rows `r.y0..r.y1` into `fb`;
-    /// `simd`: whether the AVX2 build may run (the bytes are the same without).
+    /// `simd`: whether the AVX2 loop may run (the bytes are the same without).
     pub fn fill<T: PixelTarget>(&self, fb: &mut T, spans: &mut Spans, r: Rect, simd: bool) {
-        if r.x1 - r.x0 < LANES as i32 {
-            // No run is long enough for the lanes: skip their set-up.
-            return self.fill_rows::<_, false>(fb, spans, r);
-        }
         #[cfg(target_arch = "x86_64")]
         if simd && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2 (checked on this line), the only
             // requirement of a `#[target_feature(enable = "avx2")]` function.
-            unsafe { self.fill_avx2(fb, spans, r) };
+            unsafe { avx2::fill(self, fb, spans, r) };
             return;
         }
-        self.fill_rows::<_, true>(fb, spans, r)
-    }
-
-    /// [`Plain::fill`] compiled for AVX2 (everything below is inlined into it).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn fill_avx2<T: PixelTarget>(&self, fb: &mut T, spans: &mut Spans, r: Rect) {
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = simd;
+        if r.x1 - r.x0 < LANES as i32 {
+            // No run is long enough for the lanes: skip their set-up.
+            return self.fill_rows::<_, false>(fb, spans, r);
+        }
         self.fill_rows::<_, true>(fb, spans, r)
     }
 
@@ -536,6 +534,8 @@ fn test_lanes<const N: usize>(func: CompareFunc, zf: &[u32; N], d: &[u32; N]) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::fragment::Fragment;
+    use crate::raster::framebuffer::Framebuffer;
     use crate::raster::triangle::{snapped_bounds, Edge};
 
     /// xorshift64: deterministic cases without a crate.
@@ -551,6 +551,13 @@ mod tests {
         /// Uniform in `lo..=hi`.
         fn int(&mut self, lo: i64, hi: i64) -> i64 {
             lo + (self.next() % (hi - lo + 1) as u64) as i64
+        }
+        /// Uniform in `[lo, hi)`.
+        fn range(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * ((self.next() >> 40) as f32 / (1u64 << 24) as f32)
+        }
+        fn chance(&mut self, percent: i64) -> bool {
+            self.int(0, 99) < percent
         }
     }
 
@@ -695,5 +702,215 @@ mod tests {
             "{rows} {covered} {narrow}"
         );
         assert!(rows - covered > 10_000, "{rows} {covered}");
+    }
+
+    /// A random plane of `1/w` for [`Plain`]: well conditioned, crossing zero
+    /// (ill-conditioned, negative and infinite `1/q`), exactly 1, or NaN.
+    fn random_q(rng: &mut Rng) -> Plane<f32> {
+        let slope = |rng: &mut Rng, s: f32| rng.range(-s, s);
+        match rng.int(0, 9) {
+            0..=4 => Plane {
+                a0: rng.range(0.2, 4.0),
+                dx: slope(rng, 0.01),
+                dy: slope(rng, 0.01),
+            },
+            5 | 6 => Plane {
+                a0: rng.range(-0.3, 0.3),
+                dx: slope(rng, 0.03),
+                dy: slope(rng, 0.03),
+            },
+            7 | 8 => Plane {
+                a0: 1.0,
+                dx: 0.0,
+                dy: 0.0,
+            },
+            _ => Plane {
+                a0: f32::NAN,
+                dx: 0.01,
+                dy: 0.0,
+            },
+        }
+    }
+
+    /// A random colour plane (of `c/w` for `1/w` plane `q`): values beyond [0, 1]
+    /// to exercise the clamps, with `q = 1` now and then exact rounding ties
+    /// (`(k + 0.5) / 255`), and now and then a NaN channel.
+    fn random_color(rng: &mut Rng, q: &Plane<f32>) -> Plane<Vec4> {
+        let mut p = Plane {
+            a0: Vec4::ZERO,
+            dx: Vec4::ZERO,
+            dy: Vec4::ZERO,
+        };
+        let constant = q.dx == 0.0 && q.dy == 0.0 && q.a0 == 1.0;
+        for k in 0..4 {
+            if constant && rng.chance(50) {
+                p.a0[k] = (rng.int(0, 254) as f32 + 0.5) / 255.0;
+                continue;
+            }
+            let q0 = if q.a0.is_finite() { q.a0 } else { 1.0 };
+            p.a0[k] = q0 * rng.range(-0.3, 1.3);
+            p.dx[k] = rng.range(-0.03, 0.03);
+            p.dy[k] = rng.range(-0.03, 0.03);
+            if rng.chance(3) {
+                p.a0[k] = f32::NAN;
+            }
+        }
+        p
+    }
+
+    /// [`Plain::fill`], with and without AVX2, against the general per-pixel
+    /// path ([`FragmentOps::write`] of each fragment, its values from the planes as
+    /// the general loop interpolates them) on runs of every length from 1 to 40,
+    /// at odd and even columns, in random states: each depth function and size,
+    /// depth writes on and off, colour masks, flat and smooth colour, the colour
+    /// sum, NaN depths and colours, ill-conditioned and invalid `1/w`, depth ties.
+    #[test]
+    fn plain_runs_match_the_general_per_pixel_path() {
+        use crate::core::types::CompareFunc as F;
+        let funcs = [
+            F::Never,
+            F::Less,
+            F::Equal,
+            F::LessEqual,
+            F::Greater,
+            F::NotEqual,
+            F::GreaterEqual,
+            F::Always,
+        ];
+        // A triangle far larger than the target: every box is covered whole.
+        let big = 1i64 << 24;
+        let edges = [
+            Edge::new(-big, -big, 3 * big, -big),
+            Edge::new(3 * big, -big, -big, 3 * big),
+            Edge::new(-big, 3 * big, -big, -big),
+        ];
+        let (width, height) = (64, 6);
+        let mut rng = Rng(0x6a09_e667_f3bc_c908);
+        let (mut written, mut kept, mut odd) = (0u64, 0u64, 0u32);
+        for case in 0..24_000 {
+            let len = 1 + case % 40;
+            let x0 = rng.int(0, (width - len) as i64) as i32;
+            odd += (x0 % 2) as u32;
+            let y0 = rng.int(0, height as i64 - 1) as i32;
+            let r = Rect {
+                x0,
+                y0,
+                x1: x0 + len,
+                y1: (y0 + rng.int(1, 2) as i32).min(height),
+            };
+            let bits = [0u32, 16, 24, 32][rng.int(0, 3) as usize];
+            let mut ops = FragmentOps::simple(None);
+            if bits > 0 && rng.chance(90) {
+                ops.depth_func = Some(if rng.chance(40) {
+                    F::Less
+                } else {
+                    funcs[rng.int(0, 7) as usize]
+                });
+            }
+            ops.depth_write = rng.chance(80);
+            if rng.chance(25) {
+                ops.color_mask = std::array::from_fn(|_| rng.chance(60));
+            }
+            ops.color_sum = rng.chance(50);
+            let shading = if rng.chance(25) {
+                let mut c = || Vec4::from_array(std::array::from_fn(|_| rng.range(-0.3, 1.3)));
+                Shading::Flat {
+                    color: c(),
+                    spec: c(),
+                }
+            } else {
+                Shading::Smooth
+            };
+            let z = Plane {
+                a0: if rng.chance(3) {
+                    f32::NAN
+                } else {
+                    rng.range(-0.3, 1.3)
+                },
+                dx: rng.range(-0.03, 0.03) * [1.0, 1e-6][rng.int(0, 1) as usize],
+                dy: rng.range(-0.03, 0.03),
+            };
+            let q = random_q(&mut rng);
+            let color = random_color(&mut rng, &q);
+            let spec = random_color(&mut rng, &q);
+            let spec = ops.color_sum.then_some(spec);
+
+            let mut start = Framebuffer::new(width, height, bits);
+            for p in start.color.iter_mut() {
+                *p = std::array::from_fn(|_| rng.int(0, 255) as u8);
+            }
+            let dmax = start.depth_max() as i64;
+            for d in start.depth.iter_mut() {
+                *d = rng.int(0, dmax) as u32;
+            }
+            if bits > 0 {
+                // Stored values equal to (or next to) the incoming ones: the ties.
+                for py in r.y0..r.y1 {
+                    for x in r.x0..r.x1 {
+                        if rng.chance(40) {
+                            let zf = start.depth_to_fixed(z.at(x, height - 1 - py));
+                            let i = (py * width + x) as usize;
+                            start.depth[i] = zf.wrapping_add(rng.int(-1, 1) as u32) & dmax as u32;
+                        }
+                    }
+                }
+            }
+
+            let mut general = start.clone();
+            for py in r.y0..r.y1 {
+                let pyd = height - 1 - py;
+                for x in r.x0..r.x1 {
+                    let (c, s) = match shading {
+                        Shading::Flat { color, spec } => (color, spec),
+                        Shading::Smooth => {
+                            let inv_q = 1.0 / q.at(x, pyd);
+                            let s = spec.map_or(Vec4::ZERO, |sp| sp.at(x, pyd) * inv_q);
+                            (color.at(x, pyd) * inv_q, s)
+                        }
+                    };
+                    let f = Fragment {
+                        x,
+                        y: py,
+                        z: z.at(x, pyd),
+                        color: c,
+                        spec: s,
+                        fog: 0.0,
+                    };
+                    ops.write(&mut general, (py * width + x) as usize, &f);
+                }
+            }
+            let plain = Plain::of(&ops, shading, z, bits > 0, bits, || Some((q, color, spec)))
+                .expect("a plain state");
+            for simd in [true, false] {
+                let mut fb = start.clone();
+                let mut spans = Spans::new(&edges, r);
+                plain.fill(&mut fb, &mut spans, r, simd);
+                for i in 0..fb.color.len() {
+                    assert_eq!(
+                        (fb.color[i], fb.depth.get(i)),
+                        (general.color[i], general.depth.get(i)),
+                        "case {case} simd {simd} pixel ({}, {}) of {r:?}, {bits} bits, \
+                         {ops:?} {shading:?} z {z:?} q {q:?} color {color:?} spec {spec:?}",
+                        i as i32 % width,
+                        i as i32 / width,
+                    );
+                }
+            }
+            for py in r.y0..r.y1 {
+                for x in r.x0..r.x1 {
+                    let i = (py * width + x) as usize;
+                    if general.color[i] != start.color[i] {
+                        written += 1;
+                    } else {
+                        kept += 1;
+                    }
+                }
+            }
+        }
+        // The cases both write and reject many fragments, at odd columns too.
+        assert!(
+            written > 200_000 && kept > 50_000 && odd > 8_000,
+            "{written} {kept} {odd}"
+        );
     }
 }
