@@ -22,8 +22,8 @@
 use super::fragment::FragmentOps;
 use super::framebuffer::{Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
-use super::triangle::draw_lit_triangle;
-use super::{area3, facing, pool, Rect, Shading, TexStage, WinVertex};
+use super::triangle::{draw_inline, draw_lit_triangle};
+use super::{area3, pool, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
 use crate::core::types::{Face, FrontFace};
 use glam::Vec4;
@@ -80,6 +80,8 @@ struct Mesh {
     front: VertexId,
     back: VertexId,
     facing: Facing,
+    /// `facing`'s front face and culling.
+    rule: FaceRule,
 }
 
 /// Per-fragment lighting inputs of a recorded triangle.
@@ -215,6 +217,7 @@ impl<'a> TriangleBin<'a> {
             front,
             back,
             facing,
+            rule: FaceRule::new(facing.front_face, facing.cull),
         });
         (self.store.meshes.len() - 1) as u32
     }
@@ -342,38 +345,42 @@ impl<'a> TriangleBin<'a> {
 
     /// Draws a mesh triangle: facing from the front-face positions (the same
     /// for both faces), then the face's vertices and colours.
+    #[inline]
     fn draw_mesh_triangle<T: PixelTarget>(&self, fb: &mut T, t: &Tri, m: &Mesh) {
         let Some(v) = self.vertices(t) else {
             return;
         };
         let f = m.facing;
-        let Some(front) = facing(area3(v), f.front_face, f.cull) else {
+        let Some(front) = m.rule.facing(area3(v)) else {
             return;
-        };
-        let back = f.two_side && !front;
-        let face = |i: VertexId| {
-            if back {
-                i.wrapping_sub(m.front).wrapping_add(m.back)
-            } else {
-                i
-            }
         };
         let verts = &self.store.verts;
-        let (Some(a), Some(b), Some(c)) = (
-            verts.get(face(t.v[0]) as usize),
-            verts.get(face(t.v[1]) as usize),
-            verts.get(face(t.v[2]) as usize),
-        ) else {
-            return;
+        let face = |i: VertexId| i.wrapping_sub(m.front).wrapping_add(m.back);
+        let v = if f.two_side && !front {
+            let (Some(a), Some(b), Some(c)) = (
+                verts.get(face(t.v[0]) as usize),
+                verts.get(face(t.v[1]) as usize),
+                verts.get(face(t.v[2]) as usize),
+            ) else {
+                return;
+            };
+            [a, b, c]
+        } else {
+            v
         };
-        let shading = match verts.get(face(t.flat) as usize) {
+        let provoking = if f.two_side && !front {
+            face(t.flat)
+        } else {
+            t.flat
+        };
+        let shading = match verts.get(provoking as usize) {
             Some(p) if f.flat => Shading::Flat {
                 color: p.color,
                 spec: p.spec,
             },
             _ => Shading::Smooth,
         };
-        draw_lit_triangle(fb, &self.ops, self.clip, [a, b, c], shading, self.tex, None);
+        draw_inline(fb, &self.ops, self.clip, v, shading, self.tex);
     }
 
     /// Draws everything recorded into `fb` and empties the bin; returns whether

@@ -23,6 +23,7 @@ pub mod point;
 pub mod pool;
 pub mod round;
 pub mod shade;
+mod small;
 mod span;
 pub mod triangle;
 
@@ -124,4 +125,84 @@ pub fn facing(
         Some(Face::FrontAndBack) => true,
     };
     (!culled).then_some(front)
+}
+
+/// [`facing`] for one front face and cull mode, decided once for many polygons.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FaceRule {
+    /// Whether polygons of positive (counter-clockwise) and negative area are drawn.
+    draw_ccw: bool,
+    draw_cw: bool,
+    /// Whether a counter-clockwise polygon is front-facing.
+    ccw_front: bool,
+}
+
+impl FaceRule {
+    pub fn new(
+        front_face: crate::core::types::FrontFace,
+        cull: Option<crate::core::types::Face>,
+    ) -> Self {
+        let ccw_front = facing(1.0, front_face, None) == Some(true);
+        FaceRule {
+            draw_ccw: facing(1.0, front_face, cull).is_some(),
+            draw_cw: facing(-1.0, front_face, cull).is_some(),
+            ccw_front,
+        }
+    }
+
+    /// [`facing`] of a polygon of (twice) signed area `area`.
+    #[inline]
+    pub fn facing(&self, area: f32) -> Option<bool> {
+        if area > 0.0 && area < f32::INFINITY {
+            self.draw_ccw.then_some(self.ccw_front)
+        } else if area < 0.0 && area > f32::NEG_INFINITY {
+            self.draw_cw.then_some(!self.ccw_front)
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::types::{Face, FrontFace};
+
+    #[test]
+    fn face_rule_decides_as_facing_does() {
+        let areas = [
+            0.0,
+            -0.0,
+            1e-30,
+            -1e-30,
+            f32::MIN_POSITIVE / 4.0,
+            -f32::MIN_POSITIVE / 4.0,
+            2.5,
+            -7.0,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+        ];
+        let culls = [
+            None,
+            Some(Face::Front),
+            Some(Face::Back),
+            Some(Face::FrontAndBack),
+        ];
+        let mut drawn = 0;
+        for front_face in [FrontFace::Ccw, FrontFace::Cw] {
+            for cull in culls {
+                let rule = FaceRule::new(front_face, cull);
+                for a in areas {
+                    let want = facing(a, front_face, cull);
+                    assert_eq!(rule.facing(a), want, "{a} {front_face:?} {cull:?}");
+                    drawn += want.is_some() as u32;
+                }
+            }
+        }
+        assert!(drawn > 20, "{drawn}");
+    }
 }

@@ -23,6 +23,7 @@
 use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::{Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
+use super::small;
 use super::span::{Plain, Spans, NARROW};
 use super::{Rect, Shading, TexStage, WinVertex};
 use glam::Vec4;
@@ -54,6 +55,67 @@ fn placeable(v: &[&WinVertex; 3]) -> bool {
 #[inline]
 fn snap(v: f32) -> i64 {
     super::round::round_even_f64(v as f64 * ONE as f64)
+}
+
+/// The vertices' positions snapped to 1/256 pixel ([`snap`]), or `None` when
+/// they are not [`placeable`].
+#[inline(always)]
+fn snap_vertices(v: &[&WinVertex; 3]) -> Option<([i64; 3], [i64; 3])> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        // SAFETY: SSE2 is part of every x86-64 CPU (the target's baseline), the
+        // only requirement of the `#[target_feature(enable = "sse2")]` function.
+        unsafe { snap_vertices_sse2(v) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    snap_vertices_portable(v)
+}
+
+/// [`snap_vertices`] one coordinate at a time.
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn snap_vertices_portable(v: &[&WinVertex; 3]) -> Option<([i64; 3], [i64; 3])> {
+    placeable(v).then(|| (v.map(|v| snap(v.x)), v.map(|v| snap(v.y))))
+}
+
+/// [`snap_vertices`] with SSE2, the three x and the three y in one register each:
+/// scaling by 256 is exact in `f32` within [`MAX_COORD`], and `cvtps2dq` rounds
+/// to nearest, ties to even, as [`snap`]'s addition does.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+#[inline]
+fn snap_vertices_sse2(v: &[&WinVertex; 3]) -> Option<([i64; 3], [i64; 3])> {
+    use std::arch::x86_64::*;
+    let x = _mm_set_ps(0.0, v[2].x, v[1].x, v[0].x);
+    let y = _mm_set_ps(0.0, v[2].y, v[1].y, v[0].y);
+    let abs = _mm_castsi128_ps(_mm_set1_epi32(0x7fff_ffff));
+    let lim = _mm_set1_ps(MAX_COORD);
+    // Ordered comparisons: false for NaN.
+    let ok = _mm_and_ps(
+        _mm_cmple_ps(_mm_and_ps(x, abs), lim),
+        _mm_cmple_ps(_mm_and_ps(y, abs), lim),
+    );
+    if _mm_movemask_ps(ok) != 0xf {
+        return None;
+    }
+    let scale = _mm_set1_ps(ONE as f32);
+    let mut xi = [0i32; 4];
+    let mut yi = [0i32; 4];
+    // SAFETY: unaligned stores of 16 bytes into 16-byte arrays.
+    unsafe {
+        _mm_storeu_si128(
+            xi.as_mut_ptr().cast(),
+            _mm_cvtps_epi32(_mm_mul_ps(x, scale)),
+        );
+        _mm_storeu_si128(
+            yi.as_mut_ptr().cast(),
+            _mm_cvtps_epi32(_mm_mul_ps(y, scale)),
+        );
+    }
+    Some((
+        [xi[0] as i64, xi[1] as i64, xi[2] as i64],
+        [yi[0] as i64, yi[1] as i64, yi[2] as i64],
+    ))
 }
 
 /// A linear function of pixel position in llvmpipe's formulation: set up in the
@@ -373,16 +435,34 @@ pub fn draw_lit_triangle<T: PixelTarget>(
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(not(test), allow(dead_code))]
 enum Path {
-    /// [`Plain`]'s span loop where the state allows, with SIMD where the CPU has it.
+    /// [`small`]'s path for small triangles and [`Plain`]'s span loop where the
+    /// state allows, with SIMD where the CPU has it.
     Fastest,
-    /// [`Plain`]'s span loop without the AVX2 build.
+    /// [`Path::Fastest`] without the AVX2 build.
     Portable,
+    /// [`Plain`]'s span loop where the state allows, for small triangles too.
+    Spans,
     /// The general per-pixel loop always.
     General,
 }
 
+/// [`draw_lit_triangle`] without per-fragment lighting and texturing, inlined
+/// into the caller's loop (a bin's), so that the common early exits cost no call.
+#[inline(always)]
+pub(crate) fn draw_inline<T: PixelTarget>(
+    fb: &mut T,
+    ops: &FragmentOps,
+    clip: Rect,
+    v: [&WinVertex; 3],
+    shading: Shading,
+    tex: Option<&TexStage>,
+) {
+    draw(fb, ops, clip, v, shading, tex, None, Path::Fastest)
+}
+
 /// [`draw_lit_triangle`] through the pixel loops `path` allows.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn draw<T: PixelTarget>(
     fb: &mut T,
     ops: &FragmentOps,
@@ -393,13 +473,11 @@ fn draw<T: PixelTarget>(
     lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
     path: Path,
 ) {
-    if !placeable(&v) {
+    let Some((mut xs, mut ys)) = snap_vertices(&v) else {
         return;
-    }
+    };
     let mut v = v;
     let mut lit = lit;
-    let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
-    let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
     let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
     if area == 0 {
         return;
@@ -417,19 +495,48 @@ fn draw<T: PixelTarget>(
     if r.is_empty() {
         return;
     }
-    let edges = edges_of(&xs, &ys);
-    let mut spans = Spans::new(&edges, r);
     // Most triangles of a finely tessellated mesh cover no pixel centre at all:
     // they end here, before any plane setup.
-    let skipped = spans.skip_empty(r.y1 - r.y0);
-    if skipped == r.y1 - r.y0 {
-        return;
-    }
-    let r = Rect {
-        y0: r.y0 + skipped,
-        ..r
+    let small = matches!(path, Path::Fastest | Path::Portable) && small::fits(&bbox);
+    let (covered, r) = if small {
+        let mask = small::coverage(&xs, &ys, r);
+        if mask == 0 {
+            return;
+        }
+        (Covered::Small(mask), r)
+    } else {
+        let mut spans = Spans::new(&edges_of(&xs, &ys), r);
+        let skipped = spans.skip_empty(r.y1 - r.y0);
+        if skipped == r.y1 - r.y0 {
+            return;
+        }
+        let r = Rect {
+            y0: r.y0 + skipped,
+            ..r
+        };
+        (Covered::Spans(spans), r)
     };
+    draw_covered(fb, ops, v, shading, tex, lit, path, covered, r, &xs, &ys);
+}
 
+/// The rest of [`draw`] for a triangle that covers some pixel centre of `r`:
+/// `covered` (counter-clockwise vertices `v`, snapped to `xs`, `ys`). Kept apart
+/// so that the common early exits of [`draw`] stay short.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn draw_covered<T: PixelTarget>(
+    fb: &mut T,
+    ops: &FragmentOps,
+    v: [&WinVertex; 3],
+    shading: Shading,
+    tex: Option<&TexStage>,
+    lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
+    path: Path,
+    covered: Covered,
+    r: Rect,
+    xs: &[i64; 3],
+    ys: &[i64; 3],
+) {
     let d = Deltas::new(v, fb.height() as f32);
     let mut zplane = Plane::new([v[0].z, v[1].z, v[2].z], &d);
     if let Some((factor, units)) = ops.offset {
@@ -460,10 +567,17 @@ fn draw<T: PixelTarget>(
         };
         let bits = fb.depth_bits();
         if let Some(p) = Plain::of(ops, shading, zplane, bits > 0, bits, smooth_planes) {
-            p.fill(fb, &mut spans, r, path == Path::Fastest);
+            match covered {
+                Covered::Small(mask) => small::fill(&p, fb, r, mask),
+                Covered::Spans(mut spans) => p.fill(fb, &mut spans, r, path != Path::Portable),
+            }
             return;
         }
     }
+    let spans = match covered {
+        Covered::Spans(spans) => spans,
+        Covered::Small(_) => Spans::new(&edges_of(xs, ys), r),
+    };
     let (flat_c, flat_s) = match shading {
         Shading::Flat { color, spec } => (color, spec),
         Shading::Smooth => (Vec4::ZERO, Vec4::ZERO),
@@ -526,6 +640,16 @@ fn draw<T: PixelTarget>(
             px.fill::<_, _, false>(fb, ops, &weighted);
         }
     }
+}
+
+/// The pixel centres a triangle covers, as [`draw`] finds them.
+// On the stack for one triangle: boxing the larger variant would allocate.
+#[allow(clippy::large_enum_variant)]
+enum Covered {
+    /// A [`small`] triangle's, in its box.
+    Small(u32),
+    /// A larger one's runs, from the first row with a covered centre on.
+    Spans(Spans),
 }
 
 /// The pixels whose centres the snapped vertices `xs`, `ys` can cover.
@@ -1064,7 +1188,7 @@ mod tests {
             };
             let mut general = start.clone();
             draw_all(&mut general, Path::General);
-            for path in [Path::Fastest, Path::Portable] {
+            for path in [Path::Fastest, Path::Portable, Path::Spans] {
                 let mut fb = start.clone();
                 draw_all(&mut fb, path);
                 assert!(
@@ -1094,6 +1218,197 @@ mod tests {
             assert!(banded.color == general.color, "case {case} banded: colours");
             assert!(banded.depth == general.depth, "case {case} banded: depths");
         }
+    }
+
+    /// A triangle of at most a few pixels (the [`small`] path's), often with
+    /// vertices on pixel centres or pixel edges (coverage ties), sharing
+    /// coordinates (axis-aligned edges, zero area), now and then with a vertex
+    /// not finite or beyond [`MAX_COORD`], far from the target (huge
+    /// coordinates), or with ill-conditioned `1/w`. Either winding.
+    fn random_small_triangle(rng: &mut Rng, w: f32, h: f32) -> [WinVertex; 3] {
+        let size = rng.pick(&[0.3, 0.8, 1.5, 2.5, 3.5, 5.0]);
+        let (mut cx, mut cy) = (rng.range(-3.0, w + 3.0), rng.range(-3.0, h + 3.0));
+        if rng.chance(0.03) {
+            // Far away: snapped coordinates near 2^28.
+            cx = rng.pick(&[-1.0, 1.0]) * (MAX_COORD - 8.0);
+            cy = rng.pick(&[-1.0, 1.0]) * (MAX_COORD - 8.0);
+        }
+        let q_spread = rng.pick(&[1.0, 2.0, 15.0, 1e4]);
+        let mut t: [WinVertex; 3] = std::array::from_fn(|_| WinVertex {
+            x: cx + rng.range(-size, size),
+            y: cy + rng.range(-size, size),
+            z: rng.range(-0.2, 1.2),
+            inv_w: rng.range(1.0, q_spread),
+            color: rng.color(),
+            spec: rng.color(),
+            fog: 0.0,
+            tex: Vec4::ZERO,
+        });
+        for k in 0..3 {
+            match (rng.unit() * 8.0) as u32 {
+                // On a pixel centre, on a pixel edge, on a subpixel grid point.
+                0 => {
+                    t[k].x = t[k].x.round() + 0.5;
+                    t[k].y = t[k].y.round() + 0.5;
+                }
+                1 => t[k].x = t[k].x.round(),
+                2 => t[k].y = (t[k].y * 256.0).round() / 256.0,
+                // Sharing a coordinate with the previous vertex.
+                3 if k > 0 => t[k].x = t[k - 1].x,
+                4 if k > 0 => t[k].y = t[k - 1].y,
+                _ => {}
+            }
+        }
+        if rng.chance(0.03) {
+            t[2] = t[rng.pick(&[0usize, 1])]; // zero area
+        }
+        if rng.chance(0.03) {
+            let bad = rng.pick(&[f32::NAN, f32::INFINITY, -f32::INFINITY, MAX_COORD * 1.5]);
+            let k = rng.pick(&[0usize, 1, 2]);
+            if rng.chance(0.5) {
+                t[k].x = bad;
+            } else {
+                t[k].y = bad;
+            }
+        }
+        if rng.chance(0.02) {
+            t[rng.pick(&[0usize, 1, 2])].z = f32::NAN;
+        }
+        if rng.chance(0.02) {
+            t[0].inv_w = -t[0].inv_w;
+        }
+        if rng.chance(0.5) {
+            t.swap(1, 2); // the other winding
+        }
+        t
+    }
+
+    #[test]
+    fn small_path_matches_the_span_and_general_paths_on_random_small_triangles() {
+        let mut rng = Rng(0x6a09_e667_f3bc_c908);
+        let (mut small, mut drawn) = (0u32, 0u32);
+        for case in 0..1500 {
+            let (w, h) = (rng.range(1.0, 40.0) as i32, rng.range(1.0, 30.0) as i32);
+            let bits = rng.pick(&[0u32, 16, 24, 32]);
+            let ops = random_ops(&mut rng, bits);
+            let mut start = Framebuffer::new(w, h, bits);
+            for p in start.color.iter_mut() {
+                *p = [0, 1, 2, 3].map(|_| (rng.unit() * 256.0) as u8);
+            }
+            let dmax = start.depth_max() as f32;
+            for d in start.depth.iter_mut() {
+                *d = (rng.unit() * dmax) as u32;
+            }
+            let tris: Vec<_> = (0..40)
+                .map(|_| {
+                    let shading = if rng.chance(0.3) {
+                        Shading::Flat {
+                            color: rng.color(),
+                            spec: rng.color(),
+                        }
+                    } else {
+                        Shading::Smooth
+                    };
+                    let clip = if rng.chance(0.3) {
+                        let (x0, y0) = (rng.range(-2.0, w as f32), rng.range(-2.0, h as f32));
+                        Rect {
+                            x0: x0 as i32,
+                            y0: y0 as i32,
+                            x1: (x0 + rng.range(0.0, 6.0)) as i32,
+                            y1: (y0 + rng.range(0.0, 6.0)) as i32,
+                        }
+                    } else {
+                        start.bounds()
+                    };
+                    let t = random_small_triangle(&mut rng, w as f32, h as f32);
+                    if let Some((xs, ys)) = snap_vertices_portable(&[&t[0], &t[1], &t[2]]) {
+                        small += small::fits(&snapped_bounds(&xs, &ys)) as u32;
+                    }
+                    (t, shading, clip)
+                })
+                .collect();
+            let draw_all = |fb: &mut Framebuffer, path: Path| {
+                for (t, shading, clip) in &tris {
+                    let v = [&t[0], &t[1], &t[2]];
+                    draw(fb, &ops, *clip, v, *shading, None, None, path);
+                }
+            };
+            let mut general = start.clone();
+            draw_all(&mut general, Path::General);
+            let mut spans = start.clone();
+            draw_all(&mut spans, Path::Spans);
+            drawn += general
+                .color
+                .iter()
+                .zip(&start.color)
+                .filter(|(a, b)| a != b)
+                .count() as u32;
+            for path in [Path::Fastest, Path::Portable] {
+                let mut fb = start.clone();
+                draw_all(&mut fb, path);
+                for (name, want) in [("general", &general), ("spans", &spans)] {
+                    assert!(
+                        fb.color == want.color,
+                        "case {case} {path:?} vs {name} {ops:?}: colours"
+                    );
+                    assert!(
+                        fb.depth == want.depth,
+                        "case {case} {path:?} vs {name} {ops:?}: depths"
+                    );
+                }
+            }
+        }
+        assert!(
+            small > 30_000 && drawn > 15_000,
+            "{small} small, {drawn} pixels"
+        );
+    }
+
+    #[test]
+    fn sse2_snapping_matches_snap() {
+        let mut rng = Rng(0xbb67_ae85_84ca_a73b);
+        let mut special = vec![
+            0.0,
+            -0.0,
+            0.5 / 256.0,
+            -0.5 / 256.0,
+            1.5 / 256.0,
+            -1.5 / 256.0,
+            2.5 / 256.0,
+            1e-40,
+            -1e-40,
+            MAX_COORD,
+            -MAX_COORD,
+            MAX_COORD - 0.5 / 256.0,
+            f32::from_bits(MAX_COORD.to_bits() + 1),
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+            3e9,
+        ];
+        for _ in 0..20_000 {
+            let scale = rng.pick(&[1.0, 64.0, 4096.0, MAX_COORD]);
+            let mut x = rng.range(-scale, scale);
+            if rng.chance(0.3) {
+                // Ties: an odd number of half subpixels.
+                x = ((x * 256.0).floor() + 0.5) / 256.0;
+            }
+            special.push(x);
+        }
+        let mut placed = 0;
+        for i in 0..special.len() {
+            let c = [0, 1, 2, 3, 4, 5].map(|k| special[(i * 7 + k * 13) % special.len()]);
+            let t: [WinVertex; 3] = std::array::from_fn(|k| WinVertex {
+                x: c[2 * k],
+                y: c[2 * k + 1],
+                ..wv(0.0, 0.0)
+            });
+            let v = [&t[0], &t[1], &t[2]];
+            let want = snap_vertices_portable(&v);
+            placed += want.is_some() as u32;
+            assert_eq!(snap_vertices(&v), want, "{c:?}");
+        }
+        assert!(placed > 10_000, "{placed}");
     }
 
     #[test]

@@ -1,0 +1,283 @@
+//! Triangles whose snapped bounding box is at most [`SIZE`] x [`SIZE`] pixels
+//! (OpenGL 1.5, section 3.5.1), the bulk of a finely tessellated mesh.
+//!
+//! [`coverage`] tests every pixel centre of the box at once with the edge
+//! functions of [`super::triangle`] (same tie rule: a centre on a left or bottom
+//! edge is covered), evaluated relative to the box's first pixel centre so that
+//! they fit in 32 bits; the result is the set [`super::span::Spans`] yields.
+//! Most such triangles cover no pixel centre and end there, before any plane
+//! setup. [`fill`] then runs the fragments of the common state
+//! ([`super::span::Plain`]) at the covered centres only, with the same
+//! arithmetic as [`super::span::Plain`]'s per-pixel path, so the bytes are the same.
+
+use super::fragment::to_rgba8;
+use super::framebuffer::{depth_fixed16, depth_fixed_scaled, depth_max, PixelTarget};
+use super::span::{Plain, PlainColor};
+use super::triangle::SUBPIXEL_BITS;
+use super::Rect;
+use glam::Vec4;
+
+/// Largest width and height (pixels) of a small triangle's snapped bounding box.
+pub const SIZE: i32 = 4;
+
+const ONE: i64 = 1 << SUBPIXEL_BITS;
+const HALF: i64 = ONE / 2;
+
+/// Whether snapped bounding box `b` (from `triangle::snapped_bounds`) is small.
+#[inline]
+pub(crate) fn fits(b: &Rect) -> bool {
+    b.x1 - b.x0 <= SIZE && b.y1 - b.y0 <= SIZE
+}
+
+/// The covered pixel centres of box `r`: bit `SIZE * j + i` for pixel
+/// `(r.x0 + i, r.y0 + j)`. `xs`, `ys` are the snapped vertices of a
+/// counter-clockwise triangle whose snapped bounding box [`fits`] and holds `r`.
+#[inline]
+pub(crate) fn coverage(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u32 {
+    let rows = edge_rows(xs, ys, r);
+    // SAFETY: SSE2 is part of every x86-64 CPU (the target's baseline), the
+    // only requirement of the `#[target_feature(enable = "sse2")]` function.
+    #[cfg(target_arch = "x86_64")]
+    let outside = unsafe { outside_sse2(&rows) };
+    #[cfg(not(target_arch = "x86_64"))]
+    let outside = outside_portable(&rows);
+    let (w, h) = (r.x1 - r.x0, r.y1 - r.y0);
+    let cols = (1u32 << w) - 1;
+    !outside & (cols * 0x1111) & ((1u32 << (4 * h)) - 1)
+}
+
+/// Each edge function at the first four centres of the box's first row, and
+/// its change from row to row: `(row, dy)` per edge.
+///
+/// Every vertex lies less than `SIZE + 1` pixels from the box's first pixel
+/// centre (the box lies in the triangle's snapped bounding box), so every value
+/// in the box is below 2^23 in magnitude and 32 bits hold them.
+#[inline(always)]
+fn edge_rows(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> [([i32; 4], i32); 3] {
+    let (ox, oy) = (r.x0 as i64 * ONE + HALF, r.y0 as i64 * ONE + HALF);
+    let (x0, x1, x2) = (
+        (xs[0] - ox) as i32,
+        (xs[1] - ox) as i32,
+        (xs[2] - ox) as i32,
+    );
+    let (y0, y1, y2) = (
+        (ys[0] - oy) as i32,
+        (ys[1] - oy) as i32,
+        (ys[2] - oy) as i32,
+    );
+    [
+        edge_row(x0, y0, x1, y1),
+        edge_row(x1, y1, x2, y2),
+        edge_row(x2, y2, x0, y0),
+    ]
+}
+
+/// The edge from `(xa, ya)` to `(xb, yb)` (relative to the box's first centre)
+/// at the first row's four centres, and its change per row.
+#[inline(always)]
+fn edge_row(xa: i32, ya: i32, xb: i32, yb: i32) -> ([i32; 4], i32) {
+    let (dx, dy) = (xb - xa, yb - ya);
+    // Left edges go down, bottom edges go right (as `triangle::Edge`).
+    let tie_included = dy < 0 || (dy == 0 && dx > 0);
+    // E(p) = dx * (py - ya) - dy * (px - xa), at the first centre.
+    let c = dy * xa - dx * ya - (!tie_included) as i32;
+    let a = -dy * ONE as i32;
+    ([c, c + a, c + a + a, c + a + a + a], dx * ONE as i32)
+}
+
+/// Bit `4 j + i` set where some edge function is negative at centre `(i, j)`.
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn outside_portable(rows: &[([i32; 4], i32); 3]) -> u32 {
+    let mut bits = 0u32;
+    for j in 0..4 {
+        for i in 0..4 {
+            let e = rows.map(|(row, dy)| row[i] + dy * j as i32);
+            // All three are >= 0 exactly when their bitwise or is.
+            bits |= (((e[0] | e[1] | e[2]) < 0) as u32) << (4 * j + i);
+        }
+    }
+    bits
+}
+
+/// [`outside_portable`] with SSE2 (part of every x86-64 CPU): one row of four
+/// centres per register.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+#[inline]
+fn outside_sse2(rows: &[([i32; 4], i32); 3]) -> u32 {
+    use std::arch::x86_64::*;
+    let load = |k: usize| {
+        let (row, dy) = rows[k];
+        (
+            _mm_set_epi32(row[3], row[2], row[1], row[0]),
+            _mm_set1_epi32(dy),
+        )
+    };
+    let ((mut e0, d0), (mut e1, d1), (mut e2, d2)) = (load(0), load(1), load(2));
+    let mut or = [_mm_setzero_si128(); 4];
+    for o in &mut or {
+        *o = _mm_or_si128(_mm_or_si128(e0, e1), e2);
+        e0 = _mm_add_epi32(e0, d0);
+        e1 = _mm_add_epi32(e1, d1);
+        e2 = _mm_add_epi32(e2, d2);
+    }
+    // Saturating packs keep the signs; one bit per centre, row-major.
+    let lo = _mm_packs_epi32(or[0], or[1]);
+    let hi = _mm_packs_epi32(or[2], or[3]);
+    _mm_movemask_epi8(_mm_packs_epi16(lo, hi)) as u32
+}
+
+/// The fragments of the covered centres `mask` ([`coverage`] of box `r`) in the
+/// plain state `p`, each as [`super::span::Plain`]'s per-pixel path computes it.
+#[inline]
+pub(crate) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, r: Rect, mut mask: u32) {
+    let (width, height) = (fb.width() as usize, fb.height());
+    let depth = p.depth.filter(|_| fb.depth_bits() > 0);
+    while mask != 0 {
+        let l = mask.trailing_zeros() as i32;
+        mask &= mask - 1;
+        let (x, y) = (r.x0 + (l & 3), r.y0 + (l >> 2));
+        let pyd = height - 1 - y;
+        let idx = y as usize * width + x as usize;
+        if let Some((func, write, bits)) = depth {
+            let z = p.z.at(x, pyd);
+            let zf = if bits == 16 {
+                depth_fixed16(z)
+            } else {
+                depth_fixed_scaled(depth_max(bits) as f64, z)
+            };
+            let d = fb.depth_mut(idx);
+            if !func.test(zf, *d) {
+                continue;
+            }
+            if write {
+                *d = zf;
+            }
+        }
+        let rgba = match &p.color {
+            PlainColor::Flat(c) => *c,
+            PlainColor::Smooth { q, color, spec } => {
+                let inv_q = 1.0 / q.at(x, pyd);
+                let mut c = color.at(x, pyd) * inv_q;
+                if let Some(sp) = spec {
+                    let s = sp.at(x, pyd) * inv_q;
+                    c = (c + Vec4::new(s.x, s.y, s.z, 0.0)).min(Vec4::ONE);
+                }
+                u32::from_le_bytes(to_rgba8(c))
+            }
+        };
+        let px = fb.color_mut(idx);
+        let old = u32::from_le_bytes(*px);
+        *px = ((old & !p.mask) | (rgba & p.mask)).to_le_bytes();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::triangle::{snapped_bounds, Edge};
+
+    /// xorshift64: deterministic cases without a crate.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn int(&mut self, lo: i64, hi: i64) -> i64 {
+            lo + (self.next() % (hi - lo + 1) as u64) as i64
+        }
+    }
+
+    /// Every centre of `r` tested with the 64-bit edge functions (written out
+    /// independently of [`coverage`]).
+    fn brute_force(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u32 {
+        let edges = [0, 1, 2].map(|k| {
+            let n = (k + 1) % 3;
+            Edge::new(xs[k], ys[k], xs[n], ys[n])
+        });
+        let mut bits = 0;
+        for py in r.y0..r.y1 {
+            for px in r.x0..r.x1 {
+                let (cx, cy) = (px as i64 * 256 + 128, py as i64 * 256 + 128);
+                if edges.iter().all(|e| e.at(cx, cy) >= 0) {
+                    bits |= 1 << ((py - r.y0) * SIZE + (px - r.x0));
+                }
+            }
+        }
+        bits
+    }
+
+    #[test]
+    fn coverage_matches_the_edge_functions_on_random_small_triangles() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let (mut cases, mut covered, mut clipped) = (0, 0, 0);
+        for _ in 0..200_000 {
+            // Far from the origin now and then (large coordinates, negative ones).
+            let far = [0i64, 1 << 12, -(1 << 27), 1 << 27][rng.int(0, 3) as usize];
+            let (cx, cy) = (far + rng.int(-2000, 2000), far + rng.int(-2000, 2000));
+            let spread = [64i64, 256, 600, 1100][rng.int(0, 3) as usize];
+            let mut xs = [0i64; 3];
+            let mut ys = [0i64; 3];
+            for k in 0..3 {
+                xs[k] = cx + rng.int(-spread, spread);
+                ys[k] = cy + rng.int(-spread, spread);
+                match rng.int(0, 7) {
+                    // On pixel centres and pixel corners (ties), axis-aligned edges.
+                    0 => {
+                        xs[k] = (xs[k] >> 8 << 8) + 128;
+                        ys[k] = (ys[k] >> 8 << 8) + 128;
+                    }
+                    1 => ys[k] = (ys[k] >> 8 << 8) + 128,
+                    2 if k > 0 => xs[k] = xs[k - 1],
+                    3 if k > 0 => ys[k] = ys[k - 1],
+                    _ => {}
+                }
+            }
+            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+            if area == 0 {
+                continue;
+            }
+            if area < 0 {
+                xs.swap(1, 2);
+                ys.swap(1, 2);
+            }
+            let b = snapped_bounds(&xs, &ys);
+            if !fits(&b) {
+                continue;
+            }
+            // The whole box, or a clipped part of it.
+            let r = if rng.int(0, 3) == 0 {
+                clipped += 1;
+                let (x0, y0) = (b.x0 + rng.int(0, 2) as i32, b.y0 + rng.int(0, 2) as i32);
+                Rect {
+                    x0,
+                    y0,
+                    x1: (x0 + rng.int(0, 3) as i32).min(b.x1),
+                    y1: (y0 + rng.int(0, 3) as i32).min(b.y1),
+                }
+            } else {
+                b
+            };
+            if r.is_empty() {
+                continue;
+            }
+            cases += 1;
+            let want = brute_force(&xs, &ys, r);
+            covered += (want != 0) as u32;
+            assert_eq!(
+                coverage(&xs, &ys, r),
+                want,
+                "{xs:?} {ys:?} box {r:?} (bounds {b:?})"
+            );
+        }
+        assert!(
+            cases > 50_000 && covered > 20_000 && clipped > 10_000,
+            "{cases} {covered} {clipped}"
+        );
+    }
+}
