@@ -943,11 +943,84 @@ fn record_triangles(
     indices: Option<&[u32]>,
 ) {
     match indices {
-        None => triangles(prim, count, split, |t, p| tris.push(t, p)),
+        None => record_mesh(tris, prim, count, split, count, |k| k),
+        Some(ix) if ix.len() >= count => {
+            // A bound on the indices in one pass (their bitwise or is at least
+            // the largest), so the ids need no saturation.
+            let ix = &ix[..count];
+            let bound = ix.iter().fold(0, |a, &i| a | i) as usize + 1;
+            match prim {
+                Primitive::Triangles => tris.extend(
+                    bound,
+                    ix.chunks_exact(3).map(|c| {
+                        let v = [c[0], c[1], c[2]].map(|i| i as usize);
+                        (v, v[2])
+                    }),
+                ),
+                _ => record_mesh(tris, prim, count, split, bound, move |k| ix[k] as usize),
+            }
+        }
         Some(ix) => triangles(prim, count, split, |t, p| {
             tris.push(t.map(|k| ix[k] as usize), ix[p] as usize)
         }),
     }
+}
+
+/// [`record_triangles`] with the vertex at position `k` of the primitive being
+/// mesh vertex `id(k)`, every one below `bound`: the primitives whose triangles
+/// have a closed form (section 2.6.1, in [`triangles`]' order) are recorded in
+/// one reserved pass, the rest through [`triangles`].
+#[inline(always)]
+fn record_mesh(
+    tris: &mut MeshTriangles<'_>,
+    prim: Primitive,
+    count: usize,
+    split: QuadSplit,
+    bound: usize,
+    id: impl Fn(usize) -> usize + Copy,
+) {
+    let n = count.saturating_sub(2);
+    let by_id = move |(v, p): ([usize; 3], usize)| (v.map(id), id(p));
+    match prim {
+        Primitive::Triangles => {
+            tris.extend(bound, (0..count / 3).map(move |k| by_id(list_triangle(k))))
+        }
+        Primitive::TriangleStrip => {
+            tris.extend(bound, (0..n).map(move |k| by_id(strip_triangle(k))))
+        }
+        Primitive::TriangleFan => tris.extend(bound, (0..n).map(move |k| by_id(fan_triangle(k)))),
+        Primitive::Polygon => tris.extend(bound, (0..n).map(move |k| by_id(polygon_triangle(k)))),
+        _ => triangles(prim, count, split, |t, p| {
+            let (v, p) = by_id((t, p));
+            tris.push(v, p)
+        }),
+    }
+}
+
+/// Triangle `k` of independent triangles (vertices, provoking vertex).
+#[inline(always)]
+fn list_triangle(k: usize) -> ([usize; 3], usize) {
+    let i = 3 * k;
+    ([i, i + 1, i + 2], i + 2)
+}
+
+/// Triangle `k` of a strip: odd ones swap their first two vertices.
+#[inline(always)]
+fn strip_triangle(k: usize) -> ([usize; 3], usize) {
+    let odd = k & 1;
+    ([k + odd, k + 1 - odd, k + 2], k + 2)
+}
+
+/// Triangle `k` of a fan.
+#[inline(always)]
+fn fan_triangle(k: usize) -> ([usize; 3], usize) {
+    ([0, k + 1, k + 2], k + 2)
+}
+
+/// Triangle `k` of a polygon (provoking vertex 0).
+#[inline(always)]
+fn polygon_triangle(k: usize) -> ([usize; 3], usize) {
+    ([k + 1, k + 2, 0], 0)
 }
 
 /// Twice the signed window-space area of a polygon's edge term `a -> b`.
@@ -993,3 +1066,7 @@ fn flush<'f>(
     }
     fb
 }
+
+#[cfg(test)]
+#[path = "record_tests.rs"]
+mod record_tests;

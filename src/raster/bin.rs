@@ -103,7 +103,36 @@ impl MeshTriangles<'_> {
             mesh: self.mesh,
         });
     }
+
+    /// Records the triangles `tris` (each as [`Self::push`] takes it), whose
+    /// vertex indices are all below `bound`. When every id fits, that is one
+    /// range check for the batch instead of a saturating addition per id, and
+    /// (for an iterator of known length) one reservation instead of a capacity
+    /// check per triangle.
+    #[inline(always)]
+    pub fn extend(&mut self, bound: usize, tris: impl Iterator<Item = ([usize; 3], usize)>) {
+        let (front, mesh) = (self.front, self.mesh);
+        if u64::from(front).saturating_add(bound as u64) <= u64::from(VertexId::MAX) {
+            // No id of an index below `bound` saturates: plain additions
+            // (wrapping, so that a wrong `bound` could never panic).
+            let id = move |i: usize| front.wrapping_add(i as VertexId);
+            self.tris.extend(tris.map(move |(v, p)| Tri {
+                v: v.map(id),
+                flat: id(p),
+                lit: u32::MAX,
+                mesh,
+            }));
+        } else {
+            for (v, p) in tris {
+                self.push(v, p);
+            }
+        }
+    }
 }
+
+#[cfg(test)]
+#[path = "mesh_triangles_tests.rs"]
+mod mesh_triangles_tests;
 
 /// Per-fragment lighting inputs of a recorded triangle.
 #[derive(Clone, Copy, Debug)]

@@ -234,7 +234,7 @@ impl CompiledLighting {
                 // requirement of a `#[target_feature(enable = "avx2")]` function.
                 unsafe { self.run_avx2(mat, back, v, scratch, out) }
             }
-            _ => self.run_blocks(mat, back, v, scratch, out),
+            _ => self.run_blocks::<false>(mat, back, v, scratch, out),
         }
     }
 
@@ -250,16 +250,18 @@ impl CompiledLighting {
         scratch: &mut Scratch,
         out: &mut [LitColor],
     ) {
-        self.run_blocks(mat, back, v, scratch, out)
+        self.run_blocks::<true>(mat, back, v, scratch, out)
     }
 
     /// Lights the vertices `LANES` at a time: up to `GROUP` blocks are loaded
     /// into structure-of-arrays form, every light is evaluated over each block
     /// (straight-line loops over the lanes, which the compiler turns into SIMD),
-    /// and the blocks are finished and stored.
+    /// and the blocks are finished and stored. `AVX2`: whether this is the
+    /// AVX2 build (set only by [`Self::run_avx2`]), whose whole blocks are
+    /// loaded and stored with explicit shuffles.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn run_blocks(
+    fn run_blocks<const AVX2: bool>(
         &self,
         mat: &Material,
         back: bool,
@@ -297,7 +299,7 @@ impl CompiledLighting {
             let nb = (end - start).div_ceil(LANES);
             for (k, b) in blocks[..nb].iter_mut().enumerate() {
                 let (s, e) = (start + k * LANES, (start + (k + 1) * LANES).min(end));
-                b.load(self, mat, tracked, sign, v.range(s..e));
+                b.load::<AVX2>(self, mat, tracked, sign, v.range(s..e));
             }
             // Light-outer, block-inner: the blocks are independent, so the
             // processor overlaps their long square-root and division chains.
@@ -306,7 +308,7 @@ impl CompiledLighting {
             }
             for (k, b) in blocks[..nb].iter().enumerate() {
                 let (s, e) = (start + k * LANES, (start + (k + 1) * LANES).min(end));
-                b.store(self.separate_specular, &mut out[s..e]);
+                b.store::<AVX2>(self.separate_specular, &mut out[s..e]);
             }
             start = end;
         }
@@ -522,6 +524,31 @@ impl Terms {
     }
 }
 
+/// The `x`, `y`, `z` lanes of a whole block of normals (the AVX2 build: `AVX2`).
+#[inline(always)]
+fn full_normals<const AVX2: bool>(normals: &[Vec3; LANES]) -> [F8; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: `AVX2` is set only by `run_avx2`, which runs after the CPU's
+        // AVX2 support is checked.
+        return unsafe { lanes::avx2::from_vec3s(normals) };
+    }
+    let [x, y, z, _] = lanes::from_vec4s(&normals.map(|n| n.extend(0.0)));
+    [x, y, z]
+}
+
+/// The four lanes of a whole block of 4-vectors (the AVX2 build: `AVX2`).
+#[inline(always)]
+fn full_vec4s<const AVX2: bool>(v: &[Vec4; LANES]) -> [F8; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: `AVX2` is set only by `run_avx2`, which runs after the CPU's
+        // AVX2 support is checked.
+        return unsafe { lanes::avx2::from_vec4s(v) };
+    }
+    lanes::from_vec4s(v)
+}
+
 /// Up to `LANES` vertices in structure-of-arrays form with their running sums.
 /// Lanes past the batch's end hold zeros and are never stored.
 #[derive(Clone, Copy, Debug)]
@@ -578,7 +605,7 @@ impl Block {
     /// Fills the block from up to `LANES` vertices (the rest of the lanes zero).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn load(
+    fn load<const AVX2: bool>(
         &mut self,
         cl: &CompiledLighting,
         mat: &Material,
@@ -600,7 +627,7 @@ impl Block {
             <&[Vec3; LANES]>::try_from(normals),
         ) {
             // A full block (all but the last of a batch): straight-line lane loops.
-            let n = lanes::from_vec4s(&normals.map(|n| n.extend(0.0)));
+            let n = full_normals::<AVX2>(normals);
             let s = F8::splat(sign);
             b.n = V3 {
                 x: n[0] * s,
@@ -609,7 +636,7 @@ impl Block {
             };
             if cl.needs_eye_point {
                 // eye_point lane by lane: the division where w is neither 0 nor 1.
-                let e = lanes::from_vec4s(eye);
+                let e = full_vec4s::<AVX2>(eye);
                 let divide = e[3].ne(F8::ZERO) & e[3].ne(F8::ONE);
                 b.p.x = F8::select(divide, e[0] / e[3], e[0]);
                 b.p.y = F8::select(divide, e[1] / e[3], e[1]);
@@ -766,7 +793,7 @@ impl Block {
 
     /// `general::finish` lane by lane, then stored to `out` (its length at most `LANES`).
     #[inline(always)]
-    fn store(&self, separate: bool, out: &mut [LitColor]) {
+    fn store<const AVX2: bool>(&self, separate: bool, out: &mut [LitColor]) {
         let (mut p, mut s) = (self.primary, self.secondary);
         if !separate {
             for c in 0..3 {
@@ -779,6 +806,18 @@ impl Block {
         for c in 0..4 {
             p[c] = p[c].max(F8::ZERO).min(F8::ONE);
             s[c] = s[c].max(F8::ZERO).min(F8::ONE);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 {
+            if let Ok(out) = <&mut [LitColor; LANES]>::try_from(&mut *out) {
+                // SAFETY: `AVX2` is set only by `run_avx2`, which runs after
+                // the CPU's AVX2 support is checked.
+                let pairs = unsafe { lanes::avx2::to_vec4_pairs(&p, &s) };
+                for (o, (primary, secondary)) in out.iter_mut().zip(pairs) {
+                    *o = LitColor { primary, secondary };
+                }
+                return;
+            }
         }
         let (mut po, mut so) = ([Vec4::ZERO; LANES], [Vec4::ZERO; LANES]);
         lanes::to_vec4s(&p, &mut po);

@@ -282,6 +282,103 @@ impl Neg for V3 {
     }
 }
 
+/// Block loads and stores with explicit AVX2 shuffles (array-of-structures to
+/// lanes and back). They only move bits, so their results are exactly those of
+/// [`from_vec4s`] and [`to_vec4s`]; the tests below compare them.
+#[cfg(target_arch = "x86_64")]
+pub mod avx2 {
+    use super::{F8, LANES};
+    use glam::{Vec3, Vec4};
+    use std::arch::x86_64::*;
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn to_f8(v: __m256) -> F8 {
+        // SAFETY: both are 32 bytes of eight `f32`s, every bit pattern valid.
+        unsafe { std::mem::transmute::<__m256, F8>(v) }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn from_f8(v: F8) -> __m256 {
+        // SAFETY: both are 32 bytes of eight `f32`s, every bit pattern valid.
+        unsafe { std::mem::transmute::<F8, __m256>(v) }
+    }
+
+    /// A 4x4 transpose within each 128-bit half: rows `r` of two 4-vectors
+    /// (low half, high half) become columns.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn transpose(r: [__m256; 4]) -> [__m256; 4] {
+        let t0 = _mm256_unpacklo_ps(r[0], r[1]);
+        let t1 = _mm256_unpacklo_ps(r[2], r[3]);
+        let t2 = _mm256_unpackhi_ps(r[0], r[1]);
+        let t3 = _mm256_unpackhi_ps(r[2], r[3]);
+        [
+            _mm256_shuffle_ps::<0x44>(t0, t1),
+            _mm256_shuffle_ps::<0xEE>(t0, t1),
+            _mm256_shuffle_ps::<0x44>(t2, t3),
+            _mm256_shuffle_ps::<0xEE>(t2, t3),
+        ]
+    }
+
+    /// [`super::from_vec4s`].
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn from_vec4s(v: &[Vec4; LANES]) -> [F8; 4] {
+        let row = |i: usize| _mm256_set_m128(v[i + 4].into(), v[i].into());
+        transpose([row(0), row(1), row(2), row(3)]).map(|v| to_f8(v))
+    }
+
+    /// The `x`, `y` and `z` lanes of eight 3-vectors (packed, 12 bytes each):
+    /// six overlapping 4-float loads and five shuffles.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn from_vec3s(v: &[Vec3; LANES]) -> [F8; 3] {
+        let f: &[f32; 3 * LANES] = flat(v);
+        // Floats k..k + 4 (all within the 24), for vertices 0-3 and 4-7.
+        let load = |k: usize| {
+            let q = <&[f32; 4]>::try_from(&f[k..k + 4]).unwrap();
+            let h = <&[f32; 4]>::try_from(&f[k + 12..k + 16]).unwrap();
+            _mm256_set_m128(Vec4::from_array(*h).into(), Vec4::from_array(*q).into())
+        };
+        // [x0 y0 z0 x1], [y1 z1 x2 y2], [z2 x3 y3 z3] (and the same for 4-7).
+        let (m0, m1, m2) = (load(0), load(4), load(8));
+        let xy = _mm256_shuffle_ps::<0x9E>(m1, m2); // x2 y2 x3 y3
+        let yz = _mm256_shuffle_ps::<0x49>(m0, m1); // y0 z0 y1 z1
+        [
+            to_f8(_mm256_shuffle_ps::<0x8C>(m0, xy)),
+            to_f8(_mm256_shuffle_ps::<0xD8>(yz, xy)),
+            to_f8(_mm256_shuffle_ps::<0xCD>(yz, m2)),
+        ]
+    }
+
+    /// The 24 coordinates of eight `Vec3`s in order.
+    #[inline(always)]
+    fn flat(v: &[Vec3; LANES]) -> &[f32; 3 * LANES] {
+        // SAFETY: `Vec3` is `#[repr(C)]` `x, y, z` `f32`s (12 bytes, 4-aligned),
+        // so eight of them are exactly 24 consecutive `f32`s.
+        unsafe { &*(v as *const [Vec3; LANES] as *const [f32; 3 * LANES]) }
+    }
+
+    /// [`super::to_vec4s`] of `p` and of `s` for a whole block, as pairs
+    /// (`out[i] = (p lane i, s lane i)`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn to_vec4_pairs(p: &[F8; 4], s: &[F8; 4]) -> [(Vec4, Vec4); LANES] {
+        let pc = transpose(p.map(|v| from_f8(v)));
+        let sc = transpose(s.map(|v| from_f8(v)));
+        let mut out = [(Vec4::ZERO, Vec4::ZERO); LANES];
+        for k in 0..4 {
+            let lo = |v: __m256| Vec4::from(_mm256_castps256_ps128(v));
+            let hi = |v: __m256| Vec4::from(_mm256_extractf128_ps::<1>(v));
+            out[k] = (lo(pc[k]), lo(sc[k]));
+            out[k + 4] = (hi(pc[k]), hi(sc[k]));
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -330,6 +427,53 @@ mod tests {
                 x
             }
         });
+    }
+
+    /// The AVX2 block loads and stores move the same bits as the portable
+    /// transposes (NaN payloads, signed zeros and subnormals included).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_transposes_match_the_portable_ones() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let f = |i: usize| match i % 5 {
+            0 => f32::from_bits(0x7FC0_0000 | i as u32),
+            1 => -0.0,
+            2 => 1e-40 * i as f32,
+            _ => i as f32 - 17.5,
+        };
+        let v4: [glam::Vec4; LANES] = std::array::from_fn(|i| {
+            glam::Vec4::new(f(4 * i), f(4 * i + 1), f(4 * i + 2), f(4 * i + 3))
+        });
+        let v3: [glam::Vec3; LANES] =
+            std::array::from_fn(|i| glam::Vec3::new(f(3 * i + 1), f(3 * i + 2), f(3 * i + 3)));
+        let bits = |c: &[F8]| c.iter().map(|l| l.0.map(f32::to_bits)).collect::<Vec<_>>();
+        // SAFETY: AVX2 support was checked above.
+        let (got4, got3) = unsafe { (avx2::from_vec4s(&v4), avx2::from_vec3s(&v3)) };
+        assert_eq!(bits(&got4), bits(&from_vec4s(&v4)));
+        for i in 0..LANES {
+            let want = v3[i].to_array().map(f32::to_bits);
+            assert_eq!(
+                [got3[0].0[i], got3[1].0[i], got3[2].0[i]].map(f32::to_bits),
+                want
+            );
+        }
+        let (mut p, mut q) = ([glam::Vec4::ZERO; LANES], [glam::Vec4::ZERO; LANES]);
+        let (pl, ql) = (from_vec4s(&v4), [got3[0], got3[1], got3[2], got4[0]]);
+        to_vec4s(&pl, &mut p);
+        to_vec4s(&ql, &mut q);
+        // SAFETY: AVX2 support was checked above.
+        let pairs = unsafe { avx2::to_vec4_pairs(&pl, &ql) };
+        for i in 0..LANES {
+            let b = |v: glam::Vec4| v.to_array().map(f32::to_bits);
+            assert_eq!(
+                (b(pairs[i].0), b(pairs[i].1)),
+                (b(p[i]), b(q[i])),
+                "vertex {i}"
+            );
+            assert_eq!(b(pairs[i].0), b(v4[i]));
+        }
     }
 
     #[test]
