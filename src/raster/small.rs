@@ -7,15 +7,13 @@
 //! they fit in 32 bits; the result is the set [`super::span::Spans`] yields.
 //! Most such triangles cover no pixel centre and end there, before any plane
 //! setup. [`fill`] then runs the fragments of the common state
-//! ([`super::span::Plain`]) at the covered centres only, with the same
-//! arithmetic as [`super::span::Plain`]'s per-pixel path, so the bytes are the same.
+//! ([`super::span::Plain`]) at the covered centres only, through
+//! [`super::span::Plain`]'s per-pixel path, so the bytes are the same.
 
-use super::fragment::to_rgba8;
-use super::framebuffer::{depth_fixed16, depth_fixed_scaled, depth_max, PixelTarget};
-use super::span::{Plain, PlainColor};
+use super::framebuffer::PixelTarget;
+use super::span::Plain;
 use super::triangle::SUBPIXEL_BITS;
 use super::Rect;
-use glam::Vec4;
 
 /// Largest width and height (pixels) of a small triangle's snapped bounding box.
 pub const SIZE: i32 = 4;
@@ -129,47 +127,21 @@ fn outside_sse2(rows: &[([i32; 4], i32); 3]) -> u32 {
 }
 
 /// The fragments of the covered centres `mask` ([`coverage`] of box `r`) in the
-/// plain state `p`, each as [`super::span::Plain`]'s per-pixel path computes it.
+/// plain state `p`, each by [`super::span::Plain`]'s per-pixel path.
 #[inline]
 pub(crate) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, r: Rect, mut mask: u32) {
     let (width, height) = (fb.width() as usize, fb.height());
-    let depth = p.depth.filter(|_| fb.depth_bits() > 0);
+    let depth = fb.depth_bits() > 0;
     while mask != 0 {
         let l = mask.trailing_zeros() as i32;
         mask &= mask - 1;
         let (x, y) = (r.x0 + (l & 3), r.y0 + (l >> 2));
         let pyd = height - 1 - y;
         let idx = y as usize * width + x as usize;
-        if let Some((func, write, bits)) = depth {
-            let z = p.z.at(x, pyd);
-            let zf = if bits == 16 {
-                depth_fixed16(z)
-            } else {
-                depth_fixed_scaled(depth_max(bits) as f64, z)
-            };
-            let d = fb.depth_mut(idx);
-            if !func.test(zf, *d) {
-                continue;
-            }
-            if write {
-                *d = zf;
-            }
+        if depth && !p.depth_pass(pyd, x, fb.depth_mut(idx)) {
+            continue;
         }
-        let rgba = match &p.color {
-            PlainColor::Flat(c) => *c,
-            PlainColor::Smooth { q, color, spec } => {
-                let inv_q = 1.0 / q.at(x, pyd);
-                let mut c = color.at(x, pyd) * inv_q;
-                if let Some(sp) = spec {
-                    let s = sp.at(x, pyd) * inv_q;
-                    c = (c + Vec4::new(s.x, s.y, s.z, 0.0)).min(Vec4::ONE);
-                }
-                u32::from_le_bytes(to_rgba8(c))
-            }
-        };
-        let px = fb.color_mut(idx);
-        let old = u32::from_le_bytes(*px);
-        *px = ((old & !p.mask) | (rgba & p.mask)).to_le_bytes();
+        p.write_color(pyd, x, fb.color_mut(idx));
     }
 }
 

@@ -397,20 +397,40 @@ impl Plain {
     /// One pixel, with the general path's arithmetic on `Vec4`s.
     #[inline(always)]
     fn pixel(&self, pyd: i32, x: i32, color: &mut [u8; 4], depth: Option<&mut u32>) {
-        if let (Some((func, write, bits)), Some(d)) = (self.depth, depth) {
-            let z = self.z.at(x, pyd);
-            let zf = if bits == 16 {
-                depth_fixed16(z)
-            } else {
-                depth_fixed_scaled(depth_max(bits) as f64, z)
-            };
-            if !func.test(zf, *d) {
+        if let Some(d) = depth {
+            if !self.depth_pass(pyd, x, d) {
                 return;
             }
-            if write {
-                *d = zf;
-            }
         }
+        self.write_color(pyd, x, color);
+    }
+
+    /// The depth test of the pixel against `d`, and the depth write when it
+    /// passes (section 4.1.5); true when it passes or there is no test.
+    #[inline(always)]
+    pub(crate) fn depth_pass(&self, pyd: i32, x: i32, d: &mut u32) -> bool {
+        let Some((func, write, bits)) = self.depth else {
+            return true;
+        };
+        let z = self.z.at(x, pyd);
+        let zf = if bits == 16 {
+            depth_fixed16(z)
+        } else {
+            depth_fixed_scaled(depth_max(bits) as f64, z)
+        };
+        if !func.test(zf, *d) {
+            return false;
+        }
+        if write {
+            *d = zf;
+        }
+        true
+    }
+
+    /// The pixel's colour (with the colour sum, section 3.9) written through the
+    /// colour mask (section 4.2.2).
+    #[inline(always)]
+    pub(crate) fn write_color(&self, pyd: i32, x: i32, color: &mut [u8; 4]) {
         let rgba = match &self.color {
             PlainColor::Flat(c) => *c,
             PlainColor::Smooth { q, color, spec } => {
