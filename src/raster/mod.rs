@@ -25,6 +25,8 @@ pub mod round;
 pub mod shade;
 mod small;
 mod span;
+#[cfg(test)]
+mod test_rng;
 pub mod triangle;
 
 use glam::Vec4;

@@ -148,22 +148,8 @@ pub(crate) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, r: Rect, mut mask: u32
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::test_rng::Rng;
     use crate::raster::triangle::{snapped_bounds, Edge};
-
-    /// xorshift64: deterministic cases without a crate.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn int(&mut self, lo: i64, hi: i64) -> i64 {
-            lo + (self.next() % (hi - lo + 1) as u64) as i64
-        }
-    }
 
     /// Every centre of `r` tested with the 64-bit edge functions (written out
     /// independently of [`coverage`]).

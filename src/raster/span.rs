@@ -556,30 +556,8 @@ mod tests {
     use super::*;
     use crate::raster::fragment::Fragment;
     use crate::raster::framebuffer::Framebuffer;
+    use crate::raster::test_rng::Rng;
     use crate::raster::triangle::{snapped_bounds, Edge};
-
-    /// xorshift64: deterministic cases without a crate.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        /// Uniform in `lo..=hi`.
-        fn int(&mut self, lo: i64, hi: i64) -> i64 {
-            lo + (self.next() % (hi - lo + 1) as u64) as i64
-        }
-        /// Uniform in `[lo, hi)`.
-        fn range(&mut self, lo: f32, hi: f32) -> f32 {
-            lo + (hi - lo) * ((self.next() >> 40) as f32 / (1u64 << 24) as f32)
-        }
-        fn chance(&mut self, percent: i64) -> bool {
-            self.int(0, 99) < percent
-        }
-    }
 
     /// The row solve the rasterizer had before [`Spans`]: one floor division per
     /// edge and row, the run as `lo..=hi` (written out independently of `Spans`).
