@@ -1141,6 +1141,50 @@ mod tests {
         ops
     }
 
+    /// A `w` x `h` framebuffer with `bits` of depth, random colours and depths.
+    fn random_start(rng: &mut Rng, w: i32, h: i32, bits: u32) -> Framebuffer {
+        let mut start = Framebuffer::new(w, h, bits);
+        for p in start.color.iter_mut() {
+            *p = [0, 1, 2, 3].map(|_| (rng.unit() * 256.0) as u8);
+        }
+        let dmax = start.depth_max() as f32;
+        for d in start.depth.iter_mut() {
+            *d = (rng.unit() * dmax) as u32;
+        }
+        start
+    }
+
+    /// Flat shading with random colours (30 %), else smooth.
+    fn random_shading(rng: &mut Rng) -> Shading {
+        if rng.chance(0.3) {
+            Shading::Flat {
+                color: rng.color(),
+                spec: rng.color(),
+            }
+        } else {
+            Shading::Smooth
+        }
+    }
+
+    /// A random clip rectangle of up to `size` pixels a side starting at most
+    /// `margin` pixels before the target `all` (30 %), else `all`.
+    fn random_clip(rng: &mut Rng, all: Rect, margin: f32, size: f32) -> Rect {
+        if rng.chance(0.3) {
+            let (x0, y0) = (
+                rng.range(-margin, all.x1 as f32),
+                rng.range(-margin, all.y1 as f32),
+            );
+            Rect {
+                x0: x0 as i32,
+                y0: y0 as i32,
+                x1: (x0 + rng.range(0.0, size)) as i32,
+                y1: (y0 + rng.range(0.0, size)) as i32,
+            }
+        } else {
+            all
+        }
+    }
+
     #[test]
     fn span_path_matches_the_general_path_on_random_triangles_and_states() {
         let mut rng = Rng(0x2545_f491_4f6c_dd1d);
@@ -1148,35 +1192,11 @@ mod tests {
             let (w, h) = (rng.range(1.0, 90.0) as i32, rng.range(1.0, 70.0) as i32);
             let bits = rng.pick(&[0u32, 16, 24, 32]);
             let ops = random_ops(&mut rng, bits);
-            let mut start = Framebuffer::new(w, h, bits);
-            for p in start.color.iter_mut() {
-                *p = [0, 1, 2, 3].map(|_| (rng.unit() * 256.0) as u8);
-            }
-            let dmax = start.depth_max() as f32;
-            for d in start.depth.iter_mut() {
-                *d = (rng.unit() * dmax) as u32;
-            }
+            let start = random_start(&mut rng, w, h, bits);
             let tris: Vec<_> = (0..24)
                 .map(|_| {
-                    let shading = if rng.chance(0.3) {
-                        Shading::Flat {
-                            color: rng.color(),
-                            spec: rng.color(),
-                        }
-                    } else {
-                        Shading::Smooth
-                    };
-                    let clip = if rng.chance(0.3) {
-                        let (x0, y0) = (rng.range(-4.0, w as f32), rng.range(-4.0, h as f32));
-                        Rect {
-                            x0: x0 as i32,
-                            y0: y0 as i32,
-                            x1: (x0 + rng.range(0.0, 40.0)) as i32,
-                            y1: (y0 + rng.range(0.0, 40.0)) as i32,
-                        }
-                    } else {
-                        start.bounds()
-                    };
+                    let shading = random_shading(&mut rng);
+                    let clip = random_clip(&mut rng, start.bounds(), 4.0, 40.0);
                     (random_triangle(&mut rng, w as f32, h as f32), shading, clip)
                 })
                 .collect();
@@ -1291,35 +1311,11 @@ mod tests {
             let (w, h) = (rng.range(1.0, 40.0) as i32, rng.range(1.0, 30.0) as i32);
             let bits = rng.pick(&[0u32, 16, 24, 32]);
             let ops = random_ops(&mut rng, bits);
-            let mut start = Framebuffer::new(w, h, bits);
-            for p in start.color.iter_mut() {
-                *p = [0, 1, 2, 3].map(|_| (rng.unit() * 256.0) as u8);
-            }
-            let dmax = start.depth_max() as f32;
-            for d in start.depth.iter_mut() {
-                *d = (rng.unit() * dmax) as u32;
-            }
+            let start = random_start(&mut rng, w, h, bits);
             let tris: Vec<_> = (0..40)
                 .map(|_| {
-                    let shading = if rng.chance(0.3) {
-                        Shading::Flat {
-                            color: rng.color(),
-                            spec: rng.color(),
-                        }
-                    } else {
-                        Shading::Smooth
-                    };
-                    let clip = if rng.chance(0.3) {
-                        let (x0, y0) = (rng.range(-2.0, w as f32), rng.range(-2.0, h as f32));
-                        Rect {
-                            x0: x0 as i32,
-                            y0: y0 as i32,
-                            x1: (x0 + rng.range(0.0, 6.0)) as i32,
-                            y1: (y0 + rng.range(0.0, 6.0)) as i32,
-                        }
-                    } else {
-                        start.bounds()
-                    };
+                    let shading = random_shading(&mut rng);
+                    let clip = random_clip(&mut rng, start.bounds(), 2.0, 6.0);
                     let t = random_small_triangle(&mut rng, w as f32, h as f32);
                     if let Some((xs, ys)) = snap_vertices_portable(&[&t[0], &t[1], &t[2]]) {
                         small += small::fits(&snapped_bounds(&xs, &ys)) as u32;
