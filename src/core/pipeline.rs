@@ -637,18 +637,14 @@ fn rasterize<const N: usize>(
     // A queued vertex straight from the pipeline arrays (the same values as
     // `Win::for_face` of the mapped clip vertex).
     let win_vertex = |i: usize, back: bool| {
-        let (p, inv_w) = pos[i];
-        let c = if back { pipe.back[i] } else { pipe.front[i] };
-        WinVertex {
-            x: p.x,
-            y: p.y,
-            z: p.z,
-            inv_w,
-            color: c.primary,
-            spec: c.secondary,
-            fog: if fog_on { pipe.eye[i].z.abs() } else { 0.0 },
-            tex: pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
-        }
+        let c = if back { &pipe.back[i] } else { &pipe.front[i] };
+        let fog = if fog_on { pipe.eye[i].z.abs() } else { 0.0 };
+        queued_vertex(
+            pos[i],
+            c,
+            fog,
+            pipe.texcoords.get(i).copied().unwrap_or(Vec4::ZERO),
+        )
     };
     let indices = batch.indices.as_deref();
     let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
@@ -675,18 +671,8 @@ fn rasterize<const N: usize>(
                 let (pos, front) = (&pos[..n], &pipe.front[..n]);
                 let back = if two_side { &pipe.back[..n] } else { front };
                 bin.mesh(n, facing, |i, b| {
-                    let (p, inv_w) = pos[i];
-                    let c = if b { back[i] } else { front[i] };
-                    WinVertex {
-                        x: p.x,
-                        y: p.y,
-                        z: p.z,
-                        inv_w,
-                        color: c.primary,
-                        spec: c.secondary,
-                        fog: 0.0,
-                        tex: Vec4::ZERO,
-                    }
+                    let c = if b { &back[i] } else { &front[i] };
+                    queued_vertex(pos[i], c, 0.0, Vec4::ZERO)
                 })
             } else {
                 bin.mesh(n, facing, win_vertex)
@@ -930,6 +916,23 @@ fn rasterize<const N: usize>(
         bin.flush(frame.get());
     }
     ctx.batch.stipple_end = line_stipple.counter;
+}
+
+/// The window vertex queued for a face (section 2.11: window position and
+/// 1/w; section 2.14: that face's lit colours), with its fog distance and
+/// texture coordinates.
+#[inline(always)]
+fn queued_vertex((p, inv_w): (Vec3, f32), c: &LitColor, fog: f32, tex: Vec4) -> WinVertex {
+    WinVertex {
+        x: p.x,
+        y: p.y,
+        z: p.z,
+        inv_w,
+        color: c.primary,
+        spec: c.secondary,
+        fog,
+        tex,
+    }
 }
 
 /// Records the triangles of `count` vertices of `prim` (through `indices`, for
