@@ -19,9 +19,11 @@
 //! reused (kept per thread, or by [`super::frame::FrameSlot`]), so recording
 //! allocates nothing per triangle once the storage has grown.
 
+use super::deferred;
 use super::fragment::FragmentOps;
-use super::framebuffer::{Framebuffer, PixelTarget};
+use super::framebuffer::{Band, Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
+use super::span::Plain;
 use super::triangle::{draw_inline, draw_lit_triangle};
 use super::{area3, pool, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
@@ -32,13 +34,18 @@ use std::cell::RefCell;
 use std::sync::Arc;
 
 /// Rows per screen band.
-pub const BAND_ROWS: i32 = 16;
+pub const BAND_ROWS: i32 = 32;
 /// Bins whose triangles' bounds (clipped) add up to fewer pixels are drawn on
 /// the calling thread.
 pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
 /// Bins whose triangles' bounds average fewer pixels are drawn on the calling
 /// thread too.
 pub const PARALLEL_MIN_MEAN_PIXELS: f32 = 64.0;
+/// Bins whose triangles' bounds add up to this many times the clip rectangle
+/// are drawn deferred ([`TriangleBin::defers`]). A triangle covers about half
+/// its bounds, and a closed mesh culls about half its triangles: 8 is about
+/// two layers of fragments over every pixel.
+pub const DEFER_MIN_LAYERS: f32 = 8.0;
 /// How many triangles [`TriangleBin::mean_area`] looks at.
 pub const MEAN_SAMPLE: usize = 512;
 
@@ -483,53 +490,87 @@ impl<'a> TriangleBin<'a> {
         fb: &mut Framebuffer,
         pool: Option<&Arc<rayon::ThreadPool>>,
     ) -> bool {
-        let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
-        let parallel = pool.is_some() && self.wants_bands(fb) && {
-            self.measure(fb);
-            true
-        };
-        match pool.filter(|_| parallel) {
-            None => {
-                for t in &self.store.tris {
-                    self.draw(fb, t);
-                }
+        // Bands for the pool, and for deferred drawing (whose per-pixel ids
+        // then stay in cache) on one thread too.
+        let defer = self.wants_bands(fb) && self.defers(fb);
+        let parallel = pool.is_some() && self.wants_bands(fb);
+        if !(parallel || defer) {
+            for t in &self.store.tris {
+                self.draw(fb, t);
             }
-            Some(pool) => {
-                let mut lists = std::mem::take(&mut self.store.bands);
-                lists.resize_with(lists.len().max(nbands), Vec::new);
-                for l in &mut lists {
-                    l.clear();
-                }
-                for (i, r) in self.store.bounds.iter().enumerate() {
-                    if r.is_empty() {
-                        continue;
-                    }
-                    let (b0, b1) = (
-                        (r.y0 / BAND_ROWS) as usize,
-                        ((r.y1 - 1) / BAND_ROWS) as usize,
-                    );
-                    for l in &mut lists[b0..=b1] {
-                        l.push(i as u32);
-                    }
-                }
-                let mut bands = fb.bands(BAND_ROWS);
-                let this = &*self;
-                pool.install(|| {
-                    bands
-                        .par_iter_mut()
-                        .zip(lists.par_iter())
-                        .with_max_len(1)
-                        .for_each(|(band, list)| {
-                            for &i in list {
-                                this.draw(band, &this.store.tris[i as usize]);
-                            }
-                        })
-                });
-                self.store.bands = lists;
+            self.store.clear();
+            return false;
+        }
+        self.measure(fb);
+        let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
+        let mut lists = std::mem::take(&mut self.store.bands);
+        lists.resize_with(lists.len().max(nbands), Vec::new);
+        for l in &mut lists {
+            l.clear();
+        }
+        for (i, r) in self.store.bounds.iter().enumerate() {
+            if r.is_empty() {
+                continue;
+            }
+            let (b0, b1) = (
+                (r.y0 / BAND_ROWS) as usize,
+                ((r.y1 - 1) / BAND_ROWS) as usize,
+            );
+            for l in &mut lists[b0..=b1] {
+                l.push(i as u32);
             }
         }
+        let mut bands = fb.bands(BAND_ROWS);
+        let this = &*self;
+        let draw_band = |band: &mut Band, list: &Vec<u32>| {
+            if defer {
+                deferred::with(band, |d| {
+                    for &i in list {
+                        this.draw(d, &this.store.tris[i as usize]);
+                    }
+                })
+            } else {
+                for &i in list {
+                    this.draw(band, &this.store.tris[i as usize]);
+                }
+            }
+        };
+        match pool.filter(|_| parallel) {
+            Some(pool) => pool.install(|| {
+                bands
+                    .par_iter_mut()
+                    .zip(lists.par_iter())
+                    .with_max_len(1)
+                    .for_each(|(band, list)| draw_band(band, list))
+            }),
+            None => {
+                for (band, list) in bands.iter_mut().zip(lists.iter()) {
+                    draw_band(band, list);
+                }
+            }
+        }
+        drop(bands);
+        self.store.bands = lists;
         self.store.clear();
         parallel
+    }
+
+    /// Whether the bin's plain triangles are drawn deferred ([`super::deferred`]):
+    /// when every triangle can be (no texture, no per-fragment lighting, a
+    /// fragment state [`Plain`] takes) and their bounds add up to at least
+    /// [`DEFER_MIN_LAYERS`] times the clip rectangle. Decides the speed only,
+    /// never the bytes.
+    fn defers(&self, fb: &Framebuffer) -> bool {
+        let clip = self.clip.intersect(&fb.bounds());
+        if clip.is_empty()
+            || self.tex.is_some()
+            || !self.store.lits.is_empty()
+            || !Plain::allows(&self.ops, fb.has_depth())
+        {
+            return false;
+        }
+        let area = (clip.x1 - clip.x0) as f32 * (clip.y1 - clip.y0) as f32;
+        self.mean_area(clip) * self.store.tris.len() as f32 >= DEFER_MIN_LAYERS * area
     }
 
     /// About how many pixels the bounds of a triangle cover on average within

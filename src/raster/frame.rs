@@ -176,7 +176,9 @@ impl FrameSlot {
     /// The framebuffer with everything queued drawn into it.
     pub fn get(&mut self) -> &mut Framebuffer {
         if let Some(bin) = self.queued.take() {
-            self.draw_here(bin);
+            self.large = None;
+            self.submitted = self.submitted.saturating_add(bin.len() as u64);
+            self.draw_here(bin, self.warm());
         }
         self.wait();
         self.fb
@@ -221,26 +223,29 @@ impl FrameSlot {
         }
     }
 
-    /// Whether `bin` is to be handed to the worker now: when it holds
-    /// [`SUBMIT_TRIANGLES`] and the worker is idle; while the worker is busy,
-    /// at [`MAX_QUEUED_SMALL_TRIANGLES`] of small triangles or
-    /// [`MAX_QUEUED_TRIANGLES`] of large ones.
+    /// Whether `bin` is to be handed to the worker now. A bin of large
+    /// triangles grows to [`MAX_QUEUED_TRIANGLES`]: each band then takes more
+    /// layers of them while it is in cache, and a bin of many layers is drawn
+    /// deferred ([`TriangleBin::defers`]). Other bins go when they hold
+    /// [`SUBMIT_TRIANGLES`] and the worker is idle, or at
+    /// [`MAX_QUEUED_SMALL_TRIANGLES`] whatever it is doing.
     fn full(&mut self, bin: &TriangleBin<'static>) -> bool {
         let n = bin.len();
         if n < SUBMIT_TRIANGLES {
             return false;
         }
-        if n >= MAX_QUEUED_TRIANGLES || self.idle() {
+        if n >= MAX_QUEUED_TRIANGLES {
             return true;
         }
-        if n < MAX_QUEUED_SMALL_TRIANGLES {
-            return false;
-        }
-        // Measured once per bin, when it first reaches the small limit.
+        // Measured once per bin, when it first reaches the submit size.
         let bounds = self.bounds();
-        !*self
+        if *self
             .large
             .get_or_insert_with(|| bin.mean_area(bounds) >= LARGE_TRIANGLE_PIXELS)
+        {
+            return false;
+        }
+        n >= MAX_QUEUED_SMALL_TRIANGLES || self.idle()
     }
 
     /// Clears (after everything queued before) on a worker while the caller goes
@@ -282,7 +287,7 @@ impl FrameSlot {
                 bin.flush_in(fb, Some(pool));
                 Some(bin)
             }),
-            None => self.draw_here(bin),
+            None => self.draw_here(bin, self.warm()),
         }
     }
 
@@ -313,11 +318,10 @@ impl FrameSlot {
         self.busy = Some(rx);
     }
 
-    /// Draws `bin` on the calling thread (with the pool for large bins once the
-    /// slot is warm).
-    fn draw_here(&mut self, mut bin: TriangleBin<'static>) {
+    /// Draws `bin` on the calling thread (with the pool for large bins when
+    /// `warm`, the slot having had enough triangles with this one).
+    fn draw_here(&mut self, mut bin: TriangleBin<'static>, warm: bool) {
         self.wait();
-        let warm = self.warm();
         let fb = self
             .fb
             .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits));
@@ -545,11 +549,13 @@ mod tests {
 
     /// A slot draws on the calling thread until it has had
     /// [`ASYNC_AFTER_TRIANGLES`] triangles, then hands bins to the queue thread;
-    /// the bytes are those of drawing at once either way.
+    /// the bytes are those of drawing at once either way. (These triangles count
+    /// as large: their bins grow to [`MAX_QUEUED_TRIANGLES`], and the second is
+    /// the first handed on.)
     #[test]
     fn small_frames_stay_on_the_calling_thread() {
         let (w, h) = (128, 128);
-        let (tris, ops, clip) = scene(w, h, 80_000);
+        let (tris, ops, clip) = scene(w, h, 2 * MAX_QUEUED_TRIANGLES + 4000);
         let mut want = Framebuffer::new(w, h, 16);
         want.clear_depth(want.bounds(), 1.0);
         for t in &tris {

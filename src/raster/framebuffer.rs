@@ -4,6 +4,8 @@
 //! The client's buffer (OSMesa) is separate: [`Framebuffer::read_rgba`] copies
 //! out on `glFlush`/`glFinish`, as Mesa's OSMesa does.
 
+use super::span::Plain;
+use super::triangle::Covered;
 use super::Rect;
 
 #[derive(Clone, Debug)]
@@ -212,6 +214,22 @@ pub trait PixelTarget {
     /// The colours and depths (empty without a depth buffer) of pixels
     /// `x0..x1` of row `y`, which must lie in [`PixelTarget::bounds`].
     fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]);
+
+    /// Runs plain triangle `p`'s fragments at the pixels `covered` of `r`
+    /// ([`Covered::fill`]): at once, unless the target defers them
+    /// ([`super::deferred`]).
+    #[inline(always)]
+    fn fill_plain(&mut self, p: &Plain, covered: Covered, r: Rect, simd: bool)
+    where
+        Self: Sized,
+    {
+        covered.fill(p, self, r, simd)
+    }
+
+    /// Draws whatever plain fragments the target has deferred; called before
+    /// any other fragment is written.
+    #[inline(always)]
+    fn settle(&mut self) {}
 }
 
 /// The pixels `[i0, i1)` of `color` and `depth` (when it is not empty).

@@ -15,6 +15,7 @@
 //! Lines and points are drawn on the calling thread.
 
 pub mod bin;
+mod deferred;
 pub mod fragment;
 pub mod frame;
 pub mod framebuffer;

@@ -302,12 +302,7 @@ impl Plain {
         depth_bits: u32,
         planes: impl FnOnce() -> Option<(Plane<f32>, Plane<Vec4>, Option<Plane<Vec4>>)>,
     ) -> Option<Plain> {
-        if !ops.early_depth()
-            || ops.stipple.is_some()
-            || ops.fog.is_some()
-            || ops.blend.is_some()
-            || (ops.depth_func.is_some() && !has_depth)
-        {
+        if !Self::allows(ops, has_depth) {
             return None;
         }
         let color = match shading {
@@ -332,6 +327,35 @@ impl Plain {
             mask,
             color,
         })
+    }
+
+    /// Whether `ops` leaves a triangle to [`Plain`] (drawn into a target with
+    /// a depth buffer or not), when its shading does too.
+    #[inline(always)]
+    pub fn allows(ops: &FragmentOps, has_depth: bool) -> bool {
+        ops.early_depth()
+            && ops.stipple.is_none()
+            && ops.fog.is_none()
+            && ops.blend.is_none()
+            && (ops.depth_func.is_none() || has_depth)
+    }
+
+    /// The colour (through the colour mask, without the depth test) of pixels
+    /// `lo..lo + colors.len()` of the row `pyd` rows from the top: what
+    /// [`Plain::write_color`] writes there; `simd` as for [`Plain::fill`].
+    pub fn color_run(&self, pyd: i32, lo: i32, colors: &mut [[u8; 4]], simd: bool) {
+        #[cfg(target_arch = "x86_64")]
+        if simd && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked on this line), the only
+            // requirement of a `#[target_feature(enable = "avx2")]` function.
+            unsafe { avx2::color_run(self, pyd, lo, colors) };
+            return;
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = simd;
+        for (i, c) in colors.iter_mut().enumerate() {
+            self.write_color(pyd, lo + i as i32, c);
+        }
     }
 
     /// Runs the fragments of the covered runs of rows `r.y0..r.y1` into `fb`;

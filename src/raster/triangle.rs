@@ -124,7 +124,7 @@ fn snap_vertices_sse2(v: &[&WinVertex; 3]) -> Option<([i64; 3], [i64; 3])> {
 /// `a0 + dadx * x + dady * y`. Using the same arithmetic as the reference keeps
 /// rounding identical where it decides ties (depth fighting, nearest texels).
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Plane<T> {
+pub struct Plane<T> {
     pub(crate) a0: T,
     pub(crate) dx: T,
     pub(crate) dy: T,
@@ -184,7 +184,7 @@ impl Deltas {
 
 /// One edge function `E(p) = a * px + b * py + c`, biased so that covered means `>= 0`.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Edge {
+pub struct Edge {
     pub(crate) a: i64,
     pub(crate) b: i64,
     pub(crate) c: i64,
@@ -567,13 +567,13 @@ fn draw_covered<T: PixelTarget>(
         };
         let bits = fb.depth_bits();
         if let Some(p) = Plain::of(ops, shading, zplane, bits > 0, bits, smooth_planes) {
-            match covered {
-                Covered::Small(mask) => small::fill(&p, fb, r, mask),
-                Covered::Spans(mut spans) => p.fill(fb, &mut spans, r, path != Path::Portable),
-            }
+            fb.fill_plain(&p, covered, r, path != Path::Portable);
             return;
         }
     }
+    // The general path writes now: a target that defers plain triangles
+    // (`super::deferred`) first draws what it holds, to keep primitive order.
+    fb.settle();
     let spans = match covered {
         Covered::Spans(spans) => spans,
         Covered::Small(_) => Spans::new(&edges_of(xs, ys), r),
@@ -645,11 +645,23 @@ fn draw_covered<T: PixelTarget>(
 /// The pixel centres a triangle covers, as [`draw`] finds them.
 // On the stack for one triangle: boxing the larger variant would allocate.
 #[allow(clippy::large_enum_variant)]
-enum Covered {
+pub enum Covered {
     /// A [`small`] triangle's, in its box.
     Small(u32),
     /// A larger one's runs, from the first row with a covered centre on.
     Spans(Spans),
+}
+
+impl Covered {
+    /// Runs the fragments of plain triangle `p` at these pixels of `r` into
+    /// `fb`; `simd`: whether the AVX2 loop may run (same bytes without).
+    #[inline(always)]
+    pub(crate) fn fill<T: PixelTarget>(self, p: &Plain, fb: &mut T, r: Rect, simd: bool) {
+        match self {
+            Covered::Small(mask) => small::fill(p, fb, r, mask),
+            Covered::Spans(mut spans) => p.fill(fb, &mut spans, r, simd),
+        }
+    }
 }
 
 /// The pixels whose centres the snapped vertices `xs`, `ys` can cover.
@@ -1237,6 +1249,58 @@ mod tests {
             }
             assert!(banded.color == general.color, "case {case} banded: colours");
             assert!(banded.depth == general.depth, "case {case} banded: depths");
+            // Deferred (`super::deferred`): the whole framebuffer, then bands;
+            // the ill-conditioned triangles take the general path in between.
+            fn draw_into<T: PixelTarget>(
+                fb: &mut T,
+                tris: &[([WinVertex; 3], Shading, Rect)],
+                ops: &FragmentOps,
+                path: Path,
+            ) {
+                for (t, shading, clip) in tris {
+                    let v = [&t[0], &t[1], &t[2]];
+                    draw(fb, ops, *clip, v, *shading, None, None, path);
+                }
+            }
+            for path in [Path::Fastest, Path::Portable] {
+                let mut fb = start.clone();
+                super::super::deferred::with(&mut fb, |d| draw_into(d, &tris, &ops, path));
+                assert!(
+                    fb.color == general.color,
+                    "case {case} deferred {path:?}: colours"
+                );
+                assert!(
+                    fb.depth == general.depth,
+                    "case {case} deferred {path:?}: depths"
+                );
+            }
+            let mut banded = start.clone();
+            for mut band in banded.bands(8) {
+                let (y0, y1) = band.rows();
+                let clipped: Vec<_> = tris
+                    .iter()
+                    .map(|&(t, shading, clip)| {
+                        let band_rect = Rect {
+                            x0: 0,
+                            y0,
+                            x1: w,
+                            y1,
+                        };
+                        (t, shading, clip.intersect(&band_rect))
+                    })
+                    .collect();
+                super::super::deferred::with(&mut band, |d| {
+                    draw_into(d, &clipped, &ops, Path::Fastest)
+                });
+            }
+            assert!(
+                banded.color == general.color,
+                "case {case} deferred bands: colours"
+            );
+            assert!(
+                banded.depth == general.depth,
+                "case {case} deferred bands: depths"
+            );
         }
     }
 

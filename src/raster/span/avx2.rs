@@ -231,7 +231,6 @@ fn wide<T: PixelTarget, const D: u8, const C: u8, const F: u8>(
     r: Rect,
 ) {
     let height = fb.height();
-    let iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     let k = Kernel::new(p);
     let planes = k.planes::<D, C>();
     for py in r.y0..r.y1 {
@@ -240,34 +239,78 @@ fn wide<T: PixelTarget, const D: u8, const C: u8, const F: u8>(
             continue;
         }
         let (colors, depths) = fb.span_mut(py, lo, hi);
-        let n = colors.len();
         // The depth pointer is only dereferenced with a depth buffer.
-        assert!(D == NO_DEPTH || depths.len() == n);
+        assert!(D == NO_DEPTH || depths.len() == colors.len());
         let row = k.row::<D, C>(height - 1 - py);
-        let cp = colors.as_mut_ptr() as *mut i32;
-        let dp = depths.as_mut_ptr() as *mut i32;
-        let mut px = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(lo), iota));
-        let full = n & !7;
-        let mut i = 0;
-        while i < full {
-            let at = |j: usize| planes[j].at(px, row[j]);
-            // SAFETY: pixels i..i + 8 lie in `colors` (and `depths` when D has depth).
-            unsafe {
-                k.group::<D, C, F, false>(at, iota, cp.add(i), dp.wrapping_add(i));
-            }
-            // Exact: |x| < 2^24.
-            px = _mm256_add_ps(px, _mm256_set1_ps(8.0));
-            i += 8;
+        // SAFETY: `depths` has a pixel for each of `colors` when D has depth.
+        unsafe { run::<D, C, F>(&k, &planes, &row, lo, colors, depths.as_mut_ptr()) };
+    }
+}
+
+/// The pixels `colors` of a row from `lo` on, `row` the row terms of the planes:
+/// groups of eight, then a masked group for the rest.
+///
+/// # Safety
+/// When `D` has depth, `depths` must point at a depth value for each pixel of
+/// `colors` (valid for reads and writes); otherwise it is not used.
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn run<const D: u8, const C: u8, const F: u8>(
+    k: &Kernel,
+    planes: &[Wide; PLANES],
+    row: &[__m256; PLANES],
+    lo: i32,
+    colors: &mut [[u8; 4]],
+    depths: *mut u32,
+) {
+    let iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let n = colors.len();
+    let cp = colors.as_mut_ptr() as *mut i32;
+    let dp = depths as *mut i32;
+    let mut px = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(lo), iota));
+    let full = n & !7;
+    let mut i = 0;
+    while i < full {
+        let at = |j: usize| planes[j].at(px, row[j]);
+        // SAFETY: pixels i..i + 8 lie in `colors` (and `depths` when D has depth).
+        unsafe {
+            k.group::<D, C, F, false>(at, iota, cp.add(i), dp.wrapping_add(i));
         }
-        if i < n {
-            let lanes = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), iota);
-            let at = |j: usize| planes[j].at(px, row[j]);
-            // SAFETY: the masked loads and stores touch only the lanes below
-            // n - i, pixels inside `colors` (and `depths`).
-            unsafe {
-                k.group::<D, C, F, true>(at, lanes, cp.add(i), dp.wrapping_add(i));
-            }
+        // Exact: |x| < 2^24.
+        px = _mm256_add_ps(px, _mm256_set1_ps(8.0));
+        i += 8;
+    }
+    if i < n {
+        let lanes = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), iota);
+        let at = |j: usize| planes[j].at(px, row[j]);
+        // SAFETY: the masked loads and stores touch only the lanes below
+        // n - i, pixels inside `colors` (and `depths`).
+        unsafe {
+            k.group::<D, C, F, true>(at, lanes, cp.add(i), dp.wrapping_add(i));
         }
+    }
+}
+
+/// The colour of `p` (with its colour mask, without its depth test) at the
+/// pixels `colors` of the row `pyd` rows from the top, from `lo` on: what
+/// [`fill`] writes there where every fragment passes.
+#[target_feature(enable = "avx2")]
+pub(super) fn color_run(p: &Plain, pyd: i32, lo: i32, colors: &mut [[u8; 4]]) {
+    let k = Kernel::new(p);
+    macro_rules! go {
+        ($c:expr) => {{
+            let planes = k.planes::<NO_DEPTH, { $c }>();
+            let row = k.row::<NO_DEPTH, { $c }>(pyd);
+            // SAFETY: without depth the depth pointer is not used.
+            unsafe {
+                run::<NO_DEPTH, { $c }, ANY>(&k, &planes, &row, lo, colors, std::ptr::null_mut())
+            }
+        }};
+    }
+    match p.color {
+        PlainColor::Flat(_) => go!(FLAT),
+        PlainColor::Smooth { spec: None, .. } => go!(SMOOTH),
+        PlainColor::Smooth { spec: Some(_), .. } => go!(SMOOTH_SUM),
     }
 }
 
