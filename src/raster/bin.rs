@@ -159,7 +159,25 @@ struct Storage {
     bands: Vec<Vec<u32>>,
 }
 
+/// Vertices and triangles a new storage makes room for at once: a bin is
+/// handed on at [`super::frame::SUBMIT_TRIANGLES`] triangles, mostly of shared
+/// vertices, so a frame's bins fit. Growing from empty instead copies the
+/// records at every doubling and leaves the smaller buffers' pages behind,
+/// which costs a short process (one small frame) more than its triangles;
+/// room that is never written takes no memory.
+const FIRST_ROOM: usize = 8 * 1024;
+
 impl Storage {
+    /// Makes [`FIRST_ROOM`] for vertices and triangles in a storage that has none.
+    fn make_first_room(&mut self) {
+        if self.verts.capacity() == 0 {
+            self.verts.reserve_exact(FIRST_ROOM);
+        }
+        if self.tris.capacity() == 0 {
+            self.tris.reserve_exact(FIRST_ROOM);
+        }
+    }
+
     fn clear(&mut self) {
         self.verts.clear();
         self.tris.clear();
@@ -195,6 +213,7 @@ impl<'a> TriangleBin<'a> {
     pub fn new(ops: FragmentOps, clip: Rect, tex: Option<&'a TexStage<'a>>) -> Self {
         let mut store = STORAGE.with(|s| std::mem::take(&mut *s.borrow_mut()));
         store.clear();
+        store.make_first_room();
         TriangleBin {
             ops,
             clip,
@@ -703,6 +722,22 @@ mod tests {
             assert!(!bin.flush(&mut fb));
         }
         pool::set_thread_count(None);
+    }
+
+    /// A bin starts with room for a frame's records, so that recording its first
+    /// triangles copies nothing; once the storage has grown it keeps its size.
+    #[test]
+    fn a_bin_starts_with_room_for_a_frame_of_records() {
+        let ops = FragmentOps::simple(None);
+        let fb = Framebuffer::new(64, 64, 0);
+        let bin = TriangleBin::new(ops, fb.bounds(), None);
+        assert!(bin.store.verts.capacity() >= FIRST_ROOM);
+        assert!(bin.store.tris.capacity() >= FIRST_ROOM);
+        let mut grown = Storage::default();
+        grown.verts.reserve_exact(3 * FIRST_ROOM);
+        grown.make_first_room();
+        assert!(grown.verts.capacity() >= 3 * FIRST_ROOM);
+        assert!(grown.tris.capacity() >= FIRST_ROOM);
     }
 
     #[test]

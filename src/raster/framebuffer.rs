@@ -32,6 +32,20 @@ pub fn fill_masked(pixels: &mut [[u8; 4]], value: [u8; 4], mask: [bool; 4]) {
     }
 }
 
+/// Makes `v` `n` zeros. Past its capacity that is a new zeroed allocation
+/// (fresh pages from the system are zero already: nothing is written, and
+/// nothing touched before the first clear) instead of writing every zero.
+fn zero_fill<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
+    v.clear();
+    if v.capacity() < n {
+        *v = Vec::new();
+        // `vec!` of zeros allocates zeroed memory (`calloc`).
+        *v = vec![T::default(); n];
+    } else {
+        v.resize(n, T::default());
+    }
+}
+
 impl Framebuffer {
     pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
         let n = (width.max(0) as usize) * (height.max(0) as usize);
@@ -56,11 +70,9 @@ impl Framebuffer {
         let n = (width.max(0) as usize) * (height.max(0) as usize);
         self.width = width;
         self.height = height;
-        self.color.clear();
-        self.color.resize(n, [0, 0, 0, 0]);
+        zero_fill(&mut self.color, n);
         if self.depth_bits > 0 {
-            self.depth.clear();
-            self.depth.resize(n, 0);
+            zero_fill(&mut self.depth, n);
         }
     }
 
@@ -358,5 +370,47 @@ fn depth_resolution(bits: u32) -> f32 {
     match bits {
         0 => 0.0,
         b => (0.5f64).powi(b as i32) as f32,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every colour and depth value of `fb` is zero, and there are width x height of each.
+    fn assert_zeros(fb: &Framebuffer, w: i32, h: i32) {
+        let n = (w * h) as usize;
+        assert_eq!((fb.width, fb.height, fb.color.len()), (w, h, n));
+        assert!(fb.color.iter().all(|&p| p == [0; 4]), "{w}x{h} colour");
+        if fb.has_depth() {
+            assert_eq!(fb.depth.len(), n);
+            assert!(fb.depth.iter().all(|&d| d == 0), "{w}x{h} depth");
+        } else {
+            assert!(fb.depth.is_empty());
+        }
+    }
+
+    /// Resizing gives zeros (as a new framebuffer), whether it grows past the
+    /// allocations (a fresh zeroed one) or fits in them (written).
+    #[test]
+    fn resize_leaves_zeros_growing_and_shrinking() {
+        for bits in [0, 16, 24] {
+            let mut fb = Framebuffer::new(3, 2, bits);
+            for (w, h) in [
+                (64, 48),
+                (5, 7),
+                (64, 48),
+                (1, 1),
+                (0, 9),
+                (200, 100),
+                (200, 99),
+            ] {
+                let all = fb.bounds();
+                fb.clear_color(all, [9, 8, 7, 6], [true; 4]);
+                fb.clear_depth(all, 0.5);
+                fb.resize(w, h);
+                assert_zeros(&fb, w, h);
+            }
+        }
     }
 }

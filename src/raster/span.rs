@@ -320,12 +320,8 @@ impl Plain {
                 PlainColor::Smooth { q, color, spec }
             }
         };
-        let mut mask = 0u32;
-        for (k, &on) in ops.color_mask.iter().enumerate() {
-            if on {
-                mask |= 0xff << (8 * k);
-            }
-        }
+        // A byte of 1 per channel let through, times 0xff (no byte carries).
+        let mask = u32::from_le_bytes(ops.color_mask.map(u8::from)) * 0xff;
         Some(Plain {
             depth: ops.depth_func.map(|f| (f, ops.depth_write, depth_bits)),
             z,

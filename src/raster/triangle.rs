@@ -152,6 +152,18 @@ where
     }
 }
 
+impl Plane<Vec4> {
+    /// The plane of lane `k`.
+    #[inline(always)]
+    fn lane(&self, k: usize) -> Plane<f32> {
+        Plane {
+            a0: self.a0[k],
+            dx: self.dx[k],
+            dy: self.dy[k],
+        }
+    }
+}
+
 /// Triangle geometry for plane setup, in the y-down frame.
 struct Deltas {
     x0: f32,
@@ -538,13 +550,16 @@ fn draw_covered<T: PixelTarget>(
     ys: &[i64; 3],
 ) {
     let d = Deltas::new(v, fb.height() as f32);
-    let mut zplane = Plane::new([v[0].z, v[1].z, v[2].z], &d);
+    let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    // Depth and 1/w set up together, one lane each: the operations of two
+    // scalar set-ups, so their values.
+    let zq = Plane::new([0, 1, 2].map(|i| Vec4::new(v[i].z, q[i], 0.0, 0.0)), &d);
+    let (mut zplane, qplane) = (zq.lane(0), zq.lane(1));
     if let Some((factor, units)) = ops.offset {
         // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
         let m = zplane.dx.abs().max(zplane.dy.abs());
         zplane.a0 += m * factor + units * fb.depth_resolution();
     }
-    let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let (qmin, qmax) = (q[0].min(q[1]).min(q[2]), q[0].max(q[1]).max(q[2]));
     // A NaN, zero or negative 1/w fails this too and takes the weights.
     let well_conditioned = qmin > 0.0 && qmax <= qmin * MAX_PLANE_RATIO;
@@ -558,7 +573,7 @@ fn draw_covered<T: PixelTarget>(
         let smooth_planes = || {
             well_conditioned.then(|| {
                 (
-                    Plane::new(q, &d),
+                    qplane,
                     planes_of([v[0].color, v[1].color, v[2].color]),
                     ops.color_sum
                         .then(|| planes_of([v[0].spec, v[1].spec, v[2].spec])),
@@ -607,7 +622,7 @@ fn draw_covered<T: PixelTarget>(
             )
         });
         let planes = Planes {
-            q: Plane::new(q, &d),
+            q: qplane,
             needs_q: color.is_some() || fogp.is_some(),
             color,
             spec,
@@ -835,6 +850,35 @@ mod tests {
             }
         }
         counts
+    }
+
+    /// Depth and 1/w are set up as the lanes of one [`Plane<Vec4>`]: each lane
+    /// must hold exactly the bits of the scalar set-up of that attribute.
+    #[test]
+    fn vector_plane_lanes_are_the_scalar_planes() {
+        let mut rng = crate::raster::test_rng::Rng(0x9e37_79b9_7f4a_7c15);
+        for case in 0..2000 {
+            let scale = [1.0, 300.0, 1e5][case % 3];
+            let mut v = [0, 1, 2].map(|_| wv(rng.range(-scale, scale), rng.range(-scale, scale)));
+            for w in &mut v {
+                w.z = rng.range(-0.5, 1.5);
+                w.inv_w = rng.range(1e-4, 4.0);
+            }
+            if case % 7 == 0 {
+                v[2] = v[1]; // degenerate: the inverse determinant is 0
+            }
+            let v = [&v[0], &v[1], &v[2]];
+            let d = Deltas::new(v, 480.0);
+            let zq = Plane::new(
+                [0, 1, 2].map(|i| Vec4::new(v[i].z, v[i].inv_w, 0.0, 0.0)),
+                &d,
+            );
+            let bits = |p: Plane<f32>| [p.a0, p.dx, p.dy].map(f32::to_bits);
+            let z = Plane::new([v[0].z, v[1].z, v[2].z], &d);
+            let q = Plane::new([v[0].inv_w, v[1].inv_w, v[2].inv_w], &d);
+            assert_eq!(bits(zq.lane(0)), bits(z), "case {case}: depth");
+            assert_eq!(bits(zq.lane(1)), bits(q), "case {case}: 1/w");
+        }
     }
 
     #[test]
