@@ -42,12 +42,21 @@ pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
 /// thread too.
 pub const PARALLEL_MIN_MEAN_PIXELS: f32 = 64.0;
 /// Bins whose triangles' bounds add up to this many times the clip rectangle
-/// are drawn deferred ([`TriangleBin::defers`]). A triangle covers about half
+/// are drawn deferred ([`TriangleBin::plan`]). A triangle covers about half
 /// its bounds, and a closed mesh culls about half its triangles: 8 is about
 /// two layers of fragments over every pixel.
 pub const DEFER_MIN_LAYERS: f32 = 8.0;
 /// How many triangles [`TriangleBin::mean_area`] looks at.
-pub const MEAN_SAMPLE: usize = 512;
+pub const MEAN_SAMPLE: usize = 64;
+
+/// How a bin is drawn ([`TriangleBin::plan`]).
+#[derive(Clone, Copy, Debug, Default)]
+struct Plan {
+    /// In bands of [`BAND_ROWS`] rows.
+    bands: bool,
+    /// Deferred ([`super::deferred`]), in bands.
+    defer: bool,
+}
 
 /// The index of a recorded vertex ([`TriangleBin::vertex`]).
 pub type VertexId = u32;
@@ -484,22 +493,36 @@ impl<'a> TriangleBin<'a> {
         }
         // The pool only when banding is wanted (creating it starts its threads).
         let threads = pool::thread_count();
-        let pool = (threads > 1 && self.wants_bands(fb))
+        let plan = self.plan(fb);
+        let pool = (threads > 1 && plan.bands)
             .then(|| pool::pool(threads))
             .flatten();
-        self.flush_in(fb, pool.as_ref())
+        self.draw_planned(fb, pool.as_ref(), plan)
     }
 
-    /// Whether the bin is worth drawing in bands: many pixels, in triangles
-    /// large enough that their band lists cost little beside filling them.
-    fn wants_bands(&self, fb: &Framebuffer) -> bool {
+    /// How the bin is to be drawn, from the mean size of its triangles (worked
+    /// out once): whether in bands (worth it with many pixels, in triangles
+    /// large enough that their band lists cost little beside filling them),
+    /// and whether deferred ([`super::deferred`]: when every triangle can be,
+    /// no texture, no per-fragment lighting, a fragment state [`Plain`] takes,
+    /// and their bounds add up to at least [`DEFER_MIN_LAYERS`] times the clip
+    /// rectangle). Decides the speed only, never the bytes.
+    fn plan(&self, fb: &Framebuffer) -> Plan {
         let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
-        if nbands <= 1 || self.store.tris.is_empty() {
-            return false;
+        let clip = self.clip.intersect(&fb.bounds());
+        if nbands <= 1 || self.store.tris.is_empty() || clip.is_empty() {
+            return Plan::default();
         }
         let mean = self.mean_area(fb.bounds());
-        mean * self.store.tris.len() as f32 >= PARALLEL_MIN_PIXELS as f32
-            && mean >= PARALLEL_MIN_MEAN_PIXELS
+        let total = mean * self.store.tris.len() as f32;
+        let bands = total >= PARALLEL_MIN_PIXELS as f32 && mean >= PARALLEL_MIN_MEAN_PIXELS;
+        let area = (clip.x1 - clip.x0) as f32 * (clip.y1 - clip.y0) as f32;
+        let defer = bands
+            && self.tex.is_none()
+            && self.store.lits.is_empty()
+            && Plain::allows(&self.ops, fb.has_depth())
+            && total >= DEFER_MIN_LAYERS * area;
+        Plan { bands, defer }
     }
 
     /// [`TriangleBin::flush`] on `pool` (`None`: on the calling thread); a worker
@@ -509,10 +532,22 @@ impl<'a> TriangleBin<'a> {
         fb: &mut Framebuffer,
         pool: Option<&Arc<rayon::ThreadPool>>,
     ) -> bool {
+        let plan = self.plan(fb);
+        self.draw_planned(fb, pool, plan)
+    }
+
+    /// Draws everything recorded as `plan` says (in bands on `pool` if there
+    /// is one); returns whether the pool drew it.
+    fn draw_planned(
+        &mut self,
+        fb: &mut Framebuffer,
+        pool: Option<&Arc<rayon::ThreadPool>>,
+        plan: Plan,
+    ) -> bool {
         // Bands for the pool, and for deferred drawing (whose per-pixel ids
         // then stay in cache) on one thread too.
-        let defer = self.wants_bands(fb) && self.defers(fb);
-        let parallel = pool.is_some() && self.wants_bands(fb);
+        let Plan { bands, defer } = plan;
+        let parallel = pool.is_some() && bands;
         if !(parallel || defer) {
             for t in &self.store.tris {
                 self.draw(fb, t);
@@ -572,24 +607,6 @@ impl<'a> TriangleBin<'a> {
         self.store.bands = lists;
         self.store.clear();
         parallel
-    }
-
-    /// Whether the bin's plain triangles are drawn deferred ([`super::deferred`]):
-    /// when every triangle can be (no texture, no per-fragment lighting, a
-    /// fragment state [`Plain`] takes) and their bounds add up to at least
-    /// [`DEFER_MIN_LAYERS`] times the clip rectangle. Decides the speed only,
-    /// never the bytes.
-    fn defers(&self, fb: &Framebuffer) -> bool {
-        let clip = self.clip.intersect(&fb.bounds());
-        if clip.is_empty()
-            || self.tex.is_some()
-            || !self.store.lits.is_empty()
-            || !Plain::allows(&self.ops, fb.has_depth())
-        {
-            return false;
-        }
-        let area = (clip.x1 - clip.x0) as f32 * (clip.y1 - clip.y0) as f32;
-        self.mean_area(clip) * self.store.tris.len() as f32 >= DEFER_MIN_LAYERS * area
     }
 
     /// About how many pixels the bounds of a triangle cover on average within

@@ -242,7 +242,7 @@ impl<T: PixelTarget> PixelTarget for Deferred<'_, T> {
 
     /// Runs `p`'s depth test and writes, where it passes, `p`'s id.
     #[inline(always)]
-    fn fill_plain(&mut self, p: &Plain, covered: Covered, r: Rect, simd: bool) {
+    fn fill_plain(&mut self, p: &Plain, covered: &mut Covered, r: Rect, simd: bool) {
         if !self.defer {
             return covered.fill(p, self.target, r, simd);
         }

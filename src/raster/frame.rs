@@ -226,7 +226,7 @@ impl FrameSlot {
     /// Whether `bin` is to be handed to the worker now. A bin of large
     /// triangles grows to [`MAX_QUEUED_TRIANGLES`]: each band then takes more
     /// layers of them while it is in cache, and a bin of many layers is drawn
-    /// deferred ([`TriangleBin::defers`]). Other bins go when they hold
+    /// deferred (`TriangleBin::plan`). Other bins go when they hold
     /// [`SUBMIT_TRIANGLES`] and the worker is idle, or at
     /// [`MAX_QUEUED_SMALL_TRIANGLES`] whatever it is doing.
     fn full(&mut self, bin: &TriangleBin<'static>) -> bool {

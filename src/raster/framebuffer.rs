@@ -231,7 +231,7 @@ pub trait PixelTarget {
     /// ([`Covered::fill`]): at once, unless the target defers them
     /// ([`super::deferred`]).
     #[inline(always)]
-    fn fill_plain(&mut self, p: &Plain, covered: Covered, r: Rect, simd: bool)
+    fn fill_plain(&mut self, p: &Plain, covered: &mut Covered, r: Rect, simd: bool)
     where
         Self: Sized,
     {

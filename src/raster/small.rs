@@ -30,7 +30,7 @@ pub(crate) fn fits(b: &Rect) -> bool {
 /// The covered pixel centres of box `r`: bit `SIZE * j + i` for pixel
 /// `(r.x0 + i, r.y0 + j)`. `xs`, `ys` are the snapped vertices of a
 /// counter-clockwise triangle whose snapped bounding box [`fits`] and holds `r`.
-#[inline]
+#[inline(always)]
 pub(crate) fn coverage(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u32 {
     let rows = edge_rows(xs, ys, r);
     // SAFETY: SSE2 is part of every x86-64 CPU (the target's baseline), the

@@ -544,7 +544,7 @@ fn draw_covered<T: PixelTarget>(
     tex: Option<&TexStage>,
     lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
     path: Path,
-    covered: Covered,
+    mut covered: Covered,
     r: Rect,
     xs: &[i64; 3],
     ys: &[i64; 3],
@@ -582,7 +582,7 @@ fn draw_covered<T: PixelTarget>(
         };
         let bits = fb.depth_bits();
         if let Some(p) = Plain::of(ops, shading, zplane, bits > 0, bits, smooth_planes) {
-            fb.fill_plain(&p, covered, r, path != Path::Portable);
+            fb.fill_plain(&p, &mut covered, r, path != Path::Portable);
             return;
         }
     }
@@ -671,10 +671,10 @@ impl Covered {
     /// Runs the fragments of plain triangle `p` at these pixels of `r` into
     /// `fb`; `simd`: whether the AVX2 loop may run (same bytes without).
     #[inline(always)]
-    pub(crate) fn fill<T: PixelTarget>(self, p: &Plain, fb: &mut T, r: Rect, simd: bool) {
+    pub(crate) fn fill<T: PixelTarget>(&mut self, p: &Plain, fb: &mut T, r: Rect, simd: bool) {
         match self {
-            Covered::Small(mask) => small::fill(p, fb, r, mask),
-            Covered::Spans(mut spans) => p.fill(fb, &mut spans, r, simd),
+            Covered::Small(mask) => small::fill(p, fb, r, *mask),
+            Covered::Spans(spans) => p.fill(fb, spans, r, simd),
         }
     }
 }
