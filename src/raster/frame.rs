@@ -26,6 +26,9 @@ use std::sync::Arc;
 /// A queued bin is handed to the worker once it holds this many triangles and
 /// the worker is idle...
 pub const SUBMIT_TRIANGLES: usize = 4096;
+/// Before the slot is warm ([`ASYNC_AFTER_TRIANGLES`]), bins of small
+/// triangles are drawn on the calling thread at this many.
+pub const COLD_SUBMIT_TRIANGLES: usize = 1024;
 /// ...or, whatever the worker is doing, this many. While the worker is busy
 /// (the frame is fill-bound) bins grow, and each band of the framebuffer then
 /// takes more layers of triangles while it is in cache.
@@ -223,21 +226,23 @@ impl FrameSlot {
         }
     }
 
-    /// Whether `bin` is to be handed to the worker now. A bin of large
-    /// triangles grows to [`MAX_QUEUED_TRIANGLES`]: each band then takes more
-    /// layers of them while it is in cache, and a bin of many layers is drawn
-    /// deferred (`TriangleBin::plan`). Other bins go when they hold
+    /// Whether `bin` is to be handed on now. A bin of large triangles grows
+    /// to [`MAX_QUEUED_TRIANGLES`]: each band then takes more layers of them
+    /// while it is in cache, and a bin of many layers is drawn deferred
+    /// (`TriangleBin::plan`). Other bins: before the slot is warm (drawn on
+    /// the calling thread) at [`COLD_SUBMIT_TRIANGLES`], so that a small
+    /// program's bin storage stays small; then when they hold
     /// [`SUBMIT_TRIANGLES`] and the worker is idle, or at
     /// [`MAX_QUEUED_SMALL_TRIANGLES`] whatever it is doing.
     fn full(&mut self, bin: &TriangleBin<'static>) -> bool {
         let n = bin.len();
-        if n < SUBMIT_TRIANGLES {
+        if n < COLD_SUBMIT_TRIANGLES {
             return false;
         }
         if n >= MAX_QUEUED_TRIANGLES {
             return true;
         }
-        // Measured once per bin, when it first reaches the submit size.
+        // Measured once per bin, when it first reaches the cold submit size.
         let bounds = self.bounds();
         if *self
             .large
@@ -245,7 +250,10 @@ impl FrameSlot {
         {
             return false;
         }
-        n >= MAX_QUEUED_SMALL_TRIANGLES || self.idle()
+        if !self.warm() {
+            return true;
+        }
+        n >= SUBMIT_TRIANGLES && (n >= MAX_QUEUED_SMALL_TRIANGLES || self.idle())
     }
 
     /// Clears (after everything queued before) on a worker while the caller goes
