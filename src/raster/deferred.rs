@@ -128,7 +128,8 @@ impl<'t, T: PixelTarget> Deferred<'t, T> {
                 }
                 i = end;
             }
-            row.fill(NONE.to_le_bytes());
+            // Every byte of NONE is 0xff: a byte fill (memset).
+            row.as_flattened_mut().fill(0xff);
         }
         self.plains.clear();
         self.dirty = Rect::EMPTY;

@@ -394,23 +394,23 @@ impl<'a> Kernel<'a> {
     }
 
     /// The planes used, in every lane (zero for the others).
+    // Loops over the constant plane count rather than `array::from_fn`, whose
+    // closure the compiler may leave out of line (a call per plane).
     #[target_feature(enable = "avx2")]
     #[inline]
     fn planes<const D: u8, const C: u8>(&self) -> [Wide; PLANES] {
-        std::array::from_fn(|k| {
-            let on = used::<D, C>(k);
-            let lane = |v: f32| {
-                if on {
-                    _mm256_set1_ps(v)
-                } else {
-                    _mm256_setzero_ps()
-                }
-            };
-            Wide {
-                a0: lane(self.coef(k)[0]),
-                dx: lane(self.coef(k)[1]),
+        let zero = _mm256_setzero_ps();
+        let mut out = [Wide { a0: zero, dx: zero }; PLANES];
+        for (k, w) in out.iter_mut().enumerate() {
+            if used::<D, C>(k) {
+                let [a0, dx, _] = self.coef(k);
+                *w = Wide {
+                    a0: _mm256_set1_ps(a0),
+                    dx: _mm256_set1_ps(dx),
+                };
             }
-        })
+        }
+        out
     }
 
     /// The row terms `dy * py` of the planes used, for the row `pyd` rows from the top.
@@ -418,27 +418,27 @@ impl<'a> Kernel<'a> {
     #[inline]
     fn row<const D: u8, const C: u8>(&self, pyd: i32) -> [__m256; PLANES] {
         let pyf = pyd as f32;
-        std::array::from_fn(|k| {
+        let mut out = [_mm256_setzero_ps(); PLANES];
+        for (k, r) in out.iter_mut().enumerate() {
             if used::<D, C>(k) {
-                _mm256_set1_ps(self.coef(k)[2] * pyf)
-            } else {
-                _mm256_setzero_ps()
+                *r = _mm256_set1_ps(self.coef(k)[2] * pyf);
             }
-        })
+        }
+        out
     }
 
     /// The column terms `a0 + dx * px` of the planes used.
     #[target_feature(enable = "avx2")]
     #[inline]
     fn cols<const D: u8, const C: u8>(&self, px: __m256) -> [__m256; PLANES] {
-        std::array::from_fn(|k| {
+        let mut out = [_mm256_setzero_ps(); PLANES];
+        for (k, c) in out.iter_mut().enumerate() {
             if used::<D, C>(k) {
                 let [a0, dx, _] = self.coef(k);
-                _mm256_add_ps(_mm256_set1_ps(a0), _mm256_mul_ps(_mm256_set1_ps(dx), px))
-            } else {
-                _mm256_setzero_ps()
+                *c = _mm256_add_ps(_mm256_set1_ps(a0), _mm256_mul_ps(_mm256_set1_ps(dx), px));
             }
-        })
+        }
+        out
     }
 
     /// Eight pixels from `c` and `d` on, `at(k)` the value of plane `k` there;
