@@ -14,6 +14,11 @@
 //! band, so the framebuffer ends up byte-identical to drawing the triangles one
 //! after another on one thread, whatever the thread count.
 //!
+//! A bin of many layers of large triangles (their bounds add up to
+//! [`DEFER_MIN_LAYERS`] times the clip rectangle) whose fragment state is
+//! [`Plain`] is drawn in bands even on one thread, each band deferred
+//! ([`super::deferred`]): every fragment's depth test, but one colour per pixel.
+//!
 //! Lines and points are always drawn on the calling thread; whoever draws them
 //! flushes the bin first so that primitive order is kept. The record storage is
 //! reused (kept per thread, or by [`super::frame::FrameSlot`]), so recording
@@ -796,6 +801,68 @@ mod tests {
         grown.make_first_room();
         assert!(grown.verts.capacity() >= 3 * FIRST_ROOM);
         assert!(grown.tris.capacity() >= FIRST_ROOM);
+    }
+
+    /// A bin of many layers of large triangles is drawn deferred, in bands on
+    /// any thread count, and gives the bytes of drawing each triangle at once:
+    /// flat and smooth, a colour mask, the colour sum, and triangles with
+    /// ill-conditioned `1/w` (the general path) among them.
+    #[test]
+    fn deferred_bins_draw_the_bytes_of_drawing_each_triangle_in_order() {
+        let mut ops = FragmentOps::simple(Some(CompareFunc::LessEqual));
+        ops.color_mask = [true, false, true, true];
+        ops.color_sum = true;
+        let (w, h) = (211, 157);
+        let mut tris = triangles(90, w as f32, h as f32, 11, |_| 500.0);
+        for (i, t) in tris.iter_mut().enumerate() {
+            for v in t.iter_mut() {
+                v.spec = Vec4::new(0.2, 0.1 * (i % 4) as f32, 0.3, 0.0);
+            }
+            if i.is_multiple_of(17) {
+                t[0].inv_w *= 40.0; // beyond the plane ratio: the general path
+            }
+        }
+        let shading = |i: usize| {
+            if i.is_multiple_of(3) {
+                Shading::Flat {
+                    color: Vec4::new(0.9, 0.2, 0.4, 1.0),
+                    spec: Vec4::new(0.1, 0.3, 0.0, 0.0),
+                }
+            } else {
+                Shading::Smooth
+            }
+        };
+        let clip = Rect {
+            x0: 3,
+            y0: -4,
+            x1: 205,
+            y1: 150,
+        };
+        let start = |fb: &mut Framebuffer| {
+            fb.clear_color(fb.bounds(), [10, 20, 30, 40], [true; 4]);
+            fb.clear_depth(fb.bounds(), 0.9);
+        };
+        let mut want = Framebuffer::new(w, h, 24);
+        start(&mut want);
+        for (i, t) in tris.iter().enumerate() {
+            let v = [&t[0], &t[1], &t[2]];
+            draw_lit_triangle(&mut want, &ops, clip, v, shading(i), None, None);
+        }
+        for threads in [1, 2, 3] {
+            pool::set_thread_count(Some(threads));
+            let mut fb = Framebuffer::new(w, h, 24);
+            start(&mut fb);
+            let mut bin = TriangleBin::new(ops, clip, None);
+            for (i, t) in tris.iter().enumerate() {
+                bin.push([&t[0], &t[1], &t[2]], shading(i), None);
+            }
+            let plan = bin.plan(&fb);
+            assert!(plan.bands && plan.defer, "not deferred: {plan:?}");
+            assert_eq!(bin.flush(&mut fb), threads > 1, "{threads} threads");
+            assert!(fb.color == want.color, "colour, {threads} threads");
+            assert!(fb.depth == want.depth, "depth, {threads} threads");
+        }
+        pool::set_thread_count(None);
     }
 
     #[test]

@@ -11,7 +11,9 @@
 //! same triangle code. Every routine takes a clip rectangle, so the framebuffer
 //! can be split into tiles that are rasterized independently: [`bin`] records a
 //! batch's filled triangles and draws them in horizontal bands on the worker pool
-//! of [`pool`] (`GL_LITE_THREADS`), with bytes identical for any thread count.
+//! of [`pool`] (`GL_LITE_THREADS`), with bytes identical for any thread count;
+//! bands of many layers of overdraw run their colours once per pixel
+//! (`deferred`).
 //! Lines and points are drawn on the calling thread.
 
 pub mod bin;
