@@ -8,11 +8,19 @@
 //! the framebuffer in between: [`FrameSlot::get`] is the only way to it, and it
 //! first draws whatever is queued and waits for the worker.
 //!
-//! Bins are drawn one after another, each completely before the next starts, and
-//! each in primitive order (see [`super::bin`]), so every pixel receives the same
-//! fragments in the same order as when each triangle is drawn at once: the bytes
-//! are identical whatever the thread count and wherever the bins are cut
-//! (OpenGL 1.5, section 2.1: commands take effect in the order they are issued).
+//! Up to [`MAX_IN_FLIGHT`] full bins may be waiting for or being drawn by the
+//! queue thread at once: the framebuffer stays with the queue thread until the
+//! last of them is done, and the calling thread blocks only when the pipeline
+//! is full (or when something must see the framebuffer). Emptied bins come back
+//! through the slot's one channel and are reused, so handing a bin on allocates
+//! nothing but the job's box.
+//!
+//! Bins are drawn one after another, each completely before the next starts (the
+//! queue thread runs jobs in the order they are sent), and each in primitive
+//! order (see [`super::bin`]), so every pixel receives the same fragments in the
+//! same order as when each triangle is drawn at once: the bytes are identical
+//! whatever the thread count and wherever the bins are cut (OpenGL 1.5, section
+//! 2.1: commands take effect in the order they are issued).
 
 use super::bin::TriangleBin;
 use super::fragment::FragmentOps;
@@ -20,21 +28,32 @@ use super::framebuffer::{fill_masked, Framebuffer};
 use super::{pool, Rect};
 use rayon::prelude::*;
 use rayon::ThreadPool;
-use std::sync::mpsc::{channel, Receiver};
-use std::sync::Arc;
+use std::sync::mpsc::{channel, Receiver, Sender, TryRecvError};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
-/// A queued bin is handed to the worker once it holds this many triangles and
-/// the worker is idle...
+/// A queued bin is handed to the queue thread once it holds this many
+/// triangles and the queue thread is idle (or, small triangles, fewer than
+/// [`MAX_IN_FLIGHT`] jobs are in flight)...
 pub const SUBMIT_TRIANGLES: usize = 4096;
 /// ...or, whatever the worker is doing, this many. While the worker is busy
 /// (the frame is fill-bound) bins grow, and each band of the framebuffer then
 /// takes more layers of triangles while it is in cache.
 pub const MAX_QUEUED_TRIANGLES: usize = 64 * 1024;
 /// Bins of small triangles gain nothing from growing (each pixel sees few of
-/// them) and stop at this many, waiting for the worker if need be.
+/// them) and stop at this many, waiting for the pipeline if need be.
 pub const MAX_QUEUED_SMALL_TRIANGLES: usize = 8 * 1024;
 /// Triangles whose bounds average at least this many pixels are large.
 pub const LARGE_TRIANGLE_PIXELS: f32 = 64.0;
+/// At most this many jobs (bins, clears) handed to the queue thread and not yet
+/// done: bins of small triangles go on at [`SUBMIT_TRIANGLES`] while fewer are,
+/// so that neither thread waits for the other's every bin.
+pub const MAX_IN_FLIGHT: usize = 3;
+/// How long the calling thread polls for a job to finish before it sleeps
+/// when the pipeline is full: a bin of small triangles is drawn in about
+/// 0.15 ms, and waking a sleeping thread would cost the queue thread (then the
+/// busier one) a system call and an interrupt.
+pub const WAIT_SPIN: Duration = Duration::from_micros(50);
 
 /// Bins are drawn on the calling thread until a framebuffer has had this many
 /// triangles: starting the queue thread and the pool costs more than a small
@@ -45,9 +64,43 @@ pub const ASYNC_AFTER_TRIANGLES: u64 = 64 * 1024;
 /// band by band.
 pub const PARALLEL_CLEAR_PIXELS: usize = 256 * 1024;
 
-/// What the worker sends back: the framebuffer it drew into, and the emptied bin
-/// (its storage is reused) if it drew one.
-type Done = (Framebuffer, Option<TriangleBin<'static>>);
+/// What a job sends back when it is over: the emptied bin (its storage is
+/// reused) if it drew one.
+type Done = Option<TriangleBin<'static>>;
+
+/// The framebuffer, shared with the jobs in flight; the slot alone holds it
+/// when none is (then it is reached without locking).
+type SharedFramebuffer = Arc<Mutex<Framebuffer>>;
+
+/// A job's end, sent when it is dropped: after the job ran, if it panicked, or
+/// if the queue thread dropped it unrun. So every job sent reports exactly once,
+/// and its hold on the framebuffer is gone by then.
+struct Report {
+    fb: Option<SharedFramebuffer>,
+    bin: Done,
+    tx: Sender<Done>,
+}
+
+impl Report {
+    /// Runs `job` on the framebuffer; reports when it is over.
+    fn run(mut self, job: impl FnOnce(&mut Framebuffer) -> Done) {
+        if let Some(fb) = &self.fb {
+            let mut fb = fb.lock().unwrap_or_else(|e| e.into_inner());
+            let bin = job(&mut fb);
+            drop(fb);
+            self.bin = bin;
+        }
+    }
+}
+
+impl Drop for Report {
+    fn drop(&mut self) {
+        drop(self.fb.take());
+        // The receiver is gone only if the slot was dropped without waiting,
+        // which `Drop` does not do.
+        let _ = self.tx.send(self.bin.take());
+    }
+}
 
 /// A `glClear` (section 4.2.3): the rectangle, the colour with its mask, the depth.
 #[derive(Clone, Copy, Debug)]
@@ -109,17 +162,20 @@ fn clear_in(fb: &mut Framebuffer, clear: &Clear, pool: Option<&Arc<ThreadPool>>)
     }
 }
 
-/// The framebuffer, the triangles queued for it, and the bin being drawn into it
-/// on the worker pool.
+/// The framebuffer, the triangles queued for it, and the bins being drawn into
+/// it on the queue thread.
 pub struct FrameSlot {
-    /// The framebuffer, unless a worker holds it.
-    fb: Option<Framebuffer>,
-    /// The worker drawing a bin, which sends the framebuffer back when done.
-    busy: Option<Receiver<Done>>,
+    /// The framebuffer; jobs in flight hold it too.
+    fb: SharedFramebuffer,
+    /// Jobs sent to the queue thread that have not reported back.
+    in_flight: usize,
+    /// Where the jobs report back.
+    done_tx: Sender<Done>,
+    done_rx: Receiver<Done>,
     /// Triangles queued, not yet handed to a worker.
     queued: Option<TriangleBin<'static>>,
-    /// An emptied bin kept for its storage.
-    spare: Option<TriangleBin<'static>>,
+    /// Emptied bins kept for their storage (at most [`MAX_IN_FLIGHT`] + 1).
+    spares: Vec<TriangleBin<'static>>,
     /// Whether the queued bin's triangles are large (measured once it is big).
     large: Option<bool>,
     /// Triangles handed on so far, and how many make the slot use the queue
@@ -134,14 +190,17 @@ pub struct FrameSlot {
 impl FrameSlot {
     pub fn new(width: i32, height: i32, depth_bits: u32) -> Self {
         let fb = Framebuffer::new(width, height, depth_bits);
+        let (done_tx, done_rx) = channel();
         FrameSlot {
             width: fb.width,
             height: fb.height,
             depth_bits: fb.depth_bits,
-            fb: Some(fb),
-            busy: None,
+            fb: Arc::new(Mutex::new(fb)),
+            in_flight: 0,
+            done_tx,
+            done_rx,
             queued: None,
-            spare: None,
+            spares: Vec::new(),
             large: None,
             submitted: 0,
             async_after: ASYNC_AFTER_TRIANGLES,
@@ -179,8 +238,23 @@ impl FrameSlot {
             self.draw_here(bin);
         }
         self.wait();
-        self.fb
-            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits))
+        self.fb_here()
+    }
+
+    /// The framebuffer, once no job holds it (after [`FrameSlot::wait`]).
+    fn fb_here(&mut self) -> &mut Framebuffer {
+        if Arc::get_mut(&mut self.fb).is_none() {
+            // Only a job that never reported could still hold it; start anew
+            // rather than fail.
+            self.fb = Arc::new(Mutex::new(Framebuffer::new(
+                self.width,
+                self.height,
+                self.depth_bits,
+            )));
+        }
+        let fb = Arc::get_mut(&mut self.fb).expect("no job holds the framebuffer");
+        // A job that panicked leaves what it drew; the framebuffer itself is intact.
+        fb.get_mut().unwrap_or_else(|e| e.into_inner())
     }
 
     /// Resizes the framebuffer (contents undefined, as [`Framebuffer::resize`]).
@@ -200,7 +274,7 @@ impl FrameSlot {
             }
             self.submit(bin);
         }
-        match self.spare.take() {
+        match self.spares.pop() {
             Some(mut bin) => {
                 bin.reset(ops, clip);
                 bin
@@ -213,7 +287,7 @@ impl FrameSlot {
     /// bin goes to a worker.
     pub fn queue(&mut self, bin: TriangleBin<'static>) {
         if bin.is_empty() {
-            self.spare = Some(bin);
+            self.keep(bin);
         } else if self.full(&bin) {
             self.submit(bin);
         } else {
@@ -221,10 +295,19 @@ impl FrameSlot {
         }
     }
 
+    /// Keeps an emptied bin for its storage.
+    fn keep(&mut self, bin: TriangleBin<'static>) {
+        if self.spares.len() <= MAX_IN_FLIGHT {
+            self.spares.push(bin);
+        }
+    }
+
     /// Whether `bin` is to be handed to the worker now: when it holds
-    /// [`SUBMIT_TRIANGLES`] and the worker is idle; while the worker is busy,
-    /// at [`MAX_QUEUED_SMALL_TRIANGLES`] of small triangles or
-    /// [`MAX_QUEUED_TRIANGLES`] of large ones.
+    /// [`SUBMIT_TRIANGLES`] and the queue thread is idle, or (small triangles)
+    /// fewer than [`MAX_IN_FLIGHT`] jobs are in flight; otherwise at
+    /// [`MAX_QUEUED_SMALL_TRIANGLES`] of small triangles (waiting for the
+    /// pipeline if need be) or [`MAX_QUEUED_TRIANGLES`] of large ones, which
+    /// grow while the queue thread is busy.
     fn full(&mut self, bin: &TriangleBin<'static>) -> bool {
         let n = bin.len();
         if n < SUBMIT_TRIANGLES {
@@ -233,14 +316,12 @@ impl FrameSlot {
         if n >= MAX_QUEUED_TRIANGLES || self.idle() {
             return true;
         }
-        if n < MAX_QUEUED_SMALL_TRIANGLES {
-            return false;
-        }
-        // Measured once per bin, when it first reaches the small limit.
+        // Measured once per bin, when it first finds the queue thread busy.
         let bounds = self.bounds();
-        !*self
+        let large = *self
             .large
-            .get_or_insert_with(|| bin.mean_area(bounds) >= LARGE_TRIANGLE_PIXELS)
+            .get_or_insert_with(|| bin.mean_area(bounds) >= LARGE_TRIANGLE_PIXELS);
+        !large && (self.in_flight < MAX_IN_FLIGHT || n >= MAX_QUEUED_SMALL_TRIANGLES)
     }
 
     /// Clears (after everything queued before) on a worker while the caller goes
@@ -286,31 +367,27 @@ impl FrameSlot {
         }
     }
 
-    /// Runs `job` on the framebuffer on a worker of `pool`, after the previous job.
+    /// Runs `job` on the framebuffer on the queue thread, after the jobs sent
+    /// before it (first waiting for one of them if [`MAX_IN_FLIGHT`] are).
     fn spawn<F>(&mut self, pool: Arc<ThreadPool>, job: F)
     where
-        F: FnOnce(&mut Framebuffer, &Arc<ThreadPool>) -> Option<TriangleBin<'static>>
-            + Send
-            + 'static,
+        F: FnOnce(&mut Framebuffer, &Arc<ThreadPool>) -> Done + Send + 'static,
     {
-        self.wait();
-        let mut fb = self
-            .fb
-            .take()
-            .unwrap_or_else(|| Framebuffer::new(self.width, self.height, self.depth_bits));
-        let (tx, rx) = channel();
-        let run: pool::Job = Box::new(move || {
-            let bin = job(&mut fb, &pool);
-            // The receiver is gone only if the slot was dropped without waiting,
-            // which `Drop` does not do.
-            let _ = tx.send((fb, bin));
-        });
+        while self.in_flight >= MAX_IN_FLIGHT {
+            self.wait_one();
+        }
+        let report = Report {
+            fb: Some(self.fb.clone()),
+            bin: None,
+            tx: self.done_tx.clone(),
+        };
+        let run: pool::Job = Box::new(move || report.run(|fb| job(fb, &pool)));
+        self.in_flight += 1;
         // The queue's own thread, not a pool worker: an idle pool worker would
         // spin for work beside the calling thread. Without it, run here.
         if let Err(run) = pool::send_job(run) {
             run();
         }
-        self.busy = Some(rx);
     }
 
     /// Draws `bin` on the calling thread (with the pool for large bins once the
@@ -318,53 +395,56 @@ impl FrameSlot {
     fn draw_here(&mut self, mut bin: TriangleBin<'static>) {
         self.wait();
         let warm = self.warm();
-        let fb = self
-            .fb
-            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.depth_bits));
+        let fb = self.fb_here();
         // No pool (no threads started) before the slot is warm.
         if warm {
             bin.flush(fb);
         } else {
             bin.flush_in(fb, None);
         }
-        self.spare = Some(bin);
+        self.keep(bin);
     }
 
-    /// Whether no job is running (taking the framebuffer back from one that
-    /// has finished).
-    fn idle(&mut self) -> bool {
-        let Some(rx) = &self.busy else {
-            return true;
-        };
-        match rx.try_recv() {
-            Ok((fb, bin)) => {
-                self.busy = None;
-                self.fb = Some(fb);
-                if bin.is_some() {
-                    self.spare = bin;
-                }
-                true
-            }
-            Err(std::sync::mpsc::TryRecvError::Empty) => false,
-            // The worker panicked; `get` starts a new framebuffer.
-            Err(std::sync::mpsc::TryRecvError::Disconnected) => {
-                self.busy = None;
-                true
-            }
+    /// Takes in one job's report.
+    fn done(&mut self, bin: Done) {
+        self.in_flight -= 1;
+        if let Some(bin) = bin {
+            self.keep(bin);
         }
     }
 
-    /// Waits for the worker and takes the framebuffer back.
-    fn wait(&mut self) {
-        if let Some(rx) = self.busy.take() {
-            // A worker that panicked drops its sender: the framebuffer it held is
-            // lost, and `get` starts a new one rather than failing.
-            if let Ok((fb, bin)) = rx.recv() {
-                self.fb = Some(fb);
-                if bin.is_some() {
-                    self.spare = bin;
-                }
+    /// Whether no job is in flight (taking in the reports of those that are
+    /// over).
+    fn idle(&mut self) -> bool {
+        while self.in_flight > 0 {
+            match self.done_rx.try_recv() {
+                Ok(bin) => self.done(bin),
+                Err(TryRecvError::Empty) => return false,
+                // The slot holds a sender: never disconnected.
+                Err(TryRecvError::Disconnected) => self.in_flight = 0,
             }
+        }
+        true
+    }
+
+    /// Waits until one more job in flight is over (polling for
+    /// [`WAIT_SPIN`] before sleeping).
+    fn wait_one(&mut self) {
+        if self.in_flight == 0 {
+            return;
+        }
+        match pool::spin_recv(&self.done_rx, WAIT_SPIN) {
+            Ok(bin) => self.done(bin),
+            // The slot holds a sender: never disconnected.
+            Err(_) => self.in_flight = 0,
+        }
+    }
+
+    /// Waits until every job in flight is over: the framebuffer is then the
+    /// slot's alone.
+    fn wait(&mut self) {
+        while self.in_flight > 0 {
+            self.wait_one();
         }
     }
 }
@@ -381,7 +461,7 @@ impl std::fmt::Debug for FrameSlot {
             .field("width", &self.width)
             .field("height", &self.height)
             .field("depth_bits", &self.depth_bits)
-            .field("busy", &self.busy.is_some())
+            .field("in_flight", &self.in_flight)
             .field("queued", &self.queued.as_ref().map_or(0, |b| b.len()))
             .finish()
     }
@@ -543,6 +623,91 @@ mod tests {
         pool::set_thread_count(None);
     }
 
+    /// Sends its message when dropped (also when a test fails).
+    struct Release(Option<std::sync::mpsc::Sender<()>>);
+
+    impl Drop for Release {
+        fn drop(&mut self) {
+            if let Some(tx) = self.0.take() {
+                let _ = tx.send(());
+            }
+        }
+    }
+
+    /// With the queue thread held up, [`MAX_IN_FLIGHT`] bins of small triangles
+    /// pile up in flight without the caller waiting; reading the framebuffer
+    /// then (while they have not even started) waits for all of them and sees
+    /// exactly the triangles queued so far, and the frame goes on to the bytes
+    /// of drawing every triangle at once.
+    #[test]
+    fn several_bins_in_flight_then_a_read_back_draw_the_same_bytes() {
+        let (w, h) = (96, 80);
+        let n = SUBMIT_TRIANGLES;
+        let total = (MAX_IN_FLIGHT + 3) * n;
+        let mid = MAX_IN_FLIGHT * n + n / 3;
+        // Small, heavily overlapping triangles: every pixel sees many, in order.
+        let tris = random_triangles(total, w as f32, h as f32, 5, |_| 8.0);
+        let ops = FragmentOps::simple(Some(CompareFunc::Less));
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: w,
+            y1: h,
+        };
+        let mut want = Framebuffer::new(w, h, 16);
+        want.clear_depth(want.bounds(), 1.0);
+        let mut snapshot = (Vec::new(), Vec::new());
+        for (i, t) in tris.iter().enumerate() {
+            if i == mid {
+                snapshot = (want.color.clone(), want.depth.clone());
+            }
+            draw_now(&mut want, &ops, clip, t);
+        }
+        pool::set_thread_count(Some(2));
+        let mut slot = FrameSlot::new(w, h, 16);
+        slot.async_after = 0;
+        let b = slot.bounds();
+        slot.get().clear_depth(b, 1.0);
+        let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| {
+            let mut bin = slot.bin(ops, clip);
+            for t in part {
+                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+            }
+            slot.queue(bin);
+        };
+        let (tx, hold) = channel::<()>();
+        let release = Release(Some(tx));
+        let stall: pool::Job = Box::new(move || {
+            let _ = hold.recv();
+        });
+        assert!(pool::send_job(stall).is_ok(), "no queue thread");
+        for part in tris[..MAX_IN_FLIGHT * n].chunks(n) {
+            record(&mut slot, part);
+        }
+        assert_eq!(slot.in_flight, MAX_IN_FLIGHT, "bins in flight");
+        record(&mut slot, &tris[MAX_IN_FLIGHT * n..mid]);
+        assert_eq!(slot.in_flight, MAX_IN_FLIGHT);
+        assert!(slot.queued.is_some());
+        // The queue thread goes on a little later, while the caller waits.
+        let later = std::thread::spawn(move || {
+            std::thread::sleep(std::time::Duration::from_millis(30));
+            drop(release);
+        });
+        let fb = slot.get();
+        assert!(fb.color == snapshot.0, "colour mid-frame");
+        assert!(fb.depth == snapshot.1, "depth mid-frame");
+        assert_eq!(slot.in_flight, 0);
+        later.join().unwrap();
+        // Batches of odd sizes, so that bins are cut anywhere.
+        for part in tris[mid..].chunks(n / 2 + 7) {
+            record(&mut slot, part);
+        }
+        let fb = slot.get();
+        assert!(fb.color == want.color, "colour");
+        assert!(fb.depth == want.depth, "depth");
+        pool::set_thread_count(None);
+    }
+
     /// A slot draws on the calling thread until it has had
     /// [`ASYNC_AFTER_TRIANGLES`] triangles, then hands bins to the queue thread;
     /// the bytes are those of drawing at once either way.
@@ -568,12 +733,12 @@ mod tests {
             slot.queue(bin);
             if (k + 1) * 500 < ASYNC_AFTER_TRIANGLES as usize {
                 assert!(
-                    slot.busy.is_none(),
+                    slot.in_flight == 0,
                     "handed on after {} triangles",
                     (k + 1) * 500
                 );
             }
-            went_async |= slot.busy.is_some();
+            went_async |= slot.in_flight > 0;
         }
         assert!(went_async, "never used the queue thread");
         let fb = slot.get();

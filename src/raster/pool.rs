@@ -10,7 +10,9 @@
 //! count: every pixel is written by one worker, in primitive order.
 
 use std::cell::Cell;
-use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
+use std::sync::mpsc::{Receiver, RecvError, Sender, TryRecvError};
+use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
+use std::time::{Duration, Instant};
 
 /// Largest thread count honoured (from the environment or [`set_thread_count`]).
 pub const MAX_THREADS: usize = 64;
@@ -90,9 +92,12 @@ pub fn pool(n: usize) -> Option<Arc<rayon::ThreadPool>> {
 /// A unit of work for the queue thread ([`send_job`]).
 pub type Job = Box<dyn FnOnce() + Send>;
 
-/// Jobs sent to the queue thread and not yet finished, and the signal that the
-/// count went to zero.
-static PENDING: (Mutex<usize>, Condvar) = (Mutex::new(0), Condvar::new());
+/// How long the queue thread polls for the next job before it sleeps. Waking a
+/// sleeping thread costs the sender about 15 microseconds on a virtual machine
+/// (a system call and an interrupt to an idle virtual CPU), and while the
+/// calling thread outpaces the queue, the next bin often comes this soon.
+pub const QUEUE_SPIN: Duration = Duration::from_micros(50);
+
 /// Held while a job is sent, and by [`fork_prepare`] from the moment the queue
 /// is idle until the fork is over, so that no job starts in between.
 static GATE: Mutex<()> = Mutex::new(());
@@ -110,15 +115,25 @@ fn lock<T>(m: &'static Mutex<T>) -> MutexGuard<'static, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// Counts one finished job when dropped (also if the job panics).
-struct Finished;
-
-impl Drop for Finished {
-    fn drop(&mut self) {
-        let mut n = lock(&PENDING.0);
-        *n -= 1;
-        if *n == 0 {
-            PENDING.1.notify_all();
+/// The next message on `rx`: polled for up to `spin` (cheap when it comes
+/// soon: the sender makes no system call to wake a sleeper), then waited for
+/// asleep. The polling yields the processor between rounds.
+pub fn spin_recv<T>(rx: &Receiver<T>, spin: Duration) -> Result<T, RecvError> {
+    let start = Instant::now();
+    loop {
+        // A few dozen polls between clock reads.
+        for _ in 0..32 {
+            match rx.try_recv() {
+                Ok(v) => return Ok(v),
+                Err(TryRecvError::Disconnected) => return Err(RecvError),
+                Err(TryRecvError::Empty) => std::hint::spin_loop(),
+            }
+        }
+        // Anything else ready to run on this processor goes first: on a busy
+        // machine that may be the thread this one is waiting for.
+        std::thread::yield_now();
+        if start.elapsed() >= spin {
+            return rx.recv();
         }
     }
 }
@@ -129,19 +144,18 @@ impl Drop for Finished {
 /// parent's threads). Gives the job back if there is no such thread.
 pub fn send_job(job: Job) -> Result<(), Job> {
     let _gate = lock(&GATE);
-    let Some(queue) = queue_thread() else {
+    let Some(queue) = queue_thread(true) else {
         return Err(job);
     };
-    *lock(&PENDING.0) += 1;
-    queue.send(job).map_err(|std::sync::mpsc::SendError(job)| {
-        drop(Finished);
-        job
-    })
+    queue
+        .send(job)
+        .map_err(|std::sync::mpsc::SendError(job)| job)
 }
 
-/// The queue thread's sender; `None` if the thread cannot be created.
-fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
-    static QUEUE: Mutex<Option<(u32, std::sync::mpsc::Sender<Job>)>> = Mutex::new(None);
+/// The queue thread's sender, the thread created if `start` and there is none
+/// in this process yet; `None` if there is none.
+fn queue_thread(start: bool) -> Option<Sender<Job>> {
+    static QUEUE: Mutex<Option<(u32, Sender<Job>)>> = Mutex::new(None);
     let mut guard = lock(&QUEUE);
     let me = std::process::id();
     if let Some((pid, tx)) = &*guard {
@@ -149,12 +163,15 @@ fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
             return Some(tx.clone());
         }
     }
+    if !start {
+        return None;
+    }
     let (tx, rx) = std::sync::mpsc::channel::<Job>();
     std::thread::Builder::new()
         .name("gl_lite-queue".into())
         .spawn(move || {
-            for job in rx {
-                let _done = Finished;
+            // Ends when every sender is gone (or a job panics).
+            while let Ok(job) = spin_recv(&rx, QUEUE_SPIN) {
                 job();
             }
         })
@@ -164,18 +181,25 @@ fn queue_thread() -> Option<std::sync::mpsc::Sender<Job>> {
 }
 
 /// Before `fork` (a `pthread_atfork` prepare handler, registered by the C
-/// boundary): waits until the queue thread has finished every job sent, and
-/// keeps new jobs and pool creation out until [`fork_done`]. A job's results
-/// are then in the memory the child inherits, so a child that goes on
-/// rendering in a context finds its framebuffer there instead of waiting for a
-/// thread it does not have.
+/// boundary): waits until the queue thread has finished every job sent (jobs
+/// run in order, so until a last, empty one has run), and keeps new jobs and
+/// pool creation out until [`fork_done`]. A job's results are then in the
+/// memory the child inherits, so a child that goes on rendering in a context
+/// finds its framebuffer there instead of waiting for a thread it does not
+/// have.
 pub fn fork_prepare() {
     let gate = lock(&GATE);
-    let mut n = lock(&PENDING.0);
-    while *n > 0 {
-        n = PENDING.1.wait(n).unwrap_or_else(|e| e.into_inner());
+    if let Some(queue) = queue_thread(false) {
+        let (tx, rx) = std::sync::mpsc::channel::<()>();
+        let last: Job = Box::new(move || {
+            let _ = tx.send(());
+        });
+        // A queue thread that is gone (a job panicked) drops the job unrun,
+        // and with it the sender: `recv` returns then too.
+        if queue.send(last).is_ok() {
+            let _ = rx.recv();
+        }
     }
-    drop(n);
     let pools = lock(&POOLS);
     FORK_HELD.with(|h| *h.borrow_mut() = Some((gate, pools)));
 }
@@ -215,6 +239,45 @@ mod tests {
         assert_eq!(thread_count(), MAX_THREADS);
         set_thread_count(None);
         assert_eq!(thread_count(), process_threads());
+    }
+
+    #[test]
+    fn spin_recv_takes_messages_sent_before_during_and_after_the_spin() {
+        let (tx, rx) = std::sync::mpsc::channel();
+        tx.send(1).unwrap();
+        assert_eq!(spin_recv(&rx, Duration::ZERO), Ok(1));
+        let late = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(30));
+            tx.send(2).unwrap();
+            std::thread::sleep(Duration::from_millis(30));
+            tx.send(3).unwrap();
+        });
+        // 2 comes after the spin, while asleep; 3 during a long spin.
+        assert_eq!(spin_recv(&rx, Duration::from_micros(50)), Ok(2));
+        assert_eq!(spin_recv(&rx, Duration::from_secs(5)), Ok(3));
+        late.join().unwrap();
+        // Every sender gone.
+        assert_eq!(spin_recv(&rx, Duration::from_micros(50)), Err(RecvError));
+    }
+
+    #[test]
+    fn jobs_run_in_order_and_fork_prepare_waits_for_them() {
+        let (tx, rx) = std::sync::mpsc::channel();
+        for i in 0..50 {
+            let tx = tx.clone();
+            let job: Job = Box::new(move || {
+                std::thread::sleep(Duration::from_micros(200));
+                tx.send(i).unwrap();
+            });
+            if let Err(job) = send_job(job) {
+                job();
+            }
+        }
+        fork_prepare();
+        // Every job is over (all sent) before fork_prepare returns.
+        let got: Vec<i32> = rx.try_iter().collect();
+        fork_done();
+        assert_eq!(got, (0..50).collect::<Vec<_>>());
     }
 
     #[test]
