@@ -154,6 +154,37 @@ fn run_end(ids: &[[u8; 4]], i: usize) -> usize {
     end
 }
 
+/// The [`PixelTarget`] methods of a wrapper that are its target's: the
+/// framebuffer's size, the pixels held and the depth format.
+macro_rules! forward_geometry {
+    () => {
+        #[inline]
+        fn width(&self) -> i32 {
+            self.target.width()
+        }
+        #[inline]
+        fn height(&self) -> i32 {
+            self.target.height()
+        }
+        #[inline]
+        fn bounds(&self) -> Rect {
+            self.target.bounds()
+        }
+        #[inline]
+        fn depth_to_fixed(&self, z: f32) -> u32 {
+            self.target.depth_to_fixed(z)
+        }
+        #[inline]
+        fn depth_resolution(&self) -> f32 {
+            self.target.depth_resolution()
+        }
+        #[inline]
+        fn depth_bits(&self) -> u32 {
+            self.target.depth_bits()
+        }
+    };
+}
+
 /// The deferred triangles' ids as a target's colours: fragments that pass the
 /// depth test write their triangle's id here and their depth into the target.
 struct Ids<'a, T: PixelTarget> {
@@ -163,26 +194,7 @@ struct Ids<'a, T: PixelTarget> {
 }
 
 impl<T: PixelTarget> PixelTarget for Ids<'_, T> {
-    #[inline]
-    fn width(&self) -> i32 {
-        self.target.width()
-    }
-    #[inline]
-    fn height(&self) -> i32 {
-        self.target.height()
-    }
-    #[inline]
-    fn bounds(&self) -> Rect {
-        self.target.bounds()
-    }
-    #[inline]
-    fn depth_to_fixed(&self, z: f32) -> u32 {
-        self.target.depth_to_fixed(z)
-    }
-    #[inline]
-    fn depth_resolution(&self) -> f32 {
-        self.target.depth_resolution()
-    }
+    forward_geometry!();
     #[inline]
     fn color_mut(&mut self, idx: usize) -> &mut [u8; 4] {
         &mut self.ids[idx - self.base]
@@ -190,10 +202,6 @@ impl<T: PixelTarget> PixelTarget for Ids<'_, T> {
     #[inline]
     fn depth_mut(&mut self, idx: usize) -> &mut u32 {
         self.target.depth_mut(idx)
-    }
-    #[inline]
-    fn depth_bits(&self) -> u32 {
-        self.target.depth_bits()
     }
     #[inline]
     fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]) {
@@ -204,26 +212,7 @@ impl<T: PixelTarget> PixelTarget for Ids<'_, T> {
 }
 
 impl<T: PixelTarget> PixelTarget for Deferred<'_, T> {
-    #[inline]
-    fn width(&self) -> i32 {
-        self.target.width()
-    }
-    #[inline]
-    fn height(&self) -> i32 {
-        self.target.height()
-    }
-    #[inline]
-    fn bounds(&self) -> Rect {
-        self.target.bounds()
-    }
-    #[inline]
-    fn depth_to_fixed(&self, z: f32) -> u32 {
-        self.target.depth_to_fixed(z)
-    }
-    #[inline]
-    fn depth_resolution(&self) -> f32 {
-        self.target.depth_resolution()
-    }
+    forward_geometry!();
     #[inline]
     fn color_mut(&mut self, idx: usize) -> &mut [u8; 4] {
         self.target.color_mut(idx)
@@ -231,10 +220,6 @@ impl<T: PixelTarget> PixelTarget for Deferred<'_, T> {
     #[inline]
     fn depth_mut(&mut self, idx: usize) -> &mut u32 {
         self.target.depth_mut(idx)
-    }
-    #[inline]
-    fn depth_bits(&self) -> u32 {
-        self.target.depth_bits()
     }
     #[inline]
     fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]) {

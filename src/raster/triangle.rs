@@ -1256,45 +1256,7 @@ mod tests {
                     (random_triangle(&mut rng, w as f32, h as f32), shading, clip)
                 })
                 .collect();
-            let draw_all = |fb: &mut Framebuffer, path: Path| {
-                for (t, shading, clip) in &tris {
-                    let v = [&t[0], &t[1], &t[2]];
-                    draw(fb, &ops, *clip, v, *shading, None, None, path);
-                }
-            };
-            let mut general = start.clone();
-            draw_all(&mut general, Path::General);
-            for path in [Path::Fastest, Path::Portable, Path::Spans] {
-                let mut fb = start.clone();
-                draw_all(&mut fb, path);
-                assert!(
-                    fb.color == general.color,
-                    "case {case} {path:?} {ops:?}: colours"
-                );
-                assert!(
-                    fb.depth == general.depth,
-                    "case {case} {path:?} {ops:?}: depths"
-                );
-            }
-            // And into bands of the framebuffer (the worker pool's targets).
-            let mut banded = start.clone();
-            for mut band in banded.bands(8) {
-                let (y0, y1) = band.rows();
-                for (t, shading, clip) in &tris {
-                    let c = clip.intersect(&Rect {
-                        x0: 0,
-                        y0,
-                        x1: w,
-                        y1,
-                    });
-                    let v = [&t[0], &t[1], &t[2]];
-                    draw(&mut band, &ops, c, v, *shading, None, None, Path::Fastest);
-                }
-            }
-            assert!(banded.color == general.color, "case {case} banded: colours");
-            assert!(banded.depth == general.depth, "case {case} banded: depths");
-            // Deferred (`super::deferred`): the whole framebuffer, then bands;
-            // the ill-conditioned triangles take the general path in between.
+            // Every triangle in order into `fb` through `path`.
             fn draw_into<T: PixelTarget>(
                 fb: &mut T,
                 tris: &[([WinVertex; 3], Shading, Rect)],
@@ -1306,45 +1268,56 @@ mod tests {
                     draw(fb, ops, *clip, v, *shading, None, None, path);
                 }
             }
-            for path in [Path::Fastest, Path::Portable] {
-                let mut fb = start.clone();
-                super::super::deferred::with(&mut fb, |d| draw_into(d, &tris, &ops, path));
+            let mut general = start.clone();
+            draw_into(&mut general, &tris, &ops, Path::General);
+            let check = |fb: &Framebuffer, what: &str| {
                 assert!(
                     fb.color == general.color,
-                    "case {case} deferred {path:?}: colours"
+                    "case {case} {what} {ops:?}: colours"
                 );
                 assert!(
                     fb.depth == general.depth,
-                    "case {case} deferred {path:?}: depths"
+                    "case {case} {what} {ops:?}: depths"
                 );
+            };
+            for path in [Path::Fastest, Path::Portable, Path::Spans] {
+                let mut fb = start.clone();
+                draw_into(&mut fb, &tris, &ops, path);
+                check(&fb, &format!("{path:?}"));
             }
-            let mut banded = start.clone();
-            for mut band in banded.bands(8) {
-                let (y0, y1) = band.rows();
-                let clipped: Vec<_> = tris
-                    .iter()
-                    .map(|&(t, shading, clip)| {
-                        let band_rect = Rect {
-                            x0: 0,
-                            y0,
-                            x1: w,
-                            y1,
-                        };
-                        (t, shading, clip.intersect(&band_rect))
-                    })
-                    .collect();
-                super::super::deferred::with(&mut band, |d| {
-                    draw_into(d, &clipped, &ops, Path::Fastest)
-                });
+            // Deferred (`super::deferred`); the ill-conditioned triangles take
+            // the general path in between.
+            for path in [Path::Fastest, Path::Portable] {
+                let mut fb = start.clone();
+                super::super::deferred::with(&mut fb, |d| draw_into(d, &tris, &ops, path));
+                check(&fb, &format!("deferred {path:?}"));
             }
-            assert!(
-                banded.color == general.color,
-                "case {case} deferred bands: colours"
-            );
-            assert!(
-                banded.depth == general.depth,
-                "case {case} deferred bands: depths"
-            );
+            // And into bands of the framebuffer (the worker pool's targets),
+            // each triangle clipped to the band, directly and deferred.
+            for deferred in [false, true] {
+                let mut banded = start.clone();
+                for mut band in banded.bands(8) {
+                    let (y0, y1) = band.rows();
+                    let rows = Rect {
+                        x0: 0,
+                        y0,
+                        x1: w,
+                        y1,
+                    };
+                    let clipped: Vec<_> = tris
+                        .iter()
+                        .map(|&(t, shading, clip)| (t, shading, clip.intersect(&rows)))
+                        .collect();
+                    if deferred {
+                        super::super::deferred::with(&mut band, |d| {
+                            draw_into(d, &clipped, &ops, Path::Fastest)
+                        });
+                    } else {
+                        draw_into(&mut band, &clipped, &ops, Path::Fastest);
+                    }
+                }
+                check(&banded, &format!("banded, deferred {deferred}"));
+            }
         }
     }
 
