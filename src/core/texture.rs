@@ -9,9 +9,9 @@
 //! * [`tex_env`] to combine the fragment colour with the texture colour;
 //! * [`TextureState::texgen`] per vertex for the generated coordinates.
 //!
-//! Submodules: [`format`] (internal formats, unpacking), [`object`] (texture
+//! Submodules: [`format`](mod@format) (internal formats, unpacking), [`object`] (texture
 //! objects, completeness), [`sample`] (filters with llvmpipe's arithmetic),
-//! [`env`] (texture functions), [`gen`] (coordinate generation) and [`mipmap`]
+//! [`env`](mod@env) (texture functions), [`gen`] (coordinate generation) and [`mipmap`]
 //! (`gluBuild2DMipmaps`' filters).
 
 pub mod env;

@@ -1,7 +1,7 @@
 //! The exported `glu*` C entry points. Thin: they check pointers, convert arguments and call
 //! the pure generators in [`super::quadric`] and [`super::project`] with a
 //! [`super::gl_sink::GlSink`]. A panic never unwinds into C: every entry point runs inside
-//! [`guard`].
+//! `guard`.
 
 use super::error;
 use super::gl_sink::{self, GlSink};

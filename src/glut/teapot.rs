@@ -4,7 +4,7 @@
 //!
 //! Evaluated as freeglut 3.x evaluates it: the control points are rotated 270 degrees about
 //! x, scaled by size/2 and centred (z offset 1.575); each patch is sampled on an 8x8 grid
-//! (solid, two triangles per cell, texture coordinates u,v in [0,1]) or 10x10 grid (wire,
+//! (solid, two triangles per cell, texture coordinates u,v in \[0,1\]) or 10x10 grid (wire,
 //! line strips along both parameter directions), with normals from the cross product of
 //! the two partial derivatives, and the degenerate normals at the top of the lid and the
 //! centre of the bottom replaced by +y and -y. Like freeglut's, the triangles wind

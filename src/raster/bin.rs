@@ -16,8 +16,8 @@
 //!
 //! A bin of many layers of large triangles (their bounds add up to
 //! [`DEFER_MIN_LAYERS`] times the clip rectangle) whose fragment state is
-//! [`Plain`] is drawn in bands even on one thread, each band deferred
-//! ([`super::deferred`]): every fragment's depth test, but one colour per pixel.
+//! `Plain` is drawn in bands even on one thread, each band deferred
+//! (`raster::deferred`): every fragment's depth test, but one colour per pixel.
 //!
 //! Lines and points are always drawn on the calling thread; whoever draws them
 //! flushes the bin first so that primitive order is kept. The record storage is
@@ -47,7 +47,7 @@ pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
 /// thread too.
 pub const PARALLEL_MIN_MEAN_PIXELS: f32 = 64.0;
 /// Bins whose triangles' bounds add up to this many times the clip rectangle
-/// are drawn deferred ([`TriangleBin::plan`]). A triangle covers about half
+/// are drawn deferred (`TriangleBin::plan`). A triangle covers about half
 /// its bounds, and a closed mesh culls about half its triangles: 8 is about
 /// two layers of fragments over every pixel.
 pub const DEFER_MIN_LAYERS: f32 = 8.0;

@@ -1,8 +1,8 @@
 //! The context's framebuffer: an RGBA8 colour buffer and an optional depth
 //! buffer of 16, 24 or 32 bits, stored bottom row first (GL window coordinates).
 //!
-//! The client's buffer (OSMesa) is separate: [`Framebuffer::read_rgba`] copies
-//! out on `glFlush`/`glFinish`, as Mesa's OSMesa does.
+//! The client's buffer (OSMesa) is separate: the context copies the pixels
+//! out (`OsContext::copy_out` in `ffi/osmesa.rs`) on `glFlush`/`glFinish`, as Mesa's OSMesa does.
 
 use super::span::Plain;
 use super::triangle::Covered;
@@ -228,8 +228,8 @@ pub trait PixelTarget {
     fn span_mut(&mut self, y: i32, x0: i32, x1: i32) -> (&mut [[u8; 4]], &mut [u32]);
 
     /// Runs plain triangle `p`'s fragments at the pixels `covered` of `r`
-    /// ([`Covered::fill`]): at once, unless the target defers them
-    /// ([`super::deferred`]).
+    /// (`Covered::fill`): at once, unless the target defers them
+    /// (`raster::deferred`).
     #[inline(always)]
     fn fill_plain(&mut self, p: &Plain, covered: &mut Covered, r: Rect, simd: bool)
     where

@@ -4,7 +4,7 @@
 //! normal and colour, instead of once per vertex. It brings out highlights that
 //! per-vertex (Gouraud) shading misses between the vertices of coarse meshes.
 //!
-//! The equation is [`general::light_vertex`] itself, so per-fragment and
+//! The equation is [`crate::core::lighting::general::light_vertex`] itself, so per-fragment and
 //! per-vertex lighting agree wherever the interpolated inputs equal a vertex's.
 //! The interpolated normal is renormalized to the length the vertex normals have
 //! (unit length when `GL_NORMALIZE` is on or the normals are unit; a zero normal

@@ -7,18 +7,18 @@
 //!
 //! Attributes are interpolated perspective-correctly (section 3.5.1, equation 3.9)
 //! one of two ways, chosen per triangle:
-//! - [`Planes`]: plane equations of `a/w` and `1/w` in llvmpipe's formulation, so
+//! - `Planes`: plane equations of `a/w` and `1/w` in llvmpipe's formulation, so
 //!   that rounding matches the reference where it decides ties. Their values at a
 //!   pixel are sums of terms as large as the largest `a/w` of the triangle, so
 //!   they lose precision where the vertices' `1/w` differ by orders of magnitude.
-//! - [`Weights`]: when the vertices' `1/w` differ by more than [`MAX_PLANE_RATIO`],
+//! - `Weights`: when the vertices' `1/w` differ by more than [`MAX_PLANE_RATIO`],
 //!   each pixel's barycentric weights `b_i = λ_i q_i / Σ λ_j q_j` (λ the screen-space
 //!   barycentrics, `q = 1/w`, in f64), and each attribute as `Σ b_i a_i`.
 //!   Every term is non-negative inside the triangle, so nothing cancels and a
 //!   constant attribute stays constant to within rounding, whatever the `1/w`.
 //!
 //! Depth is interpolated linearly in window space. Per-fragment lighting (see
-//! [`super::shade`]) interpolates its attributes through [`Weights`] always.
+//! [`super::shade`]) interpolates its attributes through `Weights` always.
 
 use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::{Framebuffer, PixelTarget};
@@ -34,11 +34,11 @@ const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
 
 /// Largest ratio between the vertices' `1/w` for which attributes are
-/// interpolated through [`Planes`] (and round exactly as llvmpipe's). Up to it a
+/// interpolated through `Planes` (and round exactly as llvmpipe's). Up to it a
 /// constant colour stays within a few hundredths of a level through them
 /// (measured on random triangles); beyond it their error grows with the ratio (12
 /// levels at 10^4 with the near vertex far outside the viewport, where a vertex
-/// close to w = 0 lands), and [`Weights`] take over.
+/// close to w = 0 lands), and `Weights` take over.
 pub const MAX_PLANE_RATIO: f32 = 16.0;
 
 /// Largest window coordinate magnitude a triangle may have (far beyond the
@@ -657,11 +657,11 @@ fn draw_covered<T: PixelTarget>(
     }
 }
 
-/// The pixel centres a triangle covers, as [`draw`] finds them.
+/// The pixel centres a triangle covers, as `draw` finds them.
 // On the stack for one triangle: boxing the larger variant would allocate.
 #[allow(clippy::large_enum_variant)]
 pub enum Covered {
-    /// A [`small`] triangle's, in its box.
+    /// A `small` triangle's, in its box.
     Small(u32),
     /// A larger one's runs, from the first row with a covered centre on.
     Spans(Spans),
