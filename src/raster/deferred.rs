@@ -232,7 +232,10 @@ impl<T: PixelTarget> PixelTarget for Deferred<'_, T> {
         if !self.defer {
             return covered.fill(p, self.target, r, simd);
         }
-        if self.plains.len() >= NONE as usize {
+        // One colour mask for what is pending (a bin has one; any other
+        // sequence settles where the mask changes), and ids below NONE.
+        let mask_changes = self.plains.first().is_some_and(|q| q.mask != p.mask);
+        if mask_changes || self.plains.len() >= NONE as usize {
             self.settle();
         }
         let id = self.plains.len() as u32;
@@ -283,5 +286,84 @@ impl<T: PixelTarget> Drop for Deferred<'_, T> {
             self.ids[start + r.x0 as usize..start + r.x1 as usize].fill(NONE.to_le_bytes());
         }
         self.plains.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::fragment::FragmentOps;
+    use crate::raster::framebuffer::Framebuffer;
+    use crate::raster::triangle::draw_lit_triangle;
+    use crate::raster::{Shading, WinVertex};
+    use glam::Vec4;
+
+    /// Overlapping triangles whose colour masks differ from one to the next:
+    /// deferred, they give the bytes of drawing each at once.
+    #[test]
+    fn a_change_of_colour_mask_settles_first() {
+        let v = |x: f32, y: f32, z: f32, c: f32| WinVertex {
+            x,
+            y,
+            z,
+            inv_w: 1.0,
+            color: Vec4::new(c, 1.0 - c, 0.5, 1.0),
+            spec: Vec4::ZERO,
+            fog: 0.0,
+            tex: Vec4::ZERO,
+        };
+        let tris: Vec<[WinVertex; 3]> = (0..6)
+            .map(|i| {
+                let z = 0.9 - 0.1 * i as f32;
+                let c = i as f32 / 6.0;
+                [
+                    v(-5.0, -5.0, z, c),
+                    v(70.0, 2.0, z, 1.0 - c),
+                    v(10.0, 60.0, z, c),
+                ]
+            })
+            .collect();
+        let masks = [
+            [true; 4],
+            [true, false, true, true],
+            [false, true, false, true],
+        ];
+        let draw_all = |fb: &mut dyn FnMut(&[WinVertex; 3], &FragmentOps)| {
+            for (i, t) in tris.iter().enumerate() {
+                let mut ops = FragmentOps::simple(Some(crate::core::types::CompareFunc::Less));
+                ops.color_mask = masks[i % 3];
+                fb(t, &ops);
+            }
+        };
+        let mut want = Framebuffer::new(64, 64, 24);
+        want.clear_depth(want.bounds(), 1.0);
+        let clip = want.bounds();
+        draw_all(&mut |t, ops| {
+            draw_lit_triangle(
+                &mut want,
+                ops,
+                clip,
+                [&t[0], &t[1], &t[2]],
+                Shading::Smooth,
+                None,
+                None,
+            )
+        });
+        let mut got = Framebuffer::new(64, 64, 24);
+        got.clear_depth(got.bounds(), 1.0);
+        with(&mut got, |d| {
+            draw_all(&mut |t, ops| {
+                draw_lit_triangle(
+                    d,
+                    ops,
+                    clip,
+                    [&t[0], &t[1], &t[2]],
+                    Shading::Smooth,
+                    None,
+                    None,
+                )
+            })
+        });
+        assert!(got.color == want.color && got.depth == want.depth);
     }
 }
