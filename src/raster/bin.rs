@@ -732,7 +732,7 @@ pub(crate) mod test_support {
 
     /// Draws triangle `t` at once, smooth-shaded, the reference the bins are
     /// compared with.
-    pub fn draw_now(fb: &mut Framebuffer, ops: &FragmentOps, clip: Rect, t: &[WinVertex; 3]) {
+    pub fn draw_now<T: PixelTarget>(fb: &mut T, ops: &FragmentOps, clip: Rect, t: &[WinVertex; 3]) {
         draw_lit_triangle(
             fb,
             ops,

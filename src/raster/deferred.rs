@@ -292,10 +292,10 @@ impl<T: PixelTarget> Drop for Deferred<'_, T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::bin::test_support::draw_now;
     use crate::raster::fragment::FragmentOps;
     use crate::raster::framebuffer::Framebuffer;
-    use crate::raster::triangle::draw_lit_triangle;
-    use crate::raster::{Shading, WinVertex};
+    use crate::raster::WinVertex;
     use glam::Vec4;
 
     /// Overlapping triangles whose colour masks differ from one to the next:
@@ -338,31 +338,11 @@ mod tests {
         let mut want = Framebuffer::new(64, 64, 24);
         want.clear_depth(want.bounds(), 1.0);
         let clip = want.bounds();
-        draw_all(&mut |t, ops| {
-            draw_lit_triangle(
-                &mut want,
-                ops,
-                clip,
-                [&t[0], &t[1], &t[2]],
-                Shading::Smooth,
-                None,
-                None,
-            )
-        });
+        draw_all(&mut |t, ops| draw_now(&mut want, ops, clip, t));
         let mut got = Framebuffer::new(64, 64, 24);
         got.clear_depth(got.bounds(), 1.0);
         with(&mut got, |d| {
-            draw_all(&mut |t, ops| {
-                draw_lit_triangle(
-                    d,
-                    ops,
-                    clip,
-                    [&t[0], &t[1], &t[2]],
-                    Shading::Smooth,
-                    None,
-                    None,
-                )
-            })
+            draw_all(&mut |t, ops| draw_now(d, ops, clip, t))
         });
         assert!(got.color == want.color && got.depth == want.depth);
     }
