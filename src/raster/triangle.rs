@@ -1241,6 +1241,20 @@ mod tests {
         }
     }
 
+    /// Every triangle of `tris` (with its shading and clip rectangle) in order
+    /// into `fb` through `path`.
+    fn draw_into<T: PixelTarget>(
+        fb: &mut T,
+        tris: &[([WinVertex; 3], Shading, Rect)],
+        ops: &FragmentOps,
+        path: Path,
+    ) {
+        for (t, shading, clip) in tris {
+            let v = [&t[0], &t[1], &t[2]];
+            draw(fb, ops, *clip, v, *shading, None, None, path);
+        }
+    }
+
     #[test]
     fn span_path_matches_the_general_path_on_random_triangles_and_states() {
         let mut rng = Rng(0x2545_f491_4f6c_dd1d);
@@ -1256,18 +1270,6 @@ mod tests {
                     (random_triangle(&mut rng, w as f32, h as f32), shading, clip)
                 })
                 .collect();
-            // Every triangle in order into `fb` through `path`.
-            fn draw_into<T: PixelTarget>(
-                fb: &mut T,
-                tris: &[([WinVertex; 3], Shading, Rect)],
-                ops: &FragmentOps,
-                path: Path,
-            ) {
-                for (t, shading, clip) in tris {
-                    let v = [&t[0], &t[1], &t[2]];
-                    draw(fb, ops, *clip, v, *shading, None, None, path);
-                }
-            }
             let mut general = start.clone();
             draw_into(&mut general, &tris, &ops, Path::General);
             let check = |fb: &Framebuffer, what: &str| {
@@ -1404,12 +1406,7 @@ mod tests {
                     (t, shading, clip)
                 })
                 .collect();
-            let draw_all = |fb: &mut Framebuffer, path: Path| {
-                for (t, shading, clip) in &tris {
-                    let v = [&t[0], &t[1], &t[2]];
-                    draw(fb, &ops, *clip, v, *shading, None, None, path);
-                }
-            };
+            let draw_all = |fb: &mut Framebuffer, path: Path| draw_into(fb, &tris, &ops, path);
             let mut general = start.clone();
             draw_all(&mut general, Path::General);
             let mut spans = start.clone();
