@@ -29,8 +29,8 @@ use super::fragment::FragmentOps;
 use super::framebuffer::{Band, Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
 use super::span::Plain;
-use super::triangle::{draw_inline, draw_lit_triangle};
-use super::{area3, pool, FaceRule, Rect, Shading, TexStage, WinVertex};
+use super::triangle::{draw_inline, draw_lit_triangle, draw_small};
+use super::{area3, pool, reject, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
 use crate::core::types::{Face, FrontFace};
 use glam::Vec4;
@@ -449,6 +449,78 @@ impl<'a> TriangleBin<'a> {
         }
     }
 
+    /// Draws every recorded triangle into `fb`, in order. Runs of eight
+    /// triangles of one mesh first go through [`reject::maybe_drawn`], and
+    /// only those it keeps are drawn (the others would draw nothing).
+    fn draw_all(&self, fb: &mut Framebuffer) {
+        let tris = &self.store.tris;
+        let simd = reject::available();
+        let clip = self.clip.intersect(&fb.bounds());
+        let mut i = 0;
+        while i < tris.len() {
+            let group = tris.get(i..i + reject::LANES).filter(|_| simd);
+            let mesh = group.and_then(|g| {
+                let m = g[0].mesh;
+                let mesh = self.store.meshes.get(m as usize)?;
+                g.iter().all(|t| t.mesh == m).then_some((g, mesh))
+            });
+            let Some((group, mesh)) = mesh else {
+                self.draw(fb, &tris[i]);
+                i += 1;
+                continue;
+            };
+            let mut ids = [[0; reject::LANES]; 3];
+            for (l, t) in group.iter().enumerate() {
+                for (ids, &v) in ids.iter_mut().zip(&t.v) {
+                    ids[l] = v;
+                }
+            }
+            let p = reject::positions(&self.store.verts, &ids);
+            let verdict = reject::maybe_drawn(&p, mesh.rule, !mesh.facing.two_side, clip);
+            let mut keep = verdict.keep;
+            while keep != 0 {
+                let l = keep.trailing_zeros() as usize;
+                keep &= keep - 1;
+                if verdict.small & (1 << l) != 0 {
+                    self.draw_mesh_small(fb, &group[l], mesh, &verdict, l);
+                } else {
+                    self.draw_mesh_triangle(fb, &group[l], mesh);
+                }
+            }
+            i += reject::LANES;
+        }
+    }
+
+    /// [`Self::draw_mesh_triangle`] of small triangle `l` of `verdict`, kept
+    /// by [`reject::maybe_drawn`] for a mesh without two-sided lighting (so
+    /// it takes its front-face vertices), from the verdict's coverage on.
+    fn draw_mesh_small(
+        &self,
+        fb: &mut Framebuffer,
+        t: &Tri,
+        m: &Mesh,
+        verdict: &reject::Verdict,
+        l: usize,
+    ) {
+        let Some(v) = self.vertices(t) else {
+            return;
+        };
+        let shading = match self.store.verts.get(t.flat as usize) {
+            Some(p) if m.facing.flat => Shading::Flat {
+                color: p.color,
+                spec: p.spec,
+            },
+            _ => Shading::Smooth,
+        };
+        let v = if verdict.cw & (1 << l) != 0 {
+            [v[0], v[2], v[1]]
+        } else {
+            v
+        };
+        let small = verdict.small_triangle(l);
+        draw_small(fb, &self.ops, v, shading, self.tex, small);
+    }
+
     /// Draws a mesh triangle: facing from the front-face positions (the same
     /// for both faces), then the face's vertices and colours.
     #[inline]
@@ -554,9 +626,7 @@ impl<'a> TriangleBin<'a> {
         let Plan { bands, defer } = plan;
         let parallel = pool.is_some() && bands;
         if !(parallel || defer) {
-            for t in &self.store.tris {
-                self.draw(fb, t);
-            }
+            self.draw_all(fb);
             self.store.clear();
             return false;
         }

@@ -24,6 +24,7 @@ pub mod framebuffer;
 pub mod line;
 pub mod point;
 pub mod pool;
+mod reject;
 pub mod round;
 pub mod shade;
 mod small;

@@ -472,6 +472,36 @@ pub(crate) fn draw_inline<T: PixelTarget>(
     draw(fb, ops, clip, v, shading, tex, None, Path::Fastest)
 }
 
+/// [`draw_inline`] of a small triangle whose early steps are done: `v`
+/// counter-clockwise, snapped to `xs`, `ys`, its small box within the clip
+/// rectangle and the target `r`, and the centres it covers there `mask`
+/// (nonzero), as `draw` computes them (`super::reject` does, eight at a time).
+#[inline]
+pub(crate) fn draw_small<T: PixelTarget>(
+    fb: &mut T,
+    ops: &FragmentOps,
+    v: [&WinVertex; 3],
+    shading: Shading,
+    tex: Option<&TexStage>,
+    small: ([i64; 3], [i64; 3], Rect, u32),
+) {
+    let (xs, ys, r, mask) = small;
+    let covered = Covered::Small(mask);
+    draw_covered(
+        fb,
+        ops,
+        v,
+        shading,
+        tex,
+        None,
+        Path::Fastest,
+        covered,
+        r,
+        &xs,
+        &ys,
+    );
+}
+
 /// [`draw_lit_triangle`] through the pixel loops `path` allows.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
