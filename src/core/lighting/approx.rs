@@ -623,6 +623,11 @@ impl F8 {
         }
         F8(r)
     }
+    /// [`super::floored`] lane by lane.
+    #[inline(always)]
+    fn floored(self) -> F8 {
+        self.map(super::floored)
+    }
     #[inline(always)]
     fn max(self, o: F8) -> F8 {
         self.zip(o, f32::max)
@@ -756,14 +761,14 @@ impl PowTable {
         match &self.kind {
             PowKind::One => F8::splat(1.0),
             PowKind::Whole(n) => {
-                // spec_power's exponentiation by squaring, lane by lane.
-                let (mut n, mut x, mut r) = (*n, x, F8::splat(1.0));
+                // spec_power's exponentiation by squaring (floored), lane by lane.
+                let (mut n, mut x, mut r) = (*n, x.floored(), F8::splat(1.0));
                 while n != 0 {
                     if n & 1 != 0 {
-                        r = r * x;
+                        r = (r * x).floored();
                     }
                     n >>= 1;
-                    x = x * x;
+                    x = (x * x).floored();
                 }
                 r
             }

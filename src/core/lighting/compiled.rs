@@ -356,23 +356,24 @@ impl Power {
         }
     }
 
-    /// The products of `spec_power` in its order, less its two exact
-    /// identities: the first product is `1 * x` (x is never NaN here: it comes
-    /// from `max(_, 0)`), and the squaring after the last bit is unused.
+    /// The products of `spec_power` in its order, each floored as there, less
+    /// its two exact identities: the first product is `1 * x` (x is never NaN
+    /// here: it comes from `max(_, 0)`; floored already, flooring it again
+    /// changes nothing), and the squaring after the last bit is unused.
     #[inline(always)]
     fn eval(self, x: F8) -> F8 {
         match self {
             Power::Zero => F8::ONE,
             Power::Whole { tz, rest } => {
-                let mut x = x;
+                let mut x = x.floored();
                 for _ in 0..tz {
-                    x = x * x;
+                    x = (x * x).floored();
                 }
                 let (mut r, mut n) = (x, rest);
                 while n != 0 {
-                    x = x * x;
+                    x = (x * x).floored();
                     if n & 1 != 0 {
-                        r = r * x;
+                        r = (r * x).floored();
                     }
                     n >>= 1;
                 }

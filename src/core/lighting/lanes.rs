@@ -93,6 +93,12 @@ impl F8 {
         self.test(self, |a, b| a != b)
     }
 
+    /// [`crate::core::lighting::floored`] lane by lane.
+    #[inline(always)]
+    pub fn floored(self) -> F8 {
+        self.map(crate::core::lighting::floored)
+    }
+
     /// `x > 0 && x.is_finite()` lane by lane, as one integer comparison: the
     /// positive finite non-zero values are exactly the bit patterns
     /// `1..=0x7F7F_FFFF` (written so because the compiler scalarizes the

@@ -119,24 +119,43 @@ pub(crate) fn normalize_or_zero(v: glam::Vec3) -> glam::Vec3 {
     }
 }
 
+/// Magnitudes below this (2^-60) are taken as 0 in the specular power
+/// ([`floored`]): a highlight that faint is below 2^-33 of an 8-bit colour
+/// level, so no colour changes, and keeping the power's products out of the
+/// subnormal range keeps them off the processor's slow path (an x86 multiply
+/// that produces a subnormal takes a microcode assist of about a hundred
+/// cycles; the products of two floored values are at least 2^-120).
+pub(crate) const POWER_FLOOR: f32 = 1.0 / (1u64 << 60) as f32;
+
+/// `x`, or +0 where its magnitude is below [`POWER_FLOOR`] (NaN stays NaN).
+/// Written on the bits (magnitudes order as their bit patterns do), which
+/// vectorizes lane by lane as two integer operations and an `and`.
+#[inline(always)]
+pub(crate) fn floored(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let keep = ((bits & 0x7FFF_FFFF) >= POWER_FLOOR.to_bits()) as u32;
+    f32::from_bits(bits & keep.wrapping_neg())
+}
+
 /// Specular power `(n.h)^s`; `0^0` is 1 as in Mesa (and IEEE `pow`). Whole
 /// exponents (the common case: 20, 50, 128 ...) use repeated multiplication,
 /// which is several times faster than `powf` and within an ulp or two of it.
+/// The base and every product are [`floored`].
 #[inline]
 pub(crate) fn spec_power(ndoth: f32, shininess: f32) -> f32 {
     if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
         // Exponentiation by squaring, inline (the same steps as `powi`'s runtime call).
-        let (mut n, mut x, mut r) = (shininess as u32, ndoth, 1.0f32);
+        let (mut n, mut x, mut r) = (shininess as u32, floored(ndoth), 1.0f32);
         while n != 0 {
             if n & 1 != 0 {
-                r *= x;
+                r = floored(r * x);
             }
             n >>= 1;
-            x *= x;
+            x = floored(x * x);
         }
         r
     } else {
-        ndoth.powf(shininess)
+        floored(ndoth.powf(shininess))
     }
 }
 

@@ -1059,3 +1059,50 @@ mod approx_path {
         }
     }
 }
+
+/// The specular power never leaves a subnormal (whole and non-integer
+/// exponents), stays within `POWER_FLOOR` of the unfloored product chain
+/// (f64, then f32), and is unchanged wherever that chain stays above the
+/// floor; 0^0 is still 1.
+#[test]
+fn specular_powers_are_floored_not_subnormal() {
+    use super::{floored, spec_power, POWER_FLOOR};
+    assert_eq!(POWER_FLOOR, 2f32.powi(-60));
+    assert_eq!(floored(POWER_FLOOR), POWER_FLOOR);
+    assert_eq!(floored(-POWER_FLOOR), -POWER_FLOOR);
+    assert_eq!(floored(POWER_FLOOR * 0.999).to_bits(), 0);
+    assert_eq!(floored(-1e-30).to_bits(), 0);
+    assert_eq!(floored(-0.0).to_bits(), 0);
+    assert!(floored(f32::NAN).is_nan());
+    assert_eq!(floored(f32::INFINITY), f32::INFINITY);
+    assert_eq!(spec_power(0.0, 0.0), 1.0);
+    let mut tiny = 0;
+    for n in [1.0f32, 2.0, 5.0, 8.0, 40.0, 127.0, 128.0, 40.5, 3.25] {
+        for k in 0..=20_000 {
+            // Dense near 0, where the powers underflow.
+            let x = (k as f32 / 20_000.0).powi(3);
+            let p = spec_power(x, n);
+            assert!(p == 0.0 || p.is_normal(), "{x}^{n} = {p:e}");
+            let exact = (x as f64).powf(n as f64);
+            assert!(
+                (p as f64 - exact).abs() <= POWER_FLOOR as f64 + exact * 1e-5,
+                "{x}^{n}"
+            );
+            if exact < POWER_FLOOR as f64 {
+                tiny += 1;
+            } else if n == n.trunc() && exact > 1e-15 {
+                // Far above the floor nothing is flushed: the plain chain.
+                let (mut m, mut b, mut r) = (n as u32, x, 1.0f32);
+                while m != 0 {
+                    if m & 1 != 0 {
+                        r *= b;
+                    }
+                    m >>= 1;
+                    b *= b;
+                }
+                assert_eq!(p.to_bits(), r.to_bits(), "{x}^{n}");
+            }
+        }
+    }
+    assert!(tiny > 10_000, "{tiny}");
+}
