@@ -623,10 +623,10 @@ impl F8 {
         }
         F8(r)
     }
-    /// [`super::floored`] lane by lane.
+    /// [`super::cut`] lane by lane.
     #[inline(always)]
-    fn floored(self) -> F8 {
-        self.map(super::floored)
+    fn cut(self, cutoff: f32) -> F8 {
+        self.map(|x| super::cut(x, cutoff))
     }
     #[inline(always)]
     fn max(self, o: F8) -> F8 {
@@ -761,14 +761,16 @@ impl PowTable {
         match &self.kind {
             PowKind::One => F8::splat(1.0),
             PowKind::Whole(n) => {
-                // spec_power's exponentiation by squaring (floored), lane by lane.
-                let (mut n, mut x, mut r) = (*n, x.floored(), F8::splat(1.0));
+                // spec_power's exponentiation by squaring (of the base cut as
+                // there), lane by lane.
+                let cutoff = super::whole_power_cutoff(*n);
+                let (mut n, mut x, mut r) = (*n, x.cut(cutoff), F8::splat(1.0));
                 while n != 0 {
                     if n & 1 != 0 {
-                        r = (r * x).floored();
+                        r = r * x;
                     }
                     n >>= 1;
-                    x = (x * x).floored();
+                    x = x * x;
                 }
                 r
             }

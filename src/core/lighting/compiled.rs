@@ -23,7 +23,9 @@
 //! states for both kernels.
 
 use super::general::eye_point;
-use super::{cos_cutoff, normalize_or_zero, spec_power, spot_factor, LitColor, Vertices};
+use super::{
+    cos_cutoff, normalize_or_zero, spec_power, spot_factor, whole_power_cutoff, LitColor, Vertices,
+};
 use crate::core::light::{LightingState, Material};
 use crate::core::types::{ColorMaterialMode, Face};
 use glam::{Vec3, Vec4};
@@ -334,6 +336,8 @@ enum Power {
     Whole {
         tz: u32,
         rest: u32,
+        /// `whole_power_cutoff` of the exponent.
+        cutoff: f32,
     },
     Real(f32),
 }
@@ -349,6 +353,7 @@ impl Power {
                 Power::Whole {
                     tz,
                     rest: n >> tz >> 1,
+                    cutoff: whole_power_cutoff(n),
                 }
             }
         } else {
@@ -356,24 +361,24 @@ impl Power {
         }
     }
 
-    /// The products of `spec_power` in its order, each floored as there, less
-    /// its two exact identities: the first product is `1 * x` (x is never NaN
-    /// here: it comes from `max(_, 0)`; floored already, flooring it again
-    /// changes nothing), and the squaring after the last bit is unused.
+    /// The products of `spec_power` in its order (of the base cut as there),
+    /// less its two exact identities: the first product is `1 * x` (x is never
+    /// NaN here: it comes from `max(_, 0)`), and the squaring after the last
+    /// bit is unused.
     #[inline(always)]
     fn eval(self, x: F8) -> F8 {
         match self {
             Power::Zero => F8::ONE,
-            Power::Whole { tz, rest } => {
-                let mut x = x.floored();
+            Power::Whole { tz, rest, cutoff } => {
+                let mut x = x.cut(cutoff);
                 for _ in 0..tz {
-                    x = (x * x).floored();
+                    x = x * x;
                 }
                 let (mut r, mut n) = (x, rest);
                 while n != 0 {
-                    x = (x * x).floored();
+                    x = x * x;
                     if n & 1 != 0 {
-                        r = (r * x).floored();
+                        r = r * x;
                     }
                     n >>= 1;
                 }

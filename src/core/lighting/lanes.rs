@@ -93,10 +93,10 @@ impl F8 {
         self.test(self, |a, b| a != b)
     }
 
-    /// [`crate::core::lighting::floored`] lane by lane.
+    /// [`crate::core::lighting::cut`] lane by lane.
     #[inline(always)]
-    pub fn floored(self) -> F8 {
-        self.map(crate::core::lighting::floored)
+    pub fn cut(self, cutoff: f32) -> F8 {
+        self.map(|x| crate::core::lighting::cut(x, cutoff))
     }
 
     /// `x > 0 && x.is_finite()` lane by lane, as one integer comparison: the

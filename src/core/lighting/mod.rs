@@ -119,43 +119,63 @@ pub(crate) fn normalize_or_zero(v: glam::Vec3) -> glam::Vec3 {
     }
 }
 
-/// Magnitudes below this (2^-60) are taken as 0 in the specular power
-/// ([`floored`]): a highlight that faint is below 2^-33 of an 8-bit colour
-/// level, so no colour changes, and keeping the power's products out of the
-/// subnormal range keeps them off the processor's slow path (an x86 multiply
-/// that produces a subnormal takes a microcode assist of about a hundred
-/// cycles; the products of two floored values are at least 2^-120).
+/// Specular powers below about this (2^-60) are taken as 0: a highlight that
+/// faint is below 2^-33 of an 8-bit colour level, so no colour changes, and
+/// keeping the power's products out of the subnormal range keeps them off the
+/// processor's slow path (an x86 multiply that produces a subnormal takes a
+/// microcode assist of about a hundred cycles).
 pub(crate) const POWER_FLOOR: f32 = 1.0 / (1u64 << 60) as f32;
 
-/// `x`, or +0 where its magnitude is below [`POWER_FLOOR`] (NaN stays NaN).
-/// Written on the bits (magnitudes order as their bit patterns do), which
-/// vectorizes lane by lane as two integer operations and an `and`.
+/// `x`, or +0 where its magnitude is below `cutoff` (positive; NaN stays
+/// NaN). Written on the bits (magnitudes order as their bit patterns do,
+/// below 2^31), which vectorizes lane by lane as an `and`, a signed compare
+/// and an `and`.
 #[inline(always)]
-pub(crate) fn floored(x: f32) -> f32 {
+pub(crate) fn cut(x: f32, cutoff: f32) -> f32 {
     let bits = x.to_bits();
-    let keep = ((bits & 0x7FFF_FFFF) >= POWER_FLOOR.to_bits()) as u32;
+    let keep = ((bits & 0x7FFF_FFFF) as i32 >= cutoff.to_bits() as i32) as u32;
     f32::from_bits(bits & keep.wrapping_neg())
+}
+
+/// The base below which the whole power `x^n` (`n` in 0..=128) is taken as
+/// 0: `2^(-60 / n)` (0 for `n = 0`), so that there `x^n` is below about
+/// [`POWER_FLOOR`], and elsewhere every product of the squaring is at least
+/// about `x^n`, far from the subnormals. Computed once per process.
+pub(crate) fn whole_power_cutoff(n: u32) -> f32 {
+    static TABLE: std::sync::OnceLock<[f32; 129]> = std::sync::OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        std::array::from_fn(|n| {
+            if n == 0 {
+                0.0
+            } else {
+                (-60.0 / n as f64).exp2() as f32
+            }
+        })
+    });
+    table[n.min(128) as usize]
 }
 
 /// Specular power `(n.h)^s`; `0^0` is 1 as in Mesa (and IEEE `pow`). Whole
 /// exponents (the common case: 20, 50, 128 ...) use repeated multiplication,
-/// which is several times faster than `powf` and within an ulp or two of it.
-/// The base and every product are [`floored`].
+/// which is several times faster than `powf` and within an ulp or two of it,
+/// of a base [`cut`] at [`whole_power_cutoff`]; other exponents `powf`, its
+/// result cut at [`POWER_FLOOR`].
 #[inline]
 pub(crate) fn spec_power(ndoth: f32, shininess: f32) -> f32 {
     if shininess == shininess.trunc() && (0.0..=128.0).contains(&shininess) {
         // Exponentiation by squaring, inline (the same steps as `powi`'s runtime call).
-        let (mut n, mut x, mut r) = (shininess as u32, floored(ndoth), 1.0f32);
+        let n = shininess as u32;
+        let (mut n, mut x, mut r) = (n, cut(ndoth, whole_power_cutoff(n)), 1.0f32);
         while n != 0 {
             if n & 1 != 0 {
-                r = floored(r * x);
+                r *= x;
             }
             n >>= 1;
-            x = floored(x * x);
+            x *= x;
         }
         r
     } else {
-        floored(ndoth.powf(shininess))
+        cut(ndoth.powf(shininess), POWER_FLOOR)
     }
 }
 

@@ -1061,21 +1061,22 @@ mod approx_path {
 }
 
 /// The specular power never leaves a subnormal (whole and non-integer
-/// exponents), stays within `POWER_FLOOR` of the unfloored product chain
-/// (f64, then f32), and is unchanged wherever that chain stays above the
-/// floor; 0^0 is still 1.
+/// exponents), stays within about `POWER_FLOOR` of the exact power, and is the
+/// plain product chain wherever its base is not cut; 0^0 is still 1.
 #[test]
-fn specular_powers_are_floored_not_subnormal() {
-    use super::{floored, spec_power, POWER_FLOOR};
+fn specular_powers_are_cut_not_subnormal() {
+    use super::{cut, spec_power, whole_power_cutoff, POWER_FLOOR};
     assert_eq!(POWER_FLOOR, 2f32.powi(-60));
-    assert_eq!(floored(POWER_FLOOR), POWER_FLOOR);
-    assert_eq!(floored(-POWER_FLOOR), -POWER_FLOOR);
-    assert_eq!(floored(POWER_FLOOR * 0.999).to_bits(), 0);
-    assert_eq!(floored(-1e-30).to_bits(), 0);
-    assert_eq!(floored(-0.0).to_bits(), 0);
-    assert!(floored(f32::NAN).is_nan());
-    assert_eq!(floored(f32::INFINITY), f32::INFINITY);
+    assert_eq!(cut(POWER_FLOOR, POWER_FLOOR), POWER_FLOOR);
+    assert_eq!(cut(-POWER_FLOOR, POWER_FLOOR), -POWER_FLOOR);
+    assert_eq!(cut(POWER_FLOOR * 0.999, POWER_FLOOR).to_bits(), 0);
+    assert_eq!(cut(-1e-30, POWER_FLOOR).to_bits(), 0);
+    assert_eq!(cut(-0.0, POWER_FLOOR).to_bits(), 0);
+    assert!(cut(f32::NAN, POWER_FLOOR).is_nan());
+    assert_eq!(cut(f32::INFINITY, POWER_FLOOR), f32::INFINITY);
     assert_eq!(spec_power(0.0, 0.0), 1.0);
+    assert_eq!(whole_power_cutoff(1), POWER_FLOOR);
+    assert_eq!(whole_power_cutoff(60), 0.5);
     let mut tiny = 0;
     for n in [1.0f32, 2.0, 5.0, 8.0, 40.0, 127.0, 128.0, 40.5, 3.25] {
         for k in 0..=20_000 {
@@ -1084,14 +1085,13 @@ fn specular_powers_are_floored_not_subnormal() {
             let p = spec_power(x, n);
             assert!(p == 0.0 || p.is_normal(), "{x}^{n} = {p:e}");
             let exact = (x as f64).powf(n as f64);
-            assert!(
-                (p as f64 - exact).abs() <= POWER_FLOOR as f64 + exact * 1e-5,
-                "{x}^{n}"
-            );
+            let floor = POWER_FLOOR as f64 * 1.001;
+            assert!((p as f64 - exact).abs() <= floor + exact * 1e-5, "{x}^{n}");
             if exact < POWER_FLOOR as f64 {
                 tiny += 1;
-            } else if n == n.trunc() && exact > 1e-15 {
-                // Far above the floor nothing is flushed: the plain chain.
+            }
+            if n == n.trunc() && x >= whole_power_cutoff(n as u32) {
+                // The plain chain where the base is not cut.
                 let (mut m, mut b, mut r) = (n as u32, x, 1.0f32);
                 while m != 0 {
                     if m & 1 != 0 {
