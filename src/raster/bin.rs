@@ -857,6 +857,116 @@ mod tests {
         pool::set_thread_count(None);
     }
 
+    /// Meshes of every facing (culling, front face, two-sided, flat) drawn
+    /// through the eight-at-a-time rejection (`draw_all`) give the bytes of
+    /// drawing each of their triangles on its own: tiny, large, degenerate
+    /// and non-finite triangles, ids outside the bin, and runs of eight cut by
+    /// a plain triangle or by the next mesh.
+    #[test]
+    fn meshes_drawn_through_rejection_equal_each_triangle_drawn_alone() {
+        let ops = FragmentOps::simple(Some(CompareFunc::Less));
+        let (w, h) = (96, 80);
+        let clip = Rect {
+            x0: 2,
+            y0: -3,
+            x1: 90,
+            y1: 77,
+        };
+        let culls = [
+            None,
+            Some(Face::Back),
+            Some(Face::Front),
+            Some(Face::FrontAndBack),
+        ];
+        let mut drawn_cases = 0;
+        for case in 0..32u64 {
+            let facing = Facing {
+                front_face: if case & 1 == 0 {
+                    FrontFace::Ccw
+                } else {
+                    FrontFace::Cw
+                },
+                cull: culls[(case as usize >> 1) % 4],
+                two_side: case & 8 != 0,
+                flat: case & 16 != 0,
+            };
+            let mut verts: Vec<WinVertex> =
+                triangles(500, w as f32, h as f32, 40 + case, |i| match i % 9 {
+                    0 => 40.0,
+                    1 => 9.0,
+                    _ => 2.5,
+                })
+                .concat();
+            verts[37].x = f32::NAN;
+            verts[100].y = f32::INFINITY;
+            verts[200] = verts[201];
+            let back = |v: WinVertex| WinVertex {
+                color: Vec4::new(v.color.z, v.color.x, 0.25, 1.0),
+                ..v
+            };
+            let record = || {
+                let mut bin = TriangleBin::new(ops, clip, None);
+                for part in [0..700, 700..1500] {
+                    let n = verts.len();
+                    let m = bin.mesh(n, facing, |i, b| if b { back(verts[i]) } else { verts[i] });
+                    for k in part {
+                        // Separate triangles, strip-like neighbours and, rarely,
+                        // an id past every recorded vertex.
+                        let a = (k * 3) % (n - 2);
+                        let v = match k % 11 {
+                            0 => [a, a + 1, 10 * n],
+                            1..=4 => [a / 2, a / 2 + 1, a / 2 + 2],
+                            _ => [a, a + 1, a + 2],
+                        };
+                        bin.mesh_triangle(m, v, v[2].min(n - 1));
+                    }
+                    let t = &verts[3..6];
+                    bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+                }
+                bin
+            };
+            let fresh = || {
+                let mut fb = Framebuffer::new(w, h, 24);
+                fb.clear_depth(fb.bounds(), 1.0);
+                fb
+            };
+            let mut want = fresh();
+            let bin = record();
+            for t in &bin.store.tris {
+                bin.draw(&mut want, t);
+            }
+            drop(bin);
+            // At once (the rejection), in bands on two threads, deferred.
+            let two = pool::pool(2);
+            let plans = [
+                (Plan::default(), None),
+                (
+                    Plan {
+                        bands: true,
+                        defer: false,
+                    },
+                    two.as_ref(),
+                ),
+                (
+                    Plan {
+                        bands: true,
+                        defer: true,
+                    },
+                    None,
+                ),
+            ];
+            for (plan, pool) in plans {
+                let mut got = fresh();
+                record().draw_planned(&mut got, pool, plan);
+                assert!(got.color == want.color, "colour, case {case}, {plan:?}");
+                assert!(got.depth == want.depth, "depth, case {case}, {plan:?}");
+            }
+            drawn_cases += (want.color.iter().filter(|p| p[3] != 0).count() > 500) as u32;
+        }
+        // Every case but those culling both faces draws plenty.
+        assert_eq!(drawn_cases, 24);
+    }
+
     /// A bin starts with room for a frame's records, so that recording its first
     /// triangles copies nothing; once the storage has grown it keeps its size.
     #[test]
