@@ -130,15 +130,7 @@ impl Spans {
             }
             Rows::Wide(c)
         } else if (w as i64) * (h as i64) <= 64 {
-            let mut bits = 0u64;
-            let mut row = e;
-            let mut y = 0;
-            while y < h {
-                bits |= (Self::row_bits(row, dx, w) as u64) << (y * w);
-                row = [row[0] + dy[0], row[1] + dy[1], row[2] + dy[2]];
-                y += 1;
-            }
-            Rows::Mask(bits)
+            Rows::Mask(Self::mask_bits(e, dx, dy, w, h))
         } else {
             Rows::Narrow
         };
@@ -150,6 +142,34 @@ impl Spans {
             dy,
             rows,
         }
+    }
+
+    /// The covered pixels of a box `w` (at most [`NARROW`]) by `h` pixels,
+    /// `w * h <= 64`, row-major from bit 0: [`Self::row_bits`] of each row,
+    /// `e` the edge functions at the box's first pixel centre.
+    #[inline(always)]
+    fn mask_bits(e: [i64; 3], dx: [i64; 3], dy: [i64; 3], w: i32, h: i32) -> u64 {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked on this line), the only
+            // requirement of a `#[target_feature(enable = "avx2")]` function.
+            return unsafe { avx2::mask_bits(e, dx, dy, w, h) };
+        }
+        Self::mask_bits_portable(e, dx, dy, w, h)
+    }
+
+    /// [`Self::mask_bits`] one row and one pixel at a time.
+    #[inline(always)]
+    fn mask_bits_portable(e: [i64; 3], dx: [i64; 3], dy: [i64; 3], w: i32, h: i32) -> u64 {
+        let mut bits = 0u64;
+        let mut row = e;
+        let mut y = 0;
+        while y < h {
+            bits |= (Self::row_bits(row, dx, w) as u64) << (y * w);
+            row = [row[0] + dy[0], row[1] + dy[1], row[2] + dy[2]];
+            y += 1;
+        }
+        bits
     }
 
     /// Bit `t` set where pixel `t` of a row is covered, `e` the edge functions at
@@ -720,6 +740,44 @@ mod tests {
             "{rows} {covered} {narrow}"
         );
         assert!(rows - covered > 10_000, "{rows} {covered}");
+    }
+
+    /// The AVX2 mask of a small box's covered centres is the portable one,
+    /// for triangles of every scale (edge values up to about 2^58).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_box_masks_are_the_portable_ones() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let (mut boxes, mut nonzero) = (0, 0);
+        for case in 0..200_000 {
+            let Some((edges, r)) = random_case(&mut rng, case) else {
+                continue;
+            };
+            let (w, h) = (r.x1 - r.x0, r.y1 - r.y0);
+            for (w, h) in [(w, h), (w.min(NARROW), (64 / w.min(NARROW)).min(h))] {
+                if w > NARROW || (w as i64) * (h as i64) > 64 || w <= 0 || h <= 0 {
+                    continue;
+                }
+                let s = Spans::new(
+                    &edges,
+                    Rect {
+                        x1: r.x0 + w,
+                        y1: r.y0 + h,
+                        ..r
+                    },
+                );
+                let want = Spans::mask_bits_portable(s.e, s.dx, s.dy, w, h);
+                // SAFETY: AVX2 support was checked above.
+                let got = unsafe { avx2::mask_bits(s.e, s.dx, s.dy, w, h) };
+                assert_eq!(got, want, "case {case}: {w} x {h}, {edges:?}");
+                boxes += 1;
+                nonzero += (want != 0) as u32;
+            }
+        }
+        assert!(boxes > 20_000 && nonzero > 5_000, "{boxes} {nonzero}");
     }
 
     /// A random plane of `1/w` for [`Plain`]: well conditioned, crossing zero

@@ -713,3 +713,39 @@ impl Single {
         *color = ((old & !self.mask) | (rgba & self.mask)).to_le_bytes();
     }
 }
+
+/// [`Spans`]'s covered pixels of a box at most eight pixels wide and 64 pixels
+/// large (`Spans::mask_bits_portable`): each row's first eight centres at
+/// once, the three edge functions as the same 64-bit integer sums (exact: no
+/// value comes near 2^63), a centre covered where the `or` of the three is not
+/// negative (`movmskpd` reads the signs), as `Spans::row_bits` tests them.
+#[target_feature(enable = "avx2")]
+pub(super) fn mask_bits(e: [i64; 3], dx: [i64; 3], dy: [i64; 3], w: i32, h: i32) -> u64 {
+    // Pixels t..t + 4 of the first row, per edge.
+    let at = |k: usize, t: i64| {
+        let v = |i: i64| e[k].wrapping_add(dx[k].wrapping_mul(t + i));
+        _mm256_setr_epi64x(v(0), v(1), v(2), v(3))
+    };
+    let mut lo = [at(0, 0), at(1, 0), at(2, 0)];
+    let mut hi = [at(0, 4), at(1, 4), at(2, 4)];
+    let step = dy.map(|d| _mm256_set1_epi64x(d));
+    let signs = |v: [__m256i; 3]| {
+        let or = _mm256_or_si256(_mm256_or_si256(v[0], v[1]), v[2]);
+        _mm256_movemask_pd(_mm256_castsi256_pd(or)) as u64
+    };
+    let cols = (1u64 << w) - 1;
+    let mut bits = 0u64;
+    for y in 0..h {
+        let outside = if w > 4 {
+            signs(lo) | signs(hi) << 4
+        } else {
+            signs(lo)
+        };
+        bits |= (!outside & cols) << (y * w);
+        for k in 0..3 {
+            lo[k] = _mm256_add_epi64(lo[k], step[k]);
+            hi[k] = _mm256_add_epi64(hi[k], step[k]);
+        }
+    }
+    bits
+}
