@@ -169,6 +169,10 @@ struct LitTri {
 #[derive(Default)]
 struct Storage {
     verts: Vec<WinVertex>,
+    /// The window position of every vertex (`verts[i].x`, `.y`), which the
+    /// rejection of mesh triangles reads: an eighth of the records' bytes,
+    /// written by the recording thread, read by the drawing one.
+    xy: Vec<[f32; 2]>,
     tris: Vec<Tri>,
     /// Flat-shaded triangles' colours (primary, secondary).
     flats: Vec<(Vec4, Vec4)>,
@@ -193,6 +197,7 @@ impl Storage {
     fn make_first_room(&mut self) {
         if self.verts.capacity() == 0 {
             self.verts.reserve_exact(FIRST_ROOM);
+            self.xy.reserve_exact(FIRST_ROOM);
         }
         if self.tris.capacity() == 0 {
             self.tris.reserve_exact(FIRST_ROOM);
@@ -201,6 +206,7 @@ impl Storage {
 
     fn clear(&mut self) {
         self.verts.clear();
+        self.xy.clear();
         self.tris.clear();
         self.flats.clear();
         self.lits.clear();
@@ -269,6 +275,7 @@ impl<'a> TriangleBin<'a> {
     /// bin is flushed or reset.
     #[inline]
     pub fn vertex(&mut self, v: WinVertex) -> VertexId {
+        self.store.xy.push([v.x, v.y]);
         self.store.verts.push(v);
         (self.store.verts.len() - 1) as VertexId
     }
@@ -305,6 +312,9 @@ impl<'a> TriangleBin<'a> {
         } else {
             front
         };
+        let done = self.store.xy.len().min(verts.len());
+        let xy = verts[done..].iter().map(|v| [v.x, v.y]);
+        self.store.xy.extend(xy);
         self.store.meshes.push(Mesh {
             front,
             back,
@@ -454,7 +464,8 @@ impl<'a> TriangleBin<'a> {
     /// only those it keeps are drawn (the others would draw nothing).
     fn draw_all(&self, fb: &mut Framebuffer) {
         let tris = &self.store.tris;
-        let simd = reject::available();
+        // (The positions are every vertex's: recorded together.)
+        let simd = reject::available() && self.store.xy.len() == self.store.verts.len();
         let clip = self.clip.intersect(&fb.bounds());
         let mut i = 0;
         while i < tris.len() {
@@ -475,7 +486,7 @@ impl<'a> TriangleBin<'a> {
                     ids[l] = v;
                 }
             }
-            let p = reject::positions(&self.store.verts, &ids);
+            let p = reject::positions(&self.store.xy, &ids);
             let verdict = reject::maybe_drawn(&p, mesh.rule, !mesh.facing.two_side, clip);
             let mut keep = verdict.keep;
             while keep != 0 {

@@ -27,7 +27,7 @@
 
 use super::small;
 use super::triangle::{MAX_COORD, SUBPIXEL_BITS};
-use super::{FaceRule, Rect, WinVertex};
+use super::{FaceRule, Rect};
 
 /// Triangles per call.
 pub const LANES: usize = 8;
@@ -126,24 +126,25 @@ pub fn available() -> bool {
 }
 
 /// The positions of the vertices `ids` (`ids[k][l]`: vertex `k` of triangle
-/// `l`) of `verts`; NaN for an id that is not in `verts` ([`maybe_drawn`]
-/// rejects such a triangle, and the scalar path draws nothing for it either).
+/// `l`) among `xy` (every vertex's window `x`, `y`); NaN for an id that is
+/// not in `xy` ([`maybe_drawn`] rejects such a triangle, and the scalar path
+/// draws nothing for it either).
 #[inline]
-pub fn positions(verts: &[WinVertex], ids: &[[u32; LANES]; 3]) -> Positions {
+pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3]) -> Positions {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
         // requirement of a `#[target_feature(enable = "avx2")]` function.
-        if let Some(p) = unsafe { avx2::positions(verts, ids) } {
+        if let Some(p) = unsafe { avx2::positions(xy, ids) } {
             return p;
         }
     }
     let mut p = Positions::default();
     for k in 0..3 {
         for l in 0..LANES {
-            let v = verts.get(ids[k][l] as usize);
-            p.x[k][l] = v.map_or(f32::NAN, |v| v.x);
-            p.y[k][l] = v.map_or(f32::NAN, |v| v.y);
+            let v = xy.get(ids[k][l] as usize);
+            p.x[k][l] = v.map_or(f32::NAN, |v| v[0]);
+            p.y[k][l] = v.map_or(f32::NAN, |v| v[1]);
         }
     }
     p
@@ -377,12 +378,9 @@ mod avx2 {
     }
 
     /// [`super::positions`] by gathers, once every id is known to be in
-    /// `verts`; `None` when one is not.
+    /// `xy`; `None` when one is not.
     #[target_feature(enable = "avx2")]
-    pub fn positions(verts: &[WinVertex], ids: &[[u32; LANES]; 3]) -> Option<Positions> {
-        const STRIDE: usize = std::mem::size_of::<WinVertex>() / 4;
-        const X: usize = std::mem::offset_of!(WinVertex, x) / 4;
-        const Y: usize = std::mem::offset_of!(WinVertex, y) / 4;
+    pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3]) -> Option<Positions> {
         let id = ids.map(|v| {
             _mm256_setr_epi32(
                 v[0] as i32,
@@ -396,23 +394,22 @@ mod avx2 {
             )
         });
         // Unsigned: every id below the count, and every index below 2^31.
-        let len = verts.len().min(i32::MAX as usize / STRIDE) as i32;
+        let len = xy.len().min(i32::MAX as usize / 2) as i32;
         let max = _mm256_max_epu32(_mm256_max_epu32(id[0], id[1]), id[2]);
         let over = _mm256_cmpeq_epi32(_mm256_max_epu32(max, _mm256_set1_epi32(len)), max);
         if _mm256_movemask_epi8(over) != 0 {
             return None;
         }
-        let base = verts.as_ptr().cast::<f32>();
-        let stride = _mm256_set1_epi32(STRIDE as i32);
+        let base = xy.as_ptr().cast::<f32>();
         let mut p = Positions::default();
         for k in 0..3 {
-            let at = _mm256_mullo_epi32(id[k], stride);
-            // SAFETY: every id is below `verts.len()` (checked above), so
-            // float X or Y of vertex `id` lies within `verts` (`WinVertex` is
-            // `STRIDE` f32-aligned floats), and `at` does not overflow.
+            let at = _mm256_slli_epi32::<1>(id[k]);
+            // SAFETY: every id is below `xy.len()` (checked above), so floats
+            // `2 id` and `2 id + 1` lie within `xy` (pairs of `f32`), and `at`
+            // does not overflow.
             unsafe {
-                let x = _mm256_i32gather_ps::<4>(base.add(X), at);
-                let y = _mm256_i32gather_ps::<4>(base.add(Y), at);
+                let x = _mm256_i32gather_ps::<4>(base, at);
+                let y = _mm256_i32gather_ps::<4>(base.add(1), at);
                 _mm256_storeu_ps(p.x[k].as_mut_ptr(), x);
                 _mm256_storeu_ps(p.y[k].as_mut_ptr(), y);
             }
@@ -542,6 +539,41 @@ mod tests {
                 None,
             );
             assert!(a.color == b.color, "case {case} lane {l}");
+        }
+    }
+
+    /// The gathered positions are the vertices' (NaN payloads and signed
+    /// zeros included), NaN for ids past the vertices.
+    #[test]
+    fn positions_are_the_vertices_own() {
+        let mut rng = Rng(0x1234_5678_9abc_def1);
+        let special = [f32::from_bits(0x7FC0_1234), -0.0, 1e-40, f32::INFINITY];
+        for n in [0usize, 1, 7, 300] {
+            let xy: Vec<[f32; 2]> = (0..n)
+                .map(|i| [special[i % 4], rng.range(-9.0, 9.0)])
+                .collect();
+            for case in 0..200 {
+                let wild = case % 3 == 0;
+                let ids: [[u32; LANES]; 3] = std::array::from_fn(|_| {
+                    std::array::from_fn(|_| match rng.int(0, 19) {
+                        0 if wild => u32::MAX,
+                        1 if wild => n as u32,
+                        _ => rng.int(0, n.max(1) as i64 - 1) as u32,
+                    })
+                });
+                let p = positions(&xy, &ids);
+                for k in 0..3 {
+                    for l in 0..LANES {
+                        let want = xy.get(ids[k][l] as usize).map_or([f32::NAN; 2], |v| *v);
+                        let got = [p.x[k][l], p.y[k][l]];
+                        if want[0].is_nan() && xy.get(ids[k][l] as usize).is_none() {
+                            assert!(got[0].is_nan() && got[1].is_nan(), "n {n} case {case}");
+                        } else {
+                            assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "n {n}");
+                        }
+                    }
+                }
+            }
         }
     }
 
