@@ -323,7 +323,7 @@ const GROUP: usize = 16;
 
 #[path = "lanes.rs"]
 mod lanes;
-use lanes::{F8, LANES, V3};
+use lanes::{F8, LANES, M8, V3};
 
 /// The specular exponent, classified once per batch: `spec_power` of every
 /// lane as the same squaring steps for a whole exponent, `powf` (scalar, lane
@@ -524,8 +524,19 @@ impl Terms {
         blocks: &mut [Block],
         power: Power,
     ) {
-        for b in blocks {
-            b.light::<POS, ATT, SPOT, LOCAL, CONST>(self, power);
+        // A positional light's terms are long (square roots and divisions):
+        // their blocks' specular powers run after all of them, where the
+        // chains overlap. A directional light's are short: block by block.
+        for b in blocks.iter_mut() {
+            b.light::<POS, ATT, SPOT, LOCAL, CONST>(self);
+            if !POS {
+                b.specular::<CONST>(self, power);
+            }
+        }
+        if POS {
+            for b in blocks.iter_mut() {
+                b.specular::<CONST>(self, power);
+            }
         }
     }
 }
@@ -572,6 +583,11 @@ struct Block {
     primary: [F8; 4],
     secondary: [F8; 4],
     alpha: F8,
+    /// The light being added: `n . h` (clamped at 0), the attenuation and spot
+    /// factor, and where `n . VP > 0` ([`Block::light`] to [`Block::specular`]).
+    ndoth: F8,
+    factor: F8,
+    lit: M8,
 }
 
 impl Block {
@@ -585,6 +601,9 @@ impl Block {
         primary: [F8::ZERO; 4],
         secondary: [F8::ZERO; 4],
         alpha: F8::ZERO,
+        ndoth: F8::ZERO,
+        factor: F8::ZERO,
+        lit: M8([0; LANES]),
     };
 
     /// The normals and eye points of a block of fewer than `LANES` vertices
@@ -726,7 +745,6 @@ impl Block {
     >(
         &mut self,
         t: &Terms,
-        power: Power,
     ) {
         let (vp, factor, half) = if !POS {
             let half = if LOCAL {
@@ -782,10 +800,21 @@ impl Block {
             };
             self.primary[c] += (ambient + diffuse * ndotl) * factor;
         }
-        let ndoth = self.n.dot(half).max(F8::ZERO);
-        let power = power.eval(ndoth) * factor;
+        self.ndoth = self.n.dot(half).max(F8::ZERO);
+        self.factor = factor;
         // Only where n . VP > 0 (the f_i of equation 2.5).
-        let lit = ndotl.gt(F8::ZERO);
+        self.lit = ndotl.gt(F8::ZERO);
+    }
+
+    /// The specular term of the light [`Block::light`] took in, added where
+    /// it lit the lane. Kept apart so that a group's blocks can run their
+    /// exponentiations one after another, independent chains of multiplies
+    /// the processor overlaps (within one block the chain waits on each
+    /// product); the operations, and so the bits, are the same.
+    #[inline(always)]
+    fn specular<const CONST: bool>(&mut self, t: &Terms, power: Power) {
+        let power = power.eval(self.ndoth) * self.factor;
+        let lit = self.lit;
         for c in 0..3 {
             let specular = if CONST {
                 t.colors[2][c]
