@@ -94,9 +94,13 @@ pub type Job = Box<dyn FnOnce() + Send>;
 
 /// How long the queue thread polls for the next job before it sleeps. Waking a
 /// sleeping thread costs the sender about 15 microseconds on a virtual machine
-/// (a system call and an interrupt to an idle virtual CPU), and while the
-/// calling thread outpaces the queue, the next bin often comes this soon.
-pub const QUEUE_SPIN: Duration = Duration::from_micros(50);
+/// (a system call and an interrupt to an idle virtual CPU), paid by the calling
+/// thread, which in a vertex-bound frame is the busier one. There the next bin
+/// comes every 0.2 ms or so (scene a: about 96 bins in 18 ms, each drawn in
+/// about 0.1 ms), so the poll outlasts the gap: 300 against 50 microseconds made
+/// scene a's frame about 3.5 % shorter, the others unchanged. The polling yields
+/// the processor between rounds, and ends 0.3 ms after the last job.
+pub const QUEUE_SPIN: Duration = Duration::from_micros(300);
 
 /// Held while a job is sent, and by [`fork_prepare`] from the moment the queue
 /// is idle until the fork is over, so that no job starts in between.
