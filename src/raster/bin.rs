@@ -516,13 +516,7 @@ impl<'a> TriangleBin<'a> {
         let Some(v) = self.vertices(t) else {
             return;
         };
-        let shading = match self.store.verts.get(t.flat as usize) {
-            Some(p) if m.facing.flat => Shading::Flat {
-                color: p.color,
-                spec: p.spec,
-            },
-            _ => Shading::Smooth,
-        };
+        let shading = self.mesh_shading(m, t.flat);
         let v = if verdict.cw & (1 << l) != 0 {
             [v[0], v[2], v[1]]
         } else {
@@ -562,14 +556,21 @@ impl<'a> TriangleBin<'a> {
         } else {
             t.flat
         };
-        let shading = match verts.get(provoking as usize) {
-            Some(p) if f.flat => Shading::Flat {
+        let shading = self.mesh_shading(m, provoking);
+        draw_inline(fb, &self.ops, self.clip, v, shading, self.tex);
+    }
+
+    /// A mesh triangle's shading: its provoking vertex's colours when the
+    /// mesh is flat-shaded, else smooth.
+    #[inline(always)]
+    fn mesh_shading(&self, m: &Mesh, provoking: VertexId) -> Shading {
+        match self.store.verts.get(provoking as usize) {
+            Some(p) if m.facing.flat => Shading::Flat {
                 color: p.color,
                 spec: p.spec,
             },
             _ => Shading::Smooth,
-        };
-        draw_inline(fb, &self.ops, self.clip, v, shading, self.tex);
+        }
     }
 
     /// Draws everything recorded into `fb` and empties the bin; returns whether
