@@ -284,6 +284,8 @@ pub const LANES: usize = 8;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2;
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 
 /// How a [`Plain`] triangle's colour comes about.
 #[derive(Clone, Copy, Debug)]
@@ -778,6 +780,133 @@ mod tests {
             }
         }
         assert!(boxes > 20_000 && nonzero > 5_000, "{boxes} {nonzero}");
+    }
+
+    /// The AVX-512 loop of flat colours with a depth test gives the AVX2
+    /// loop's bytes, colours and depths, over the covered runs of random
+    /// triangles (every scale, boxes wider than eight pixels) in every depth
+    /// size and function, with depth writes on and off, colour masks, NaN
+    /// depths and depth ties; where AVX-512 is missing there is nothing to test.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx512_flat_runs_are_the_avx2_ones() {
+        use crate::core::types::CompareFunc as F;
+        if !(std::arch::is_x86_feature_detected!("avx2") && avx512::available()) {
+            eprintln!("no AVX-512F on this CPU: nothing to compare");
+            return;
+        }
+        let funcs = [
+            F::Never,
+            F::Less,
+            F::Equal,
+            F::LessEqual,
+            F::Greater,
+            F::NotEqual,
+            F::GreaterEqual,
+            F::Always,
+        ];
+        let (width, height) = (160, 40);
+        let bounds = Rect {
+            x0: 0,
+            y0: 0,
+            x1: width,
+            y1: height,
+        };
+        let mut rng = Rng(0x510e_527f_ade6_82d1);
+        let (mut cases, mut written, mut kept) = (0u32, 0u64, 0u64);
+        for case in 0..40_000 {
+            let Some((edges, r)) = random_case(&mut rng, case) else {
+                continue;
+            };
+            // The box moved into the target (the edges keep their pixels).
+            let r = r.intersect(&Rect {
+                x0: r.x0,
+                y0: r.y0,
+                x1: r.x0 + width,
+                y1: r.y0 + height,
+            });
+            let (dx, dy) = (r.x0, r.y0);
+            let r = Rect {
+                x0: 0,
+                y0: 0,
+                x1: r.x1 - dx,
+                y1: r.y1 - dy,
+            }
+            .intersect(&bounds);
+            if r.x1 - r.x0 <= 8 {
+                continue;
+            }
+            let shift = |e: &Edge| {
+                let (x, y) = (dx as i64 * 256, dy as i64 * 256);
+                Edge {
+                    c: e.at(x, y),
+                    ..*e
+                }
+            };
+            let edges = edges.map(|e| shift(&e));
+            let bits = [16u32, 24, 32][rng.int(0, 2) as usize];
+            let mut ops = FragmentOps::simple(Some(if rng.chance(40) {
+                F::Less
+            } else {
+                funcs[rng.int(0, 7) as usize]
+            }));
+            ops.depth_write = rng.chance(80);
+            if rng.chance(25) {
+                ops.color_mask = std::array::from_fn(|_| rng.chance(60));
+            }
+            let z = Plane {
+                a0: if rng.chance(3) {
+                    f32::NAN
+                } else {
+                    rng.range(-0.3, 1.3)
+                },
+                dx: rng.range(-0.03, 0.03) * [1.0, 1e-6][rng.int(0, 1) as usize],
+                dy: rng.range(-0.03, 0.03),
+            };
+            let color = Vec4::from_array(std::array::from_fn(|_| rng.range(-0.3, 1.3)));
+            let shading = Shading::Flat { color, spec: color };
+            let plain = Plain::of(&ops, shading, z, true, bits, || None).expect("a plain state");
+            let mut start = Framebuffer::new(width, height, bits);
+            for p in start.color.iter_mut() {
+                *p = std::array::from_fn(|_| rng.int(0, 255) as u8);
+            }
+            let dmax = start.depth_max() as i64;
+            for py in 0..height {
+                for x in 0..width {
+                    let i = (py * width + x) as usize;
+                    start.depth[i] = if rng.chance(40) {
+                        // The incoming value, or next to it: the ties.
+                        let zf = start.depth_to_fixed(z.at(x, height - 1 - py));
+                        zf.wrapping_add(rng.int(-1, 1) as u32) & dmax as u32
+                    } else {
+                        rng.int(0, dmax) as u32
+                    };
+                }
+            }
+            let mut want = start.clone();
+            let mut got = start.clone();
+            // SAFETY: AVX2 and AVX-512F support were checked above.
+            unsafe {
+                avx2::fill_with(&plain, &mut want, &mut Spans::new(&edges, r), r, false);
+                avx2::fill_with(&plain, &mut got, &mut Spans::new(&edges, r), r, true);
+            }
+            assert!(
+                got.color == want.color && got.depth == want.depth,
+                "case {case}: {r:?} {bits} bits {ops:?} z {z:?} edges {edges:?}"
+            );
+            cases += 1;
+            for i in 0..want.color.len() {
+                if want.depth[i] != start.depth[i] || want.color[i] != start.color[i] {
+                    written += 1;
+                } else {
+                    kept += 1;
+                }
+            }
+        }
+        assert!(
+            cases > 5_000 && written > 500_000 && kept > 500_000,
+            "{cases} {written} {kept}"
+        );
     }
 
     /// A random plane of `1/w` for [`Plain`]: well conditioned, crossing zero

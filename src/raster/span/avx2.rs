@@ -36,11 +36,11 @@ use core::arch::x86_64::*;
 use glam::Vec4;
 
 /// How the depth value is computed ([`Plain::depth`] and the buffer's size).
-const NO_DEPTH: u8 = 0;
-const DEPTH16: u8 = 1;
+pub(super) const NO_DEPTH: u8 = 0;
+pub(super) const DEPTH16: u8 = 1;
 /// Fewer than 32 bits (and not 16): through `f64`, values below 2^31.
-const DEPTH_FIXED: u8 = 2;
-const DEPTH32: u8 = 3;
+pub(super) const DEPTH_FIXED: u8 = 2;
+pub(super) const DEPTH32: u8 = 3;
 
 /// How the colour is computed ([`Plain::color`]).
 const FLAT: u8 = 0;
@@ -49,8 +49,8 @@ const SMOOTH_SUM: u8 = 2;
 
 /// Which depth function: `GL_LESS` (the default, compiled on its own), or any
 /// (chosen per group).
-const LESS: u8 = 0;
-const ANY: u8 = 1;
+pub(super) const LESS: u8 = 0;
+pub(super) const ANY: u8 = 1;
 
 /// The planes, as indices for [`Kernel::coef`]: depth, `1/w`, the colour's four
 /// channels and the secondary colour's three.
@@ -60,9 +60,23 @@ const COLOR: usize = 2;
 const SPEC: usize = 6;
 const PLANES: usize = 9;
 
-/// Runs [`Plain::fill`]'s rows with the AVX2 loop.
+/// Runs [`Plain::fill`]'s rows with the AVX2 loop (wide boxes of a flat
+/// colour with a depth test with the AVX-512 one when the CPU has it).
 #[target_feature(enable = "avx2")]
 pub(super) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, spans: &mut Spans, r: Rect) {
+    fill_with(p, fb, spans, r, super::avx512::available())
+}
+
+/// [`fill`], `x512`: whether wide flat boxes with depth take the AVX-512
+/// loop (the CPU must have AVX-512F when it is set).
+#[target_feature(enable = "avx2")]
+pub(super) fn fill_with<T: PixelTarget>(
+    p: &Plain,
+    fb: &mut T,
+    spans: &mut Spans,
+    r: Rect,
+    x512: bool,
+) {
     let has_depth = fb.depth_bits() > 0;
     let (depth, func) = match p.depth {
         Some((CompareFunc::Never, ..)) => return, // no fragment survives: nothing changes
@@ -83,7 +97,7 @@ pub(super) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, spans: &mut Spans, r: 
     };
     macro_rules! go {
         ($d:expr, $c:expr, $f:expr) => {
-            rows::<_, { $d }, { $c }, { $f }>(p, fb, spans, r)
+            rows::<_, { $d }, { $c }, { $f }>(p, fb, spans, r, x512)
         };
     }
     macro_rules! by_func {
@@ -126,7 +140,7 @@ const fn used<const D: u8, const C: u8>(k: usize) -> bool {
     }
 }
 
-/// The covered runs of rows `r.y0..r.y1`.
+/// The covered runs of rows `r.y0..r.y1`; `x512` as for [`fill_with`].
 #[target_feature(enable = "avx2")]
 #[inline]
 fn rows<T: PixelTarget, const D: u8, const C: u8, const F: u8>(
@@ -134,12 +148,17 @@ fn rows<T: PixelTarget, const D: u8, const C: u8, const F: u8>(
     fb: &mut T,
     spans: &mut Spans,
     r: Rect,
+    x512: bool,
 ) {
     let w = r.x1 - r.x0;
     if w <= TINY {
         tiny::<_, D, C, F>(p, fb, spans, r)
     } else if w <= 8 {
         narrow::<_, D, C, F>(p, fb, spans, r)
+    } else if C == FLAT && D != NO_DEPTH && x512 {
+        // SAFETY: `x512` is set only when the CPU has AVX-512F, the only
+        // requirement of a `#[target_feature(enable = "avx512f")]` function.
+        unsafe { super::avx512::flat_rows::<_, D, F>(p, fb, spans, r) }
     } else {
         wide::<_, D, C, F>(p, fb, spans, r)
     }
