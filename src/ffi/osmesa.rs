@@ -4,7 +4,9 @@
 //! Rendering goes into the context's own framebuffer; it is copied into the
 //! client's buffer, converted to the context's pixel format, at `glFlush` and
 //! `glFinish` (Mesa's OSMesa does the same), bottom row first unless
-//! `OSMESA_Y_UP` is set to 0, with `OSMESA_ROW_LENGTH` pixels per row.
+//! `OSMESA_Y_UP` is set to 0, with `OSMESA_ROW_LENGTH` pixels per row. A
+//! frame's last bin drawn in bands has each band's rows copied by the task
+//! that drew them.
 
 use super::current::{current_ptr, set_current};
 use super::enums::*;
@@ -70,14 +72,16 @@ impl OsContext {
         }
     }
 
-    /// Copies the framebuffer into the client buffer (glFlush/glFinish).
+    /// Copies the framebuffer into the client buffer (glFlush/glFinish), once
+    /// everything queued is drawn. Rows reach the buffer as they are finished:
+    /// a last bin drawn in bands has each band's rows copied by the task that
+    /// drew it, while they are in its cache (`FrameSlot::get_then`).
     pub(crate) fn copy_out(&mut self) {
         if self.buffer.is_null() {
             return;
         }
-        let bpp = self.bytes_per_pixel();
-        let fb = self.gl.fb.get();
-        let (w, h) = (fb.width.min(self.width), fb.height.min(self.height));
+        let (fw, fh) = (self.gl.fb.width(), self.gl.fb.height());
+        let (w, h) = (fw.min(self.width), fh.min(self.height));
         if w <= 0 || h <= 0 {
             return;
         }
@@ -86,45 +90,100 @@ impl OsContext {
         } else {
             self.width
         } as usize;
-        // The written extent: rows start row_len apart and hold the width's pixels
-        // (rows overlap when OSMESA_ROW_LENGTH is below the width, as in Mesa).
-        let total = ((self.height as usize - 1) * row_len + self.width as usize) * bpp;
-        // SAFETY: OSMesaMakeCurrent's contract: the client buffer holds at least
-        // row_length (or width) * height pixels of this format and outlives the binding.
-        let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer, total) };
-        for y in 0..h as usize {
-            let src = &fb.color[y * fb.width as usize..y * fb.width as usize + w as usize];
-            let dy = if self.y_up {
-                y
-            } else {
-                self.height as usize - 1 - y
-            };
-            let row = &mut dst[dy * row_len * bpp..dy * row_len * bpp + w as usize * bpp];
-            match self.format {
-                OSMESA_BGRA => row
-                    .chunks_exact_mut(4)
-                    .zip(src)
-                    .for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0], s[3]])),
-                OSMESA_ARGB => row
-                    .chunks_exact_mut(4)
-                    .zip(src)
-                    .for_each(|(d, s)| d.copy_from_slice(&[s[3], s[0], s[1], s[2]])),
-                OSMESA_RGB => row
-                    .chunks_exact_mut(3)
-                    .zip(src)
-                    .for_each(|(d, s)| d.copy_from_slice(&s[..3])),
-                OSMESA_BGR => row
-                    .chunks_exact_mut(3)
-                    .zip(src)
-                    .for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0]])),
-                OSMESA_RGB_565 => row.chunks_exact_mut(2).zip(src).for_each(|(d, s)| {
-                    let v =
-                        ((s[0] as u16 >> 3) << 11) | ((s[1] as u16 >> 2) << 5) | (s[2] as u16 >> 3);
-                    d.copy_from_slice(&v.to_ne_bytes())
-                }),
-                _ => row.copy_from_slice(src.as_flattened()),
-            }
+        let rows = ClientRows {
+            addr: self.buffer as usize,
+            bpp: self.bytes_per_pixel(),
+            row_len,
+            height: self.height as usize,
+            fb_width: fw as usize,
+            w: w as usize,
+            h,
+            y_up: self.y_up,
+            format: self.format,
+        };
+        let copy = |y0: i32, y1: i32, pixels: &[[u8; 4]]| rows.copy(y0, y1, pixels);
+        if row_len >= self.width as usize {
+            // Rows of the buffer do not overlap: bands may copy theirs at once.
+            self.gl.fb.get_then(&copy);
+        } else {
+            // Rows overlap (OSMESA_ROW_LENGTH below the width, as Mesa allows):
+            // one after another, later rows over earlier ones.
+            let fb = self.gl.fb.get();
+            copy(0, fb.height, &fb.color);
         }
+    }
+}
+
+/// Where the framebuffer's rows go in the client buffer, and in what format.
+struct ClientRows {
+    /// The client buffer's address (an integer, so that band tasks may share it).
+    addr: usize,
+    bpp: usize,
+    /// Pixels from one row's start to the next's.
+    row_len: usize,
+    /// The buffer's rows.
+    height: usize,
+    /// Pixels per framebuffer row.
+    fb_width: usize,
+    /// The pixels and rows copied (the framebuffer's within the buffer's).
+    w: usize,
+    h: i32,
+    y_up: bool,
+    format: GLenum,
+}
+
+impl ClientRows {
+    /// Copies rows `y0..y1` (`pixels`: those whole rows of the framebuffer,
+    /// bottom first) into the client buffer, converted to its format.
+    fn copy(&self, y0: i32, y1: i32, pixels: &[[u8; 4]]) {
+        for y in y0.max(0)..y1.min(self.h) {
+            let at = (y - y0) as usize * self.fb_width;
+            let src = &pixels[at..at + self.w];
+            let dy = if self.y_up {
+                y as usize
+            } else {
+                self.height - 1 - y as usize
+            };
+            // SAFETY: OSMesaMakeCurrent's contract: the client buffer holds at
+            // least row_length (or width) * height pixels of this format and
+            // outlives the binding, so row dy's first w pixels are in it; each
+            // row is written by one caller at a time (bands copy disjoint rows
+            // at once only when rows do not overlap).
+            let row = unsafe {
+                std::slice::from_raw_parts_mut(
+                    (self.addr as *mut u8).add(dy * self.row_len * self.bpp),
+                    self.w * self.bpp,
+                )
+            };
+            convert_row(self.format, src, row);
+        }
+    }
+}
+
+/// One row of RGBA8 pixels `src` into `dst`, in the client's `format`.
+fn convert_row(format: GLenum, src: &[[u8; 4]], dst: &mut [u8]) {
+    match format {
+        OSMESA_BGRA => dst
+            .chunks_exact_mut(4)
+            .zip(src)
+            .for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0], s[3]])),
+        OSMESA_ARGB => dst
+            .chunks_exact_mut(4)
+            .zip(src)
+            .for_each(|(d, s)| d.copy_from_slice(&[s[3], s[0], s[1], s[2]])),
+        OSMESA_RGB => dst
+            .chunks_exact_mut(3)
+            .zip(src)
+            .for_each(|(d, s)| d.copy_from_slice(&s[..3])),
+        OSMESA_BGR => dst
+            .chunks_exact_mut(3)
+            .zip(src)
+            .for_each(|(d, s)| d.copy_from_slice(&[s[2], s[1], s[0]])),
+        OSMESA_RGB_565 => dst.chunks_exact_mut(2).zip(src).for_each(|(d, s)| {
+            let v = ((s[0] as u16 >> 3) << 11) | ((s[1] as u16 >> 2) << 5) | (s[2] as u16 >> 3);
+            d.copy_from_slice(&v.to_ne_bytes())
+        }),
+        _ => dst.copy_from_slice(src.as_flattened()),
     }
 }
 

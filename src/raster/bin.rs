@@ -54,6 +54,12 @@ pub const DEFER_MIN_LAYERS: f32 = 8.0;
 /// How many triangles [`TriangleBin::mean_area`] looks at.
 pub const MEAN_SAMPLE: usize = 64;
 
+/// What a flush does with the colour buffer's rows once they are drawn
+/// ([`TriangleBin::flush_then`]): called with `y0`, `y1` and the pixels of
+/// the whole rows `y0..y1` (bottom first), for disjoint row ranges that
+/// together cover the framebuffer once, maybe at once on several threads.
+pub type RowsDone<'a> = &'a (dyn Fn(i32, i32, &[[u8; 4]]) + Sync);
+
 /// How a bin is drawn ([`TriangleBin::plan`]).
 #[derive(Clone, Copy, Debug, Default)]
 struct Plan {
@@ -576,8 +582,18 @@ impl<'a> TriangleBin<'a> {
     /// Draws everything recorded into `fb` and empties the bin; returns whether
     /// the worker pool drew it.
     pub fn flush(&mut self, fb: &mut Framebuffer) -> bool {
+        self.flush_then(fb, None)
+    }
+
+    /// [`TriangleBin::flush`], then `then` for every row of `fb`: in bands, by
+    /// the task that drew the band, right after it (its pixels still in
+    /// cache); otherwise for all rows at once when everything is drawn.
+    pub fn flush_then(&mut self, fb: &mut Framebuffer, then: Option<RowsDone>) -> bool {
         if self.store.tris.is_empty() {
             self.store.clear();
+            if let Some(then) = then {
+                then(0, fb.height, &fb.color);
+            }
             return false;
         }
         // The pool only when banding is wanted (creating it starts its threads).
@@ -586,7 +602,7 @@ impl<'a> TriangleBin<'a> {
         let pool = (threads > 1 && plan.bands)
             .then(|| pool::pool(threads))
             .flatten();
-        self.draw_planned(fb, pool.as_ref(), plan)
+        self.draw_planned(fb, pool.as_ref(), plan, then)
     }
 
     /// How the bin is to be drawn, from the mean size of its triangles (worked
@@ -621,17 +637,29 @@ impl<'a> TriangleBin<'a> {
         fb: &mut Framebuffer,
         pool: Option<&Arc<rayon::ThreadPool>>,
     ) -> bool {
+        self.flush_in_then(fb, pool, None)
+    }
+
+    /// [`TriangleBin::flush_in`], then `then` as for [`TriangleBin::flush_then`].
+    pub fn flush_in_then(
+        &mut self,
+        fb: &mut Framebuffer,
+        pool: Option<&Arc<rayon::ThreadPool>>,
+        then: Option<RowsDone>,
+    ) -> bool {
         let plan = self.plan(fb);
-        self.draw_planned(fb, pool, plan)
+        self.draw_planned(fb, pool, plan, then)
     }
 
     /// Draws everything recorded as `plan` says (in bands on `pool` if there
-    /// is one); returns whether the pool drew it.
+    /// is one), then `then` as for [`TriangleBin::flush_then`]; returns
+    /// whether the pool drew it.
     fn draw_planned(
         &mut self,
         fb: &mut Framebuffer,
         pool: Option<&Arc<rayon::ThreadPool>>,
         plan: Plan,
+        then: Option<RowsDone>,
     ) -> bool {
         // Bands for the pool, and for deferred drawing (whose per-pixel ids
         // then stay in cache) on one thread too.
@@ -640,6 +668,9 @@ impl<'a> TriangleBin<'a> {
         if !(parallel || defer) {
             self.draw_all(fb);
             self.store.clear();
+            if let Some(then) = then {
+                then(0, fb.height, &fb.color);
+            }
             return false;
         }
         self.measure(fb);
@@ -674,6 +705,10 @@ impl<'a> TriangleBin<'a> {
                 for &i in list {
                     this.draw(band, &this.store.tris[i as usize]);
                 }
+            }
+            if let Some(then) = then {
+                let (y0, y1) = band.rows();
+                then(y0, y1, band.colors());
             }
         };
         match pool.filter(|_| parallel) {
@@ -969,7 +1004,7 @@ mod tests {
             ];
             for (plan, pool) in plans {
                 let mut got = fresh();
-                record().draw_planned(&mut got, pool, plan);
+                record().draw_planned(&mut got, pool, plan, None);
                 assert!(got.color == want.color, "colour, case {case}, {plan:?}");
                 assert!(got.depth == want.depth, "depth, case {case}, {plan:?}");
             }
@@ -1050,11 +1085,61 @@ mod tests {
             }
             let plan = bin.plan(&fb);
             assert!(plan.bands && plan.defer, "not deferred: {plan:?}");
-            assert_eq!(bin.flush(&mut fb), threads > 1, "{threads} threads");
+            // Each band's finished rows are handed on once, as they end up.
+            let seen = std::sync::Mutex::new(vec![Vec::new(); h as usize]);
+            let then = |y0: i32, y1: i32, px: &[[u8; 4]]| {
+                assert_eq!(px.len(), (y1 - y0) as usize * w as usize);
+                let mut seen = seen.lock().unwrap();
+                for y in y0..y1 {
+                    let at = (y - y0) as usize * w as usize;
+                    seen[y as usize].push(px[at..at + w as usize].to_vec());
+                }
+            };
+            assert_eq!(
+                bin.flush_then(&mut fb, Some(&then)),
+                threads > 1,
+                "{threads} threads"
+            );
             assert!(fb.color == want.color, "colour, {threads} threads");
             assert!(fb.depth == want.depth, "depth, {threads} threads");
+            for (y, rows) in seen.into_inner().unwrap().iter().enumerate() {
+                let at = y * w as usize;
+                assert_eq!(rows.len(), 1, "row {y} handed on {} times", rows.len());
+                assert!(rows[0] == want.color[at..at + w as usize], "row {y}");
+            }
         }
         pool::set_thread_count(None);
+    }
+
+    /// A bin drawn on the calling thread, and an empty one, hand every row on
+    /// once, when it is drawn.
+    #[test]
+    fn unbanded_and_empty_flushes_hand_every_row_on_once() {
+        let ops = FragmentOps::simple(None);
+        let (w, h) = (40, 23);
+        let t = triangles(4, w as f32, h as f32, 5, |_| 10.0);
+        for tris in [&t[..], &[]] {
+            let mut fb = Framebuffer::new(w, h, 0);
+            let mut bin = TriangleBin::new(ops, fb.bounds(), None);
+            for t in tris {
+                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+            }
+            let mut want = fb.clone();
+            for t in tris {
+                let v = [&t[0], &t[1], &t[2]];
+                draw_lit_triangle(&mut want, &ops, fb.bounds(), v, Shading::Smooth, None, None);
+            }
+            let calls = std::sync::Mutex::new(Vec::new());
+            let then = |y0: i32, y1: i32, px: &[[u8; 4]]| {
+                calls.lock().unwrap().push((y0, y1, px.to_vec()));
+            };
+            assert!(!bin.flush_then(&mut fb, Some(&then)));
+            let calls = calls.into_inner().unwrap();
+            assert_eq!(calls.len(), 1);
+            assert_eq!((calls[0].0, calls[0].1), (0, h));
+            assert!(calls[0].2 == want.color && fb.color == want.color);
+            assert_eq!(tris.is_empty(), want.color.iter().all(|p| *p == [0; 4]));
+        }
     }
 
     #[test]

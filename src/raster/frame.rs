@@ -22,7 +22,7 @@
 //! whatever the thread count and wherever the bins are cut (OpenGL 1.5, section
 //! 2.1: commands take effect in the order they are issued).
 
-use super::bin::TriangleBin;
+use super::bin::{RowsDone, TriangleBin};
 use super::fragment::FragmentOps;
 use super::framebuffer::{fill_masked, Framebuffer};
 use super::{pool, Rect};
@@ -240,10 +240,30 @@ impl FrameSlot {
         if let Some(bin) = self.queued.take() {
             self.large = None;
             self.submitted = self.submitted.saturating_add(bin.len() as u64);
-            self.draw_here(bin, self.warm());
+            self.draw_here(bin, self.warm(), None);
         }
         self.wait();
         self.fb_here()
+    }
+
+    /// [`FrameSlot::get`], calling `then` for every row of the framebuffer
+    /// once it is drawn (as [`TriangleBin::flush_then`]: a queued bin drawn
+    /// in bands hands each band's rows to `then` in the band's task). For the
+    /// client's copy of the image (`glFinish`): a fill-bound frame's last bin
+    /// is drawn here, and its rows are copied while they are in cache.
+    pub fn get_then(&mut self, then: RowsDone) -> &mut Framebuffer {
+        let mut then = Some(then);
+        if let Some(bin) = self.queued.take() {
+            self.large = None;
+            self.submitted = self.submitted.saturating_add(bin.len() as u64);
+            self.draw_here(bin, self.warm(), then.take());
+        }
+        self.wait();
+        let fb = self.fb_here();
+        if let Some(then) = then {
+            then(0, fb.height, &fb.color);
+        }
+        fb
     }
 
     /// The framebuffer, once no job holds it (after [`FrameSlot::wait`]).
@@ -379,7 +399,7 @@ impl FrameSlot {
                 bin.flush_in(fb, Some(pool));
                 Some(bin)
             }),
-            None => self.draw_here(bin, self.warm()),
+            None => self.draw_here(bin, self.warm(), None),
         }
     }
 
@@ -407,15 +427,16 @@ impl FrameSlot {
     }
 
     /// Draws `bin` on the calling thread (with the pool for large bins when
-    /// `warm`, the slot having had enough triangles with this one).
-    fn draw_here(&mut self, mut bin: TriangleBin<'static>, warm: bool) {
+    /// `warm`, the slot having had enough triangles with this one), then
+    /// `then` as for [`TriangleBin::flush_then`].
+    fn draw_here(&mut self, mut bin: TriangleBin<'static>, warm: bool, then: Option<RowsDone>) {
         self.wait();
         let fb = self.fb_here();
         // No pool (no threads started) before the slot is warm.
         if warm {
-            bin.flush(fb);
+            bin.flush_then(fb, then);
         } else {
-            bin.flush_in(fb, None);
+            bin.flush_in_then(fb, None, then);
         }
         self.keep(bin);
     }

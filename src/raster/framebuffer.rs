@@ -204,6 +204,11 @@ impl Band<'_> {
     pub fn rows(&self) -> (i32, i32) {
         (self.y0, self.y1)
     }
+
+    /// The band's colour pixels, its rows bottom first, each whole.
+    pub fn colors(&self) -> &[[u8; 4]] {
+        self.color
+    }
 }
 
 /// Where fragments are written: a whole [`Framebuffer`] or one [`Band`] of it.

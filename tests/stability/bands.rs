@@ -9,6 +9,7 @@ use super::scene::*;
 use super::target::*;
 use gl_lite::ffi::enums::*;
 use gl_lite::ffi::gl::*;
+use gl_lite::ffi::osmesa::*;
 use gl_lite::raster::pool::set_thread_count;
 
 const GL_SRC_ALPHA: GLenum = 0x0302;
@@ -277,4 +278,111 @@ fn every_scene_gives_the_same_bytes_on_1_2_3_and_7_threads() {
             assert!(many == one, "{name}: {threads} threads");
         }
     }
+}
+
+/// Layers of screen-covering triangles drawn back to front, depth-tested:
+/// a large-triangle bin that stays queued until `glFinish`, which draws it
+/// deferred, in bands, copying each band's rows to the client buffer as the
+/// band is done.
+fn layers() {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    ortho2d();
+    glBegin(GL_TRIANGLES);
+    for k in 0..12 {
+        let z = 0.9 - 0.15 * k as f32;
+        let c = k as f32 / 12.0;
+        // Two triangles over the whole target, their far corners tilted so
+        // that every layer's depth varies across it.
+        for (x, y, dz) in [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.05), (1.0, 1.0, 0.1)] {
+            glColor3f(c, 1.0 - c, 0.5 * (x + 1.0));
+            glVertex3f(x, y, -(z + dz));
+        }
+        for (x, y, dz) in [(-1.0, -1.0, 0.0), (1.0, 1.0, 0.1), (-1.0, 1.0, 0.07)] {
+            glColor3f(1.0 - c, 0.5 * (y + 1.0), c);
+            glVertex3f(x, y, -(z + dz));
+        }
+    }
+    glEnd();
+}
+
+/// 70,000 tiny triangles (more than a context draws before it starts its
+/// rasterizer threads), then a clear.
+fn warm_up() {
+    ortho2d();
+    glBegin(GL_TRIANGLES);
+    for i in 0..70_000 {
+        let (x, y) = (
+            (i % 200) as f32 / 100.0 - 1.0,
+            (i / 200 % 200) as f32 / 100.0 - 1.0,
+        );
+        glVertex2f(x, y);
+        glVertex2f(x + 0.01, y);
+        glVertex2f(x, y + 0.01);
+    }
+    glEnd();
+    glFinish();
+}
+
+/// The client buffer holds the framebuffer (as `glReadPixels` reads it) after
+/// a frame whose rows are copied band by band as they are drawn: with 1, 2 and
+/// 3 threads, rows bottom or top first (`OSMESA_Y_UP`), and a row length past
+/// the width (`OSMESA_ROW_LENGTH`), whose extra pixels stay untouched.
+#[test]
+fn banded_frames_reach_the_client_buffer_in_every_layout() {
+    const GL_UNSIGNED_BYTE: GLenum = 0x1401;
+    let _s = serial();
+    for threads in [1, 2, 3] {
+        set_thread_count(Some(threads));
+        for (y_up, extra) in [(true, 0), (false, 0), (true, 7), (false, 3)] {
+            let row_len = W + extra;
+            let t = Target::unbound(row_len, H);
+            // SAFETY: ctx is live; the buffer holds row_len * H RGBA pixels and
+            // lives as long as the target.
+            let ok = unsafe {
+                OSMesaMakeCurrent(t.ctx, t.buffer_ptr() as *mut GLvoid, GL_UNSIGNED_BYTE, W, H)
+            };
+            assert_eq!(ok, GL_TRUE);
+            OSMesaPixelStore(OSMESA_Y_UP, y_up as GLint);
+            OSMesaPixelStore(OSMESA_ROW_LENGTH, row_len);
+            // Enough triangles first that the context hands bins to its
+            // queue thread and draws large ones on the pool.
+            warm_up();
+            layers();
+            let img = t.finish();
+            let mut read = vec![0u8; (W * H * 4) as usize];
+            // SAFETY: W x H RGBA pixels fit `read` (pack alignment 4, rows of 4W bytes).
+            unsafe {
+                glReadPixels(
+                    0,
+                    0,
+                    W,
+                    H,
+                    GL_RGBA,
+                    GL_UNSIGNED_BYTE,
+                    read.as_mut_ptr() as *mut GLvoid,
+                )
+            };
+            assert_eq!(errors(), vec![]);
+            let what = format!("{threads} threads, y up {y_up}, row length {row_len}");
+            let mut colours = std::collections::HashSet::new();
+            for y in 0..H {
+                let by = if y_up { y } else { H - 1 - y };
+                for x in 0..row_len {
+                    let got = img.at(x, by);
+                    if x >= W {
+                        assert_eq!(got, [GUARD_FILL; 4], "{what}: pixel ({x}, {by}) written");
+                        continue;
+                    }
+                    let i = 4 * (y * W + x) as usize;
+                    let want = [read[i], read[i + 1], read[i + 2], read[i + 3]];
+                    assert_eq!(got, want, "{what}: pixel ({x}, {y})");
+                    colours.insert(want);
+                }
+            }
+            // The frame is the nearest layer's smooth colours, not one value.
+            assert!(colours.len() > 100, "{what}: {} colours", colours.len());
+        }
+    }
+    set_thread_count(None);
 }
