@@ -771,13 +771,24 @@ impl<'a> TriangleBin<'a> {
 
     /// Computes, for every triangle, rows (within the clip rectangle and `fb`)
     /// holding all it can cover into [`Storage::bounds`] (whole rows: bands are
-    /// rows), from its unsnapped vertices.
+    /// rows), from its unsnapped vertices; none for a mesh triangle its face
+    /// rule culls (the test [`TriangleBin::draw`] makes first, on the same
+    /// values), which then no band lists.
     fn measure(&mut self, fb: &Framebuffer) {
         let clip = self.clip.intersect(&fb.bounds());
         let mut bounds = std::mem::take(&mut self.store.bounds);
         bounds.clear();
         let verts = &self.store.verts;
         for t in &self.store.tris {
+            if let Some(m) = self.store.meshes.get(t.mesh as usize) {
+                let culled = self
+                    .vertices(t)
+                    .is_none_or(|v| m.rule.facing(area3(v)).is_none());
+                if culled {
+                    bounds.push(Rect::EMPTY);
+                    continue;
+                }
+            }
             let ys = t.v.map(|i| verts.get(i as usize).map_or(f32::NAN, |v| v.y));
             // Rows a covered pixel centre can lie in: snapping moves a vertex by at
             // most 1/512 of a pixel, so one pixel of margin holds them all. A
