@@ -13,5 +13,6 @@ pub mod enums;
 pub mod fork;
 pub mod gl;
 pub mod osmesa;
+pub mod prefault;
 pub mod procs;
 pub mod types;

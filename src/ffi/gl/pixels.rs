@@ -194,6 +194,7 @@ pub unsafe extern "C" fn glReadPixels(
         // SAFETY: the caller's buffer holds the image described by the pack state
         // (GL's contract for glReadPixels); `layout.total` is exactly that extent.
         let out = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, layout.total) };
+        let _ = crate::ffi::prefault::for_write(out.as_mut_ptr(), out.len());
         let fb = c.fb.get();
         let dmax = fb.depth_max() as f64;
         // Only the pixels inside the framebuffer, found without x + i or y + j
