@@ -352,22 +352,26 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     {
         return GL_FALSE;
     }
+    let rebound = os.buffer != buffer as *mut u8 || os.width != width || os.height != height;
     os.buffer = buffer as *mut u8;
     os.buffer_type = type_;
     os.width = width;
     os.height = height;
     os.gl.fb.resize(width, height);
-    // Pages the frame will write, faulted in together (see `prefault`).
-    let fb = os.gl.fb.get();
-    let _ = super::prefault::for_write(fb.color.as_mut_ptr() as *mut u8, 4 * fb.color.len());
-    let _ = super::prefault::for_write(fb.depth.as_mut_ptr() as *mut u8, 4 * fb.depth.len());
-    let row_len = if os.row_length > 0 {
-        os.row_length
-    } else {
-        width
-    } as usize;
-    let extent = ((height as usize - 1) * row_len + width as usize) * os.bytes_per_pixel();
-    let _ = super::prefault::for_write(os.buffer, extent);
+    if rebound {
+        // Pages the frames will write, faulted in together (see `prefault`);
+        // binding the same buffer again finds them there.
+        let fb = os.gl.fb.get();
+        let _ = super::prefault::for_write(fb.color.as_mut_ptr() as *mut u8, 4 * fb.color.len());
+        let _ = super::prefault::for_write(fb.depth.as_mut_ptr() as *mut u8, 4 * fb.depth.len());
+        let row_len = if os.row_length > 0 {
+            os.row_length
+        } else {
+            width
+        } as usize;
+        let extent = ((height as usize - 1) * row_len + width as usize) * os.bytes_per_pixel();
+        let _ = super::prefault::for_write(os.buffer, extent);
+    }
     if !os.bound_once {
         os.bound_once = true;
         let _ = os.gl.set_viewport(0, 0, width, height);
