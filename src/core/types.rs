@@ -67,21 +67,22 @@ pub enum CompareFunc {
 }
 
 impl CompareFunc {
+    /// Every function, in the order of their GL values.
+    pub const ALL: [CompareFunc; 8] = [
+        CompareFunc::Never,
+        CompareFunc::Less,
+        CompareFunc::Equal,
+        CompareFunc::LessEqual,
+        CompareFunc::Greater,
+        CompareFunc::NotEqual,
+        CompareFunc::GreaterEqual,
+        CompareFunc::Always,
+    ];
+
     /// Maps `GL_NEVER` (0x0200) .. `GL_ALWAYS` (0x0207).
     pub fn from_gl(v: u32) -> Option<Self> {
-        use CompareFunc::*;
-        let all = [
-            Never,
-            Less,
-            Equal,
-            LessEqual,
-            Greater,
-            NotEqual,
-            GreaterEqual,
-            Always,
-        ];
         v.checked_sub(0x0200)
-            .and_then(|i| all.get(i as usize).copied())
+            .and_then(|i| Self::ALL.get(i as usize).copied())
     }
 
     pub fn to_gl(self) -> u32 {

@@ -795,16 +795,7 @@ mod tests {
             eprintln!("no AVX-512F on this CPU: nothing to compare");
             return;
         }
-        let funcs = [
-            F::Never,
-            F::Less,
-            F::Equal,
-            F::LessEqual,
-            F::Greater,
-            F::NotEqual,
-            F::GreaterEqual,
-            F::Always,
-        ];
+        let funcs = F::ALL;
         let (width, height) = (160, 40);
         let bounds = Rect {
             x0: 0,
@@ -854,15 +845,7 @@ mod tests {
             if rng.chance(25) {
                 ops.color_mask = std::array::from_fn(|_| rng.chance(60));
             }
-            let z = Plane {
-                a0: if rng.chance(3) {
-                    f32::NAN
-                } else {
-                    rng.range(-0.3, 1.3)
-                },
-                dx: rng.range(-0.03, 0.03) * [1.0, 1e-6][rng.int(0, 1) as usize],
-                dy: rng.range(-0.03, 0.03),
-            };
+            let z = random_z(&mut rng);
             let color = Vec4::from_array(std::array::from_fn(|_| rng.range(-0.3, 1.3)));
             let shading = Shading::Flat { color, spec: color };
             let plain = Plain::of(&ops, shading, z, true, bits, || None).expect("a plain state");
@@ -907,6 +890,20 @@ mod tests {
             cases > 5_000 && written > 500_000 && kept > 500_000,
             "{cases} {written} {kept}"
         );
+    }
+
+    /// A random depth plane: beyond [0, 1] now and then (clamped), NaN now and
+    /// then, flat along x or not.
+    fn random_z(rng: &mut Rng) -> Plane<f32> {
+        Plane {
+            a0: if rng.chance(3) {
+                f32::NAN
+            } else {
+                rng.range(-0.3, 1.3)
+            },
+            dx: rng.range(-0.03, 0.03) * [1.0, 1e-6][rng.int(0, 1) as usize],
+            dy: rng.range(-0.03, 0.03),
+        }
     }
 
     /// A random plane of `1/w` for [`Plain`]: well conditioned, crossing zero
@@ -972,16 +969,7 @@ mod tests {
     #[test]
     fn plain_runs_match_the_general_per_pixel_path() {
         use crate::core::types::CompareFunc as F;
-        let funcs = [
-            F::Never,
-            F::Less,
-            F::Equal,
-            F::LessEqual,
-            F::Greater,
-            F::NotEqual,
-            F::GreaterEqual,
-            F::Always,
-        ];
+        let funcs = F::ALL;
         // A triangle far larger than the target: every box is covered whole.
         let big = 1i64 << 24;
         let edges = [
@@ -1026,15 +1014,7 @@ mod tests {
             } else {
                 Shading::Smooth
             };
-            let z = Plane {
-                a0: if rng.chance(3) {
-                    f32::NAN
-                } else {
-                    rng.range(-0.3, 1.3)
-                },
-                dx: rng.range(-0.03, 0.03) * [1.0, 1e-6][rng.int(0, 1) as usize],
-                dy: rng.range(-0.03, 0.03),
-            };
+            let z = random_z(&mut rng);
             let q = random_q(&mut rng);
             let color = random_color(&mut rng, &q);
             let spec = random_color(&mut rng, &q);

@@ -1198,16 +1198,7 @@ mod tests {
 
     fn random_ops(rng: &mut Rng, depth_bits: u32) -> FragmentOps {
         use crate::core::types::CompareFunc as F;
-        let funcs = [
-            F::Never,
-            F::Less,
-            F::Equal,
-            F::LessEqual,
-            F::Greater,
-            F::NotEqual,
-            F::GreaterEqual,
-            F::Always,
-        ];
+        let funcs = F::ALL;
         let mut ops = FragmentOps::simple(None);
         if depth_bits > 0 && rng.chance(0.85) {
             ops.depth_func = Some(if rng.chance(0.5) {
