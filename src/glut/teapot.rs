@@ -185,7 +185,7 @@ pub const CONTROL_POINTS: [[f32; 3]; 129] = [
     [3.20000, 0.00000, 2.40000],
 ];
 
-/// Cubic Bernstein basis and its derivative at `n` evenly spaced parameters in [0,1].
+/// Cubic Bernstein basis and its derivative at `n` evenly spaced parameters in \[0, 1\].
 fn bernstein(n: usize) -> (Vec<[f32; 4]>, Vec<[f32; 4]>) {
     let mut b0 = vec![[0f32; 4]; n];
     let mut b1 = vec![[0f32; 4]; n];

@@ -15,7 +15,9 @@
 //! works on [`LANES`] pixels at a time, each lane running exactly the scalar
 //! operations of the general per-pixel path (same functions, same order, no fused
 //! multiply-add), so results are bit-identical; when the CPU has AVX2 the loop of
-//! [`avx2`] runs instead, the same operations written as intrinsics.
+//! [`avx2`] runs instead, the same operations written as intrinsics, and with
+//! AVX-512F the wide boxes of a flat colour with a depth test (the depth pass of
+//! deferred shading) take the sixteen-pixel loop of [`avx512`].
 
 // Indexed loops over the lanes are the shape the vectorizer is known to handle.
 #![allow(clippy::needless_range_loop)]
