@@ -237,13 +237,7 @@ impl FrameSlot {
 
     /// The framebuffer with everything queued drawn into it.
     pub fn get(&mut self) -> &mut Framebuffer {
-        if let Some(bin) = self.queued.take() {
-            self.large = None;
-            self.submitted = self.submitted.saturating_add(bin.len() as u64);
-            self.draw_here(bin, self.warm(), None);
-        }
-        self.wait();
-        self.fb_here()
+        self.get_with(None)
     }
 
     /// [`FrameSlot::get`], calling `then` for every row of the framebuffer
@@ -252,7 +246,10 @@ impl FrameSlot {
     /// client's copy of the image (`glFinish`): a fill-bound frame's last bin
     /// is drawn here, and its rows are copied while they are in cache.
     pub fn get_then(&mut self, then: RowsDone) -> &mut Framebuffer {
-        let mut then = Some(then);
+        self.get_with(Some(then))
+    }
+
+    fn get_with(&mut self, mut then: Option<RowsDone>) -> &mut Framebuffer {
         if let Some(bin) = self.queued.take() {
             self.large = None;
             self.submitted = self.submitted.saturating_add(bin.len() as u64);
