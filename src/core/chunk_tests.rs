@@ -250,24 +250,32 @@ fn all_primitives(s: Setup) {
 
 /// Culling and two-sided lighting decided when queued triangles are drawn give
 /// the bytes of deciding them per batch, inside the view volume and clipped.
+/// Queued and lit, the vertices of culled triangles are not lit at all
+/// (`pipeline::drawn_vertices`); drawn per batch, every vertex is.
 #[test]
 fn culled_two_sided_primitives_are_identical_queued_or_not() {
-    for cull in [Face::Front, Face::Back] {
+    for cull in [Face::Front, Face::Back, Face::FrontAndBack] {
         for zoom in [false, true] {
             for flat in [false, true] {
-                let s = Setup {
-                    zoom,
-                    flat,
-                    cull: Some(cull),
-                    lit: true,
-                    two_side: true,
-                    ..Setup::default()
-                };
-                for prim in Primitive::ALL {
-                    let (queued, _, _) = render_queued(prim, 206, s, usize::MAX, true);
-                    let (unqueued, _, _) = render_queued(prim, 206, s, usize::MAX, false);
-                    let diff = queued.iter().zip(&unqueued).filter(|(a, b)| a != b).count();
-                    assert_eq!(diff, 0, "{prim:?} {s:?}: {diff} pixels differ");
+                for (two_side, material_every) in [(true, 0), (false, 0), (false, 7), (true, 5)] {
+                    let s = Setup {
+                        zoom,
+                        flat,
+                        cull: Some(cull),
+                        lit: true,
+                        two_side,
+                        material_every,
+                        ..Setup::default()
+                    };
+                    for prim in Primitive::ALL {
+                        let (queued, _, _) = render_queued(prim, 206, s, usize::MAX, true);
+                        let (unqueued, _, _) = render_queued(prim, 206, s, usize::MAX, false);
+                        let diff = queued.iter().zip(&unqueued).filter(|(a, b)| a != b).count();
+                        assert_eq!(diff, 0, "{prim:?} {s:?}: {diff} pixels differ");
+                        if cull == Face::Back && !zoom && prim == Primitive::Triangles {
+                            assert!(covered(&queued) > 60, "{prim:?} {s:?}: too little drawn");
+                        }
+                    }
                 }
             }
         }

@@ -9,6 +9,7 @@ pub mod attrib;
 pub mod batch;
 pub mod clip;
 pub mod context;
+pub mod cull;
 pub mod dlist;
 mod dlist_merge;
 pub mod error;
@@ -20,6 +21,7 @@ pub mod rasterpos;
 pub mod texture;
 pub mod transform;
 pub mod types;
+pub mod window;
 
 pub use context::Context;
 pub use error::GlError;

@@ -14,11 +14,13 @@ use super::clip::{
     NUM_ATTRS, NUM_LIT_ATTRS,
 };
 use super::context::{Cap, Context, LightingPath, RasterState};
+use super::cull;
 use super::light::Materials;
 use super::lighting::approx::ApproxCache;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor, Vertices};
 use super::matrix::inverse_or_identity;
 use super::types::{PolygonMode, Primitive, ShadeModel};
+use super::window::{self, outcode, WindowMap};
 use crate::raster::bin::{Facing, MeshTriangles, TriangleBin, VertexId};
 use crate::raster::fragment::{Blend, Fog, FragmentOps, LineStipple};
 use crate::raster::frame::FrameSlot;
@@ -26,7 +28,7 @@ use crate::raster::framebuffer::Framebuffer;
 use crate::raster::line::draw_line;
 use crate::raster::point::draw_point;
 use crate::raster::shade::{FragmentLighting, LitVertex};
-use crate::raster::{Rect, Shading, TexStage, WinVertex};
+use crate::raster::{FaceRule, Rect, Shading, TexStage, WinVertex};
 use glam::{Mat3, Vec3, Vec4};
 
 /// Per-batch working arrays, reused across batches.
@@ -61,19 +63,14 @@ struct AssemblyScratch {
     /// Window position and 1/w of each vertex inside the view volume (the
     /// triangles queued for the frame take their attributes from the pipeline
     /// arrays directly).
-    pos: Vec<(Vec3, f32)>,
+    pos: Vec<Vec4>,
     /// Ids of the vertices (front, back face) in the frame's queued bin.
     ids: Vec<[VertexId; 2]>,
-}
-
-/// The outcode of `v` against `planes`, all bits for a vertex that is not finite.
-#[inline]
-fn outcode<const N: usize>(planes: &ClipPlanes, v: &ClipVertex<N>) -> u16 {
-    if v.clip.is_finite() {
-        planes.outcode(v)
-    } else {
-        u16::MAX
-    }
+    /// Whether `codes` and `pos` hold this batch's values already (computed
+    /// with the culling before lighting, [`drawn_vertices`]).
+    positioned: bool,
+    /// Per vertex: whether a triangle that is drawn uses it ([`drawn_vertices`]).
+    drawn: Vec<bool>,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -89,21 +86,24 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         return;
     }
     let mut pipe = std::mem::take(&mut ctx.pipe);
+    let mut scratch = std::mem::take(&mut pipe.assembly);
     transform(ctx, &mut pipe);
+    user_clip_distances(ctx, &mut pipe);
     if ctx.lighting().enabled {
+        // Culling decided first: the vertices of culled triangles go unlit.
+        let drawn = drawn_vertices(ctx, &pipe, prim, &mut scratch);
         transform_normals(ctx, &mut pipe);
-        light(ctx, &mut pipe);
+        light(ctx, &mut pipe, drawn.then_some(&scratch.drawn[..]));
     } else {
+        scratch.positioned = false;
         pipe.front.clear();
         pipe.front.extend(ctx.batch.colors.iter().map(|c| LitColor {
             primary: clamp01(*c),
             secondary: Vec4::ZERO,
         }));
     }
-    user_clip_distances(ctx, &mut pipe);
     texture_coordinates(ctx, &mut pipe);
     let mut pre = std::mem::take(&mut pipe.pre);
-    let mut scratch = std::mem::take(&mut pipe.assembly);
     if per_pixel_lighting(ctx) {
         let mut pre_lit = std::mem::take(&mut pipe.pre_lit);
         rasterize(ctx, &pipe, prim, &mut pre_lit, &mut scratch);
@@ -145,8 +145,10 @@ fn transform_normals(ctx: &Context, pipe: &mut PipelineBuffers) {
     super::transform::normals(&nm, mode, &ctx.batch.normals, &mut pipe.normals);
 }
 
-/// Lights every vertex, splitting the batch where `glMaterial` was called inside it.
-fn light(ctx: &mut Context, pipe: &mut PipelineBuffers) {
+/// Lights every vertex (only those `drawn` marks, when it is given; the others
+/// keep zero colours, which no drawn primitive reads), splitting the batch
+/// where `glMaterial` was called inside it.
+fn light(ctx: &mut Context, pipe: &mut PipelineBuffers, drawn: Option<&[bool]>) {
     let n = ctx.batch.len();
     let two_side = ctx.lighting().model.two_side;
     pipe.front.clear();
@@ -178,7 +180,22 @@ fn light(ctx: &mut Context, pipe: &mut PipelineBuffers) {
             mats.apply(*face, *param);
         }
         let end = ev.peek().map_or(n, |e| e.0.min(n));
-        light_segment(ctx, pipe, &mats, start, end, two_side);
+        match drawn {
+            None => light_segment(ctx, pipe, &mats, start, end, two_side),
+            Some(drawn) => {
+                // Runs of drawn vertices (a strip's or a mesh's visible side is
+                // mostly one run), each lit as its own segment.
+                let mut i = start;
+                while i < end {
+                    let Some(a) = (i..end).find(|&k| drawn[k]) else {
+                        break;
+                    };
+                    let b = (a..end).find(|&k| !drawn[k]).unwrap_or(end);
+                    light_segment(ctx, pipe, &mats, a, b, two_side);
+                    i = b;
+                }
+            }
+        }
         start = end;
     }
     ctx.batch.material_events = events;
@@ -331,27 +348,13 @@ fn user_clip_distances(ctx: &Context, pipe: &mut PipelineBuffers) {
     }));
 }
 
-/// The viewport transform (section 2.11.1) as scale and offset.
-#[derive(Clone, Copy)]
-struct WindowMap {
-    scale: Vec3,
-    offset: Vec3,
-}
-
-impl WindowMap {
-    fn new(ctx: &Context) -> Self {
-        let v = &ctx.viewport;
-        let (hw, hh) = (v.width as f32 * 0.5, v.height as f32 * 0.5);
-        WindowMap {
-            scale: Vec3::new(hw, hh, (v.far - v.near) * 0.5),
-            offset: Vec3::new(v.x as f32 + hw, v.y as f32 + hh, (v.far + v.near) * 0.5),
-        }
-    }
-
-    #[inline]
-    fn map(&self, c: Vec4) -> (Vec3, f32) {
-        let inv_w = 1.0 / c.w;
-        (c.truncate() * inv_w * self.scale + self.offset, inv_w)
+/// The viewport transform of `ctx` (section 2.11.1).
+fn window_map(ctx: &Context) -> WindowMap {
+    let v = &ctx.viewport;
+    let (hw, hh) = (v.width as f32 * 0.5, v.height as f32 * 0.5);
+    WindowMap {
+        scale: Vec3::new(hw, hh, (v.far - v.near) * 0.5),
+        offset: Vec3::new(v.x as f32 + hw, v.y as f32 + hh, (v.far + v.near) * 0.5),
     }
 }
 
@@ -453,14 +456,9 @@ fn fragment_ops(ctx: &Context, lit: bool) -> FragmentOps {
     }
 }
 
-fn rasterize<const N: usize>(
-    ctx: &mut Context,
-    pipe: &PipelineBuffers,
-    prim: Primitive,
-    pre: &mut Vec<Win<N>>,
-    scratch: &mut AssemblyScratch,
-) {
-    let AssemblyScratch { codes, pos, ids } = scratch;
+/// The planes triangles are clipped against: the view volume with a guard
+/// band in x and y, and the enabled user planes (section 2.12).
+fn triangle_planes(ctx: &Context) -> ClipPlanes {
     let vp = &ctx.viewport;
     // Two-sided lighting sends every triangle through Mesa's primitive pipeline,
     // whose clipper cuts x and y at the view volume itself, not at a guard band.
@@ -471,18 +469,155 @@ fn rasterize<const N: usize>(
     } else {
         GUARD_BAND_PIXELS
     };
-    let planes = ClipPlanes {
+    ClipPlanes {
         guard_x: (guard / (vp.width.max(1) as f32 * 0.5)).max(1.0),
         guard_y: (guard / (vp.height.max(1) as f32 * 0.5)).max(1.0),
         user_mask: ctx.clip_enabled,
-    };
-    // Points and lines are clipped to the exact view volume (as Mesa's draw module does).
-    let exact = ClipPlanes {
+    }
+}
+
+/// The planes points and lines are clipped against: the exact view volume (as
+/// Mesa's draw module does) and the enabled user planes.
+fn exact_planes(ctx: &Context) -> ClipPlanes {
+    ClipPlanes {
         guard_x: 1.0,
         guard_y: 1.0,
         user_mask: ctx.clip_enabled,
+    }
+}
+
+/// The diagonal quads are split along: Mesa's primitive pipeline (and with it
+/// its quad split) is engaged for a batch when any vertex lies outside the view
+/// volume (no guard band there), for two-sided lighting and for non-fill
+/// polygon modes.
+fn quad_split(ctx: &Context, pipe: &PipelineBuffers, prim: Primitive) -> QuadSplit {
+    if prim != Primitive::Quads {
+        return QuadSplit::Diagonal02;
+    }
+    let raster = &ctx.raster;
+    let exact = exact_planes(ctx);
+    let dist = |i: usize| pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]);
+    let two_side = ctx.lighting().enabled && ctx.lighting().model.two_side;
+    let needs_pipeline = two_side
+        || raster.polygon_mode_front != PolygonMode::Fill
+        || raster.polygon_mode_back != PolygonMode::Fill
+        || (0..ctx.batch.len()).any(|i| {
+            let v = ClipVertex {
+                clip: pipe.clip[i],
+                attrs: [Vec4::ZERO; NUM_ATTRS],
+                dist: dist(i),
+            };
+            exact.outcode(&v) != 0
+        });
+    if needs_pipeline {
+        QuadSplit::Diagonal13
+    } else {
+        QuadSplit::Diagonal02
+    }
+}
+
+/// Culling before lighting (sections 2.14 and 3.5.1): when every triangle of
+/// the batch will be queued as a mesh (filled, inside the view volume and its
+/// guard band, no texture or per-fragment lighting) and culling is enabled,
+/// marks in `scratch.drawn` the vertices of the triangles the face rule keeps
+/// (each triangle's three and its provoking vertex), from the window positions
+/// the bin decides facing from, by the same area and rule
+/// ([`crate::raster::area3_xy`], [`FaceRule`]). The bin culls the others when
+/// it draws them, so their vertices' colours are never read and need not be
+/// computed. Returns whether the marks apply; `codes` and `pos` are computed
+/// on the way ([`AssemblyScratch::positioned`]) whenever the batch is queued.
+fn drawn_vertices(
+    ctx: &Context,
+    pipe: &PipelineBuffers,
+    prim: Primitive,
+    scratch: &mut AssemblyScratch,
+) -> bool {
+    scratch.positioned = false;
+    let raster = &ctx.raster;
+    let queued = ctx.queue_triangles
+        && !per_pixel_lighting(ctx)
+        && !texturing(ctx)
+        && !matches!(
+            prim,
+            Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
+        );
+    if !queued || !raster.cull_enabled {
+        return false;
+    }
+    let fill = raster.polygon_mode(true) == PolygonMode::Fill
+        && raster.polygon_mode(false) == PolygonMode::Fill;
+    let n = ctx.batch.len();
+    if !fill || pipe.clip.len() != n {
+        return false;
+    }
+    let AssemblyScratch {
+        codes, pos, drawn, ..
+    } = scratch;
+    window::positions(
+        &window_map(ctx),
+        &triangle_planes(ctx),
+        &pipe.clip,
+        &pipe.dist,
+        codes,
+        pos,
+    );
+    scratch.positioned = true;
+    if codes.iter().any(|&c| c != 0) {
+        return false;
+    }
+    let indices = ctx.batch.indices.as_deref();
+    let count = indices.map_or(n, |v| v.len());
+    if indices.is_some_and(|ix| ix.iter().fold(0, |m, &i| m.max(i)) as usize >= n) {
+        return false;
+    }
+    let rule = FaceRule::new(raster.front_face, Some(raster.cull_face));
+    drawn.clear();
+    drawn.resize(n, false);
+    let (pos, drawn) = (&pos[..n], &mut drawn[..n]);
+    let k = count.saturating_sub(2);
+    let closed = match (prim, indices) {
+        (Primitive::Triangles, None) => Some((cull::Triangles::List, count / 3)),
+        (Primitive::Triangles, Some(ix)) => Some((cull::Triangles::Indexed(ix), count / 3)),
+        (Primitive::TriangleStrip, None) => Some((cull::Triangles::Strip, k)),
+        (Primitive::TriangleFan, None) => Some((cull::Triangles::Fan, k)),
+        (Primitive::Polygon, None) => Some((cull::Triangles::Polygon, k)),
+        _ => None,
     };
-    let map = WindowMap::new(ctx);
+    match closed {
+        // The provoking vertex of these is one of the triangle's three.
+        Some((tris, count)) => cull::mark(tris, count, pos, rule, drawn),
+        None => {
+            let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
+            triangles(prim, count, quad_split(ctx, pipe, prim), |t, p| {
+                if cull::mark_one(t.map(ix), pos, rule, drawn) {
+                    if let Some(d) = drawn.get_mut(ix(p)) {
+                        *d = true;
+                    }
+                }
+            });
+        }
+    }
+    true
+}
+
+fn rasterize<const N: usize>(
+    ctx: &mut Context,
+    pipe: &PipelineBuffers,
+    prim: Primitive,
+    pre: &mut Vec<Win<N>>,
+    scratch: &mut AssemblyScratch,
+) {
+    let AssemblyScratch {
+        codes,
+        pos,
+        ids,
+        positioned,
+        drawn: _,
+    } = scratch;
+    let positioned = std::mem::take(positioned);
+    let planes = triangle_planes(ctx);
+    let exact = exact_planes(ctx);
+    let map = window_map(ctx);
     let lit = ctx.lighting().enabled;
     let two_side = lit && ctx.lighting().model.two_side;
     let ops = fragment_ops(ctx, lit);
@@ -529,29 +664,7 @@ fn rasterize<const N: usize>(
         })
     };
     let dist = |i: usize| pipe.dist.get(i).copied().unwrap_or([0.0; MAX_CLIP_PLANES]);
-    // Mesa's primitive pipeline (and with it its quad split) is engaged for a
-    // batch when any vertex lies outside the view volume (no guard band there),
-    // for two-sided lighting and for non-fill polygon modes.
-    let split = if prim == Primitive::Quads {
-        let needs_pipeline = two_side
-            || raster.polygon_mode_front != PolygonMode::Fill
-            || raster.polygon_mode_back != PolygonMode::Fill
-            || (0..batch.len()).any(|i| {
-                let v = ClipVertex {
-                    clip: pipe.clip[i],
-                    attrs: [Vec4::ZERO; NUM_ATTRS],
-                    dist: dist(i),
-                };
-                exact.outcode(&v) != 0
-            });
-        if needs_pipeline {
-            QuadSplit::Diagonal13
-        } else {
-            QuadSplit::Diagonal02
-        }
-    } else {
-        QuadSplit::Diagonal02
-    };
+    let split = quad_split(ctx, pipe, prim);
     // Per-fragment lighting: the state every filled polygon is lit with.
     let lit_state = (N == NUM_LIT_ATTRS).then(|| ctx.lighting().clone());
     let frame = &mut ctx.fb;
@@ -593,8 +706,6 @@ fn rasterize<const N: usize>(
         }
     };
     pre.clear();
-    codes.clear();
-    pos.clear();
     ids.clear();
     ids.resize(batch.len(), [NO_ID; 2]);
     if matches!(
@@ -602,23 +713,17 @@ fn rasterize<const N: usize>(
         Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
     ) {
         // Lines and points use their own clipping; nothing to precompute.
+        codes.clear();
+        pos.clear();
     } else if queued.is_some() {
-        // Queued triangles: positions and outcodes only.
-        for i in 0..batch.len() {
-            let v = ClipVertex::<0> {
-                clip: pipe.clip[i],
-                attrs: [],
-                dist: dist(i),
-            };
-            let code = outcode(&planes, &v);
-            codes.push(code);
-            pos.push(if code == 0 {
-                map.map(v.clip)
-            } else {
-                (Vec3::ZERO, 0.0)
-            });
+        // Queued triangles: positions and outcodes only (computed before
+        // lighting when culling was decided there).
+        if !positioned {
+            window::positions(&map, &planes, &pipe.clip, &pipe.dist, codes, pos);
         }
     } else {
+        codes.clear();
+        pos.clear();
         for i in 0..batch.len() {
             let v = clip_vertex(i);
             let code = outcode(&planes, &v);
@@ -767,7 +872,7 @@ fn rasterize<const N: usize>(
                 // its vertices are recorded once per face, straight from the
                 // pipeline arrays, and shared with the triangles next to it.
                 if let (true, Some(bin)) = (unclipped, queued.as_mut()) {
-                    let [a, b, c] = t.map(|i| pos[i].0);
+                    let [a, b, c] = t.map(|i| pos[i].truncate());
                     let Some(front) = facing(area3(a, b, c), &raster) else {
                         return;
                     };
@@ -922,12 +1027,12 @@ fn rasterize<const N: usize>(
 /// 1/w; section 2.14: that face's lit colours), with its fog distance and
 /// texture coordinates.
 #[inline(always)]
-fn queued_vertex((p, inv_w): (Vec3, f32), c: &LitColor, fog: f32, tex: Vec4) -> WinVertex {
+fn queued_vertex(p: Vec4, c: &LitColor, fog: f32, tex: Vec4) -> WinVertex {
     WinVertex {
         x: p.x,
         y: p.y,
         z: p.z,
-        inv_w,
+        inv_w: p.w,
         color: c.primary,
         spec: c.secondary,
         fog,

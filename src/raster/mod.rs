@@ -106,8 +106,14 @@ pub enum Shading {
 /// changes nothing but the sign of a zero area, which is discarded).
 #[inline]
 pub fn area3(v: [&WinVertex; 3]) -> f32 {
-    let cross = |a: &WinVertex, b: &WinVertex| a.x * b.y - b.x * a.y;
-    cross(v[0], v[1]) + cross(v[1], v[2]) + cross(v[2], v[0])
+    area3_xy(v.map(|v| [v.x, v.y]))
+}
+
+/// [`area3`] of the window positions `xy` (the same operations, so the same value).
+#[inline]
+pub fn area3_xy(xy: [[f32; 2]; 3]) -> f32 {
+    let cross = |a: [f32; 2], b: [f32; 2]| a[0] * b[1] - b[0] * a[1];
+    cross(xy[0], xy[1]) + cross(xy[1], xy[2]) + cross(xy[2], xy[0])
 }
 
 /// Section 3.5.1: whether a polygon of (twice) signed window area `area` is
