@@ -11,7 +11,6 @@
 //! so both builds mark the same vertices (the tests check it).
 
 use crate::raster::{area3_xy, FaceRule};
-use glam::Vec4;
 
 /// The triangles of a batch, in the forms [`mark`] decides eight at a time.
 #[derive(Clone, Copy, Debug)]
@@ -45,51 +44,58 @@ impl Triangles<'_> {
     }
 }
 
-/// Marks in `drawn` the three vertices of each of the first `count` triangles
-/// of `tris` that `rule` draws, by its (twice signed) area from the window
-/// positions `pos` (`x`, `y` of each). Every vertex index must be below
-/// `pos.len()` and `drawn.len()`, and every triangle must exist (`Indexed`
-/// holding `3 * count` indices); the caller checks both.
-pub fn mark(tris: Triangles<'_>, count: usize, pos: &[Vec4], rule: FaceRule, drawn: &mut [bool]) {
+/// Marks in `drawn` (1 for a vertex that is used) the three vertices of each
+/// of the first `count` triangles of `tris` that `rule` draws, by its (twice
+/// signed) area from the window positions `xs`, `ys`. Every vertex index must
+/// be below the length of `xs`, `ys` and `drawn`, and every triangle must exist
+/// (`Indexed` holding `3 * count` indices); the caller checks both (a triangle
+/// that breaks either marks nothing).
+pub fn mark(
+    tris: Triangles<'_>,
+    count: usize,
+    xs: &[f32],
+    ys: &[f32],
+    rule: FaceRule,
+    drawn: &mut [u8],
+) {
     #[cfg(target_arch = "x86_64")]
-    if pos.len() < (1 << 28) && std::arch::is_x86_feature_detected!("avx2") {
+    if xs.len() < (1 << 30) && std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
         // requirement of a `#[target_feature(enable = "avx2")]` function.
-        let done = unsafe { avx2::mark(tris, count, pos, rule, drawn) };
-        mark_each(tris, done..count, pos, rule, drawn);
+        let done = unsafe { avx2::mark(tris, count, xs, ys, rule, drawn) };
+        mark_each(tris, done..count, xs, ys, rule, drawn);
         return;
     }
-    mark_each(tris, 0..count, pos, rule, drawn);
+    mark_each(tris, 0..count, xs, ys, rule, drawn);
 }
 
 /// [`mark`] one triangle at a time, for triangles `ks`.
 pub fn mark_each(
     tris: Triangles<'_>,
     ks: std::ops::Range<usize>,
-    pos: &[Vec4],
+    xs: &[f32],
+    ys: &[f32],
     rule: FaceRule,
-    drawn: &mut [bool],
+    drawn: &mut [u8],
 ) {
     for k in ks {
-        mark_one(tris.at(k), pos, rule, drawn);
+        mark_one(tris.at(k), xs, ys, rule, drawn);
     }
 }
 
 /// Marks triangle `v`'s vertices if `rule` draws it, and says whether it does
 /// (a triangle with an index out of range marks nothing).
 #[inline(always)]
-pub fn mark_one(v: [usize; 3], pos: &[Vec4], rule: FaceRule, drawn: &mut [bool]) -> bool {
-    let [i, j, k] = v;
-    let (Some(a), Some(b), Some(c)) = (pos.get(i), pos.get(j), pos.get(k)) else {
+pub fn mark_one(v: [usize; 3], xs: &[f32], ys: &[f32], rule: FaceRule, drawn: &mut [u8]) -> bool {
+    let xy = |i: usize| Some([*xs.get(i)?, *ys.get(i)?]);
+    let (Some(a), Some(b), Some(c)) = (xy(v[0]), xy(v[1]), xy(v[2])) else {
         return false;
     };
-    let kept = rule
-        .facing(area3_xy([[a.x, a.y], [b.x, b.y], [c.x, c.y]]))
-        .is_some();
+    let kept = rule.facing(area3_xy([a, b, c])).is_some();
     if kept {
         for d in v {
             if let Some(d) = drawn.get_mut(d) {
-                *d = true;
+                *d = 1;
             }
         }
     }
@@ -101,126 +107,127 @@ mod avx2 {
     use super::*;
     use std::arch::x86_64::*;
 
+    /// Byte `i` of `EXPAND[m]` is bit `i` of `m`: eight vertex marks at once.
+    static EXPAND: [u64; 256] = {
+        let mut t = [0u64; 256];
+        let mut m = 0;
+        while m < 256 {
+            let mut i = 0;
+            while i < 8 {
+                if m & (1 << i) != 0 {
+                    t[m] |= 1 << (8 * i);
+                }
+                i += 1;
+            }
+            m += 1;
+        }
+        t
+    };
+
     /// Decides whole groups of eight triangles; returns how many triangles it did.
     #[target_feature(enable = "avx2")]
     pub(super) fn mark(
         tris: Triangles<'_>,
         count: usize,
-        pos: &[Vec4],
+        xs: &[f32],
+        ys: &[f32],
         rule: FaceRule,
-        drawn: &mut [bool],
+        drawn: &mut [u8],
     ) -> usize {
+        let n = xs.len().min(ys.len()).min(drawn.len());
         let whole = count - count % 8;
-        // Indices of the last triangle bound all others; out of range: leave it
-        // all to the checked scalar loop.
-        if whole == 0 || !in_range(tris, count, pos.len().min(drawn.len())) {
+        // Out of range: all to the checked scalar loop.
+        if whole == 0 || !in_range(tris, count, n) {
             return 0;
         }
+        let (xs, ys, drawn) = (&xs[..n], &ys[..n], &mut drawn[..n]);
         let (ccw, cw) = (rule.facing(1.0).is_some(), rule.facing(-1.0).is_some());
         let iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-        let one = _mm256_set1_epi32(1);
-        let base = pos.as_ptr() as *const f32;
-        let zero = _mm256_setzero_ps();
-        let (inf, ninf) = (
-            _mm256_set1_ps(f32::INFINITY),
-            _mm256_set1_ps(f32::NEG_INFINITY),
-        );
+        let (one, two) = (_mm256_set1_epi32(1), _mm256_set1_epi32(2));
+        let odd = _mm256_setr_epi32(0, -1, 0, -1, 0, -1, 0, -1);
+        // Eight consecutive floats from `i` on (in range: `in_range`).
+        let load = |v: &[f32], i: usize| {
+            let v: &[f32; 8] = v[i..i + 8].try_into().expect("eight floats");
+            // SAFETY: `v` is eight floats, read unaligned.
+            unsafe { _mm256_loadu_ps(v.as_ptr()) }
+        };
+        let gather = |v: &[f32], i: __m256i| {
+            // SAFETY: every lane of `i` is an index below `n` (`in_range`).
+            unsafe { _mm256_i32gather_ps::<4>(v.as_ptr(), i) }
+        };
         for t in (0..whole).step_by(8) {
-            let k = _mm256_add_epi32(_mm256_set1_epi32(t as i32), iota);
-            let [i0, i1, i2] = match tris {
-                Triangles::List => {
-                    let k3 = _mm256_add_epi32(_mm256_add_epi32(k, k), k);
-                    [
-                        k3,
-                        _mm256_add_epi32(k3, one),
-                        _mm256_add_epi32(k3, _mm256_set1_epi32(2)),
-                    ]
-                }
+            // x and y of the three vertices of triangles t..t + 8.
+            let mut idx = [_mm256_setzero_si256(); 3];
+            let (a, b, c) = match tris {
                 Triangles::Strip => {
-                    let odd = _mm256_and_si256(k, one);
-                    let k1 = _mm256_add_epi32(k, one);
-                    [
-                        _mm256_add_epi32(k, odd),
-                        _mm256_sub_epi32(k1, odd),
-                        _mm256_add_epi32(k1, one),
-                    ]
-                }
-                Triangles::Fan => {
-                    let k1 = _mm256_add_epi32(k, one);
-                    [_mm256_setzero_si256(), k1, _mm256_add_epi32(k1, one)]
-                }
-                Triangles::Polygon => {
-                    let k1 = _mm256_add_epi32(k, one);
-                    [k1, _mm256_add_epi32(k1, one), _mm256_setzero_si256()]
-                }
-                Triangles::Indexed(ix) => {
-                    let k3 = _mm256_add_epi32(_mm256_add_epi32(k, k), k);
-                    let p = ix.as_ptr() as *const i32;
-                    // SAFETY: triangles t..t + 8 exist, so indices 3k..3k + 2
-                    // of every lane are within `ix` (checked by `in_range`).
-                    unsafe {
-                        [
-                            _mm256_i32gather_epi32::<4>(p, k3),
-                            _mm256_i32gather_epi32::<4>(p, _mm256_add_epi32(k3, one)),
-                            _mm256_i32gather_epi32::<4>(
-                                p,
-                                _mm256_add_epi32(k3, _mm256_set1_epi32(2)),
-                            ),
-                        ]
-                    }
-                }
-            };
-            // x and y of each vertex: float 4i and 4i + 1 from the positions.
-            let xy = |i: __m256i| {
-                let i4 = _mm256_slli_epi32::<2>(i);
-                // SAFETY: every index is below `pos.len()` (`in_range`), so
-                // floats 4i and 4i + 1 lie within `pos`.
-                unsafe {
+                    // Odd triangles take vertices k + 1, k: swap lanes of the
+                    // first two loads there.
+                    let (x0, x1, x2) = (load(xs, t), load(xs, t + 1), load(xs, t + 2));
+                    let (y0, y1, y2) = (load(ys, t), load(ys, t + 1), load(ys, t + 2));
+                    let m = _mm256_castsi256_ps(odd);
                     (
-                        _mm256_i32gather_ps::<4>(base, i4),
-                        _mm256_i32gather_ps::<4>(base.add(1), i4),
+                        (_mm256_blendv_ps(x0, x1, m), _mm256_blendv_ps(y0, y1, m)),
+                        (_mm256_blendv_ps(x1, x0, m), _mm256_blendv_ps(y1, y0, m)),
+                        (x2, y2),
+                    )
+                }
+                Triangles::Fan => (
+                    (_mm256_set1_ps(xs[0]), _mm256_set1_ps(ys[0])),
+                    (load(xs, t + 1), load(ys, t + 1)),
+                    (load(xs, t + 2), load(ys, t + 2)),
+                ),
+                Triangles::Polygon => (
+                    (load(xs, t + 1), load(ys, t + 1)),
+                    (load(xs, t + 2), load(ys, t + 2)),
+                    (_mm256_set1_ps(xs[0]), _mm256_set1_ps(ys[0])),
+                ),
+                Triangles::List | Triangles::Indexed(_) => {
+                    idx = indices(tris, t, one, two, iota);
+                    let [i0, i1, i2] = idx;
+                    (
+                        (gather(xs, i0), gather(ys, i0)),
+                        (gather(xs, i1), gather(ys, i1)),
+                        (gather(xs, i2), gather(ys, i2)),
                     )
                 }
             };
-            let (a, b, c) = (xy(i0), xy(i1), xy(i2));
             let cross = |p: (__m256, __m256), q: (__m256, __m256)| {
                 _mm256_sub_ps(_mm256_mul_ps(p.0, q.1), _mm256_mul_ps(q.0, p.1))
             };
             let area = _mm256_add_ps(_mm256_add_ps(cross(a, b), cross(b, c)), cross(c, a));
-            // FaceRule::facing: a positive finite area draws if ccw does, a
-            // negative finite one if cw does; zero and NaN never.
-            let mut keep = _mm256_setzero_ps();
-            if ccw {
-                let m = _mm256_and_ps(
-                    _mm256_cmp_ps::<_CMP_GT_OQ>(area, zero),
-                    _mm256_cmp_ps::<_CMP_LT_OQ>(area, inf),
-                );
-                keep = _mm256_or_ps(keep, m);
-            }
-            if cw {
-                let m = _mm256_and_ps(
-                    _mm256_cmp_ps::<_CMP_LT_OQ>(area, zero),
-                    _mm256_cmp_ps::<_CMP_GT_OQ>(area, ninf),
-                );
-                keep = _mm256_or_ps(keep, m);
-            }
-            let mut bits = _mm256_movemask_ps(keep) as u32;
+            let bits = kept(area, ccw, cw);
             if bits == 0 {
                 continue;
             }
-            let lanes = |v: __m256i| {
-                let mut a = [0u32; 8];
-                // SAFETY: `a` is 32 bytes, written unaligned.
-                unsafe { _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, v) };
-                a
-            };
-            let (v0, v1, v2) = (lanes(i0), lanes(i1), lanes(i2));
-            while bits != 0 {
-                let l = bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                for i in [v0[l], v1[l], v2[l]] {
-                    if let Some(d) = drawn.get_mut(i as usize) {
-                        *d = true;
+            match tris {
+                Triangles::Strip => {
+                    // Vertex t + j is used by triangles t + j - 2 ..= t + j.
+                    let v = bits | bits << 1 | bits << 2;
+                    let w = &mut drawn[t..t + 8];
+                    let old = u64::from_le_bytes(w.try_into().expect("eight marks"));
+                    w.copy_from_slice(&(old | EXPAND[(v & 0xff) as usize]).to_le_bytes());
+                    for (j, d) in drawn[t + 8..t + 10].iter_mut().enumerate() {
+                        *d |= ((v >> (8 + j)) & 1) as u8;
+                    }
+                }
+                Triangles::Fan | Triangles::Polygon => {
+                    // Vertex t + 1 + j is used by triangles t + j - 1 and t + j.
+                    let v = bits | bits << 1;
+                    let w = &mut drawn[t + 1..t + 9];
+                    let old = u64::from_le_bytes(w.try_into().expect("eight marks"));
+                    w.copy_from_slice(&(old | EXPAND[(v & 0xff) as usize]).to_le_bytes());
+                    drawn[t + 9] |= ((v >> 8) & 1) as u8;
+                    drawn[0] = 1;
+                }
+                Triangles::List | Triangles::Indexed(_) => {
+                    let [i0, i1, i2] = [lanes(idx[0]), lanes(idx[1]), lanes(idx[2])];
+                    let mut bits = bits;
+                    while bits != 0 {
+                        let l = bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        for i in [i0[l], i1[l], i2[l]] {
+                            drawn[i as usize] = 1;
+                        }
                     }
                 }
             }
@@ -228,11 +235,77 @@ mod avx2 {
         whole
     }
 
-    /// Whether every vertex index of triangles `0..count` is below `n` (and
-    /// an index list holds them all).
+    /// The vertex indices of triangles `t..t + 8` of a list or an index list.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn indices(
+        tris: Triangles<'_>,
+        t: usize,
+        one: __m256i,
+        two: __m256i,
+        iota: __m256i,
+    ) -> [__m256i; 3] {
+        let k = _mm256_add_epi32(_mm256_set1_epi32(t as i32), iota);
+        let k3 = _mm256_add_epi32(_mm256_add_epi32(k, k), k);
+        let (k31, k32) = (_mm256_add_epi32(k3, one), _mm256_add_epi32(k3, two));
+        match tris {
+            Triangles::Indexed(ix) => {
+                let p = ix.as_ptr() as *const i32;
+                // SAFETY: triangles t..t + 8 exist, so indices 3k..3k + 2 of
+                // every lane are within `ix` (`in_range`).
+                unsafe {
+                    [
+                        _mm256_i32gather_epi32::<4>(p, k3),
+                        _mm256_i32gather_epi32::<4>(p, k31),
+                        _mm256_i32gather_epi32::<4>(p, k32),
+                    ]
+                }
+            }
+            _ => [k3, k31, k32],
+        }
+    }
+
+    /// The lanes of `v`.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn lanes(v: __m256i) -> [u32; 8] {
+        let mut a = [0u32; 8];
+        // SAFETY: `a` is 32 bytes, written unaligned.
+        unsafe { _mm256_storeu_si256(a.as_mut_ptr() as *mut __m256i, v) };
+        a
+    }
+
+    /// `FaceRule::facing` of eight areas as a bit mask of the kept ones: a
+    /// positive finite area is kept if `ccw` is, a negative finite one if
+    /// `cw` is; zero and NaN never.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn kept(area: __m256, ccw: bool, cw: bool) -> u32 {
+        let zero = _mm256_setzero_ps();
+        let mut keep = zero;
+        if ccw {
+            let m = _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_GT_OQ>(area, zero),
+                _mm256_cmp_ps::<_CMP_LT_OQ>(area, _mm256_set1_ps(f32::INFINITY)),
+            );
+            keep = _mm256_or_ps(keep, m);
+        }
+        if cw {
+            let m = _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_LT_OQ>(area, zero),
+                _mm256_cmp_ps::<_CMP_GT_OQ>(area, _mm256_set1_ps(f32::NEG_INFINITY)),
+            );
+            keep = _mm256_or_ps(keep, m);
+        }
+        _mm256_movemask_ps(keep) as u32
+    }
+
+    /// Whether every vertex index of triangles `0..count` is below `n` (and an
+    /// index list holds them all), with room for the last group's loads.
     fn in_range(tris: Triangles<'_>, count: usize, n: usize) -> bool {
         match tris {
             Triangles::List => 3 * count <= n,
+            // The loads of the last group reach vertex count + 1 + 8.
             Triangles::Strip | Triangles::Fan | Triangles::Polygon => count + 2 <= n,
             Triangles::Indexed(ix) => {
                 // The largest index by a fold that vectorizes (no early exit).
@@ -259,25 +332,23 @@ mod tests {
     }
 
     /// Window positions with repeats (zero areas), huge and non-finite values.
-    fn positions(n: usize, seed: u64) -> Vec<Vec4> {
+    fn positions(n: usize, seed: u64) -> (Vec<f32>, Vec<f32>) {
         let mut r = rng(seed);
         (0..n)
-            .map(|i| {
-                let (x, y) = match i % 23 {
-                    5 => (f32::NAN, 1.0),
-                    11 => (f32::INFINITY, 2.0),
-                    17 => (3e38, -3e38),
-                    _ => (r() * 64.0, r() * 64.0),
-                };
-                Vec4::new(x, y, r(), 1.0)
+            .map(|i| match i % 23 {
+                5 => (f32::NAN, 1.0),
+                11 => (f32::INFINITY, 2.0),
+                17 => (3e38, -3e38),
+                19 => (8.0, 8.0),
+                _ => (r() * 64.0, r() * 64.0),
             })
-            .collect()
+            .unzip()
     }
 
     #[test]
     fn every_build_marks_the_scalar_vertices() {
         let n = 301;
-        let pos = positions(n, 5);
+        let (xs, ys) = positions(n, 5);
         let mut r = rng(9);
         let ix: Vec<u32> = (0..3 * 150)
             .map(|_| (r() * n as f32) as u32 % n as u32)
@@ -297,11 +368,20 @@ mod tests {
                 (Triangles::Polygon, n - 2),
                 (Triangles::Indexed(&ix), 150),
             ] {
-                for count in [0, 1, 7, 8, 9, 17, most] {
-                    let (mut want, mut got) = (vec![false; n], vec![false; n]);
-                    mark_each(tris, 0..count, &pos, rule, &mut want);
-                    mark(tris, count, &pos, rule, &mut got);
+                for count in [0, 1, 7, 8, 9, 16, 17, most - 1, most] {
+                    let (mut want, mut got) = (vec![0u8; n], vec![0u8; n]);
+                    mark_each(tris, 0..count, &xs, &ys, rule, &mut want);
+                    mark(tris, count, &xs, &ys, rule, &mut got);
                     assert_eq!(want, got, "{tris:?} {count} {rule:?}");
+                    // Strips and fans exactly fill their vertices: no room past them.
+                    let m = match tris {
+                        Triangles::List => 3 * count,
+                        Triangles::Indexed(_) => n,
+                        _ => count + 2,
+                    };
+                    let mut tight = vec![0u8; m];
+                    mark(tris, count, &xs[..m], &ys[..m], rule, &mut tight);
+                    assert_eq!(want[..m], tight[..], "{tris:?} {count}, tight");
                 }
             }
         }
@@ -309,29 +389,25 @@ mod tests {
 
     #[test]
     fn culled_and_degenerate_triangles_mark_nothing() {
-        let pos = [
-            Vec4::new(0.0, 0.0, 0.0, 1.0),
-            Vec4::new(4.0, 0.0, 0.0, 1.0),
-            Vec4::new(0.0, 4.0, 0.0, 1.0),
-            Vec4::new(4.0, 4.0, 0.0, 1.0),
-            Vec4::new(8.0, 8.0, 0.0, 1.0),
-        ];
-        // 0 1 2 is counter-clockwise, 2 1 3 too; 1 0 2 clockwise; 0 3 4 has no area.
+        let xs = [0.0, 4.0, 0.0, 4.0, 8.0];
+        let ys = [0.0, 0.0, 4.0, 4.0, 8.0];
+        // 0 1 2 is counter-clockwise; 1 0 2 clockwise; 0 3 4 has no area.
         let ix = [0, 1, 2, 1, 0, 2, 0, 3, 4];
         let back = FaceRule::new(FrontFace::Ccw, Some(Face::Back));
-        let mut drawn = [false; 5];
-        mark(Triangles::Indexed(&ix), 3, &pos, back, &mut drawn);
-        assert_eq!(drawn, [true, true, true, false, false]);
+        let mut drawn = [0; 5];
+        mark(Triangles::Indexed(&ix), 3, &xs, &ys, back, &mut drawn);
+        assert_eq!(drawn, [1, 1, 1, 0, 0]);
         let front = FaceRule::new(FrontFace::Ccw, Some(Face::Front));
-        let mut drawn = [false; 5];
-        mark(Triangles::Indexed(&ix), 3, &pos, front, &mut drawn);
-        assert_eq!(
-            drawn,
-            [true, true, true, false, false],
-            "1 0 2 is the back face"
-        );
-        let mut drawn = [false; 5];
-        mark(Triangles::Indexed(&ix[6..]), 1, &pos, back, &mut drawn);
-        assert_eq!(drawn, [false; 5], "zero area");
+        let mut drawn = [0; 5];
+        mark(Triangles::Indexed(&ix), 3, &xs, &ys, front, &mut drawn);
+        assert_eq!(drawn, [1, 1, 1, 0, 0], "1 0 2 is the back face");
+        let mut drawn = [0; 5];
+        mark(Triangles::Indexed(&ix[6..]), 1, &xs, &ys, back, &mut drawn);
+        assert_eq!(drawn, [0; 5], "zero area");
+        // An index out of range marks nothing, in every build.
+        let mut drawn = [0; 5];
+        let far = [0, 1, 9].repeat(9);
+        mark(Triangles::Indexed(&far), 9, &xs, &ys, back, &mut drawn);
+        assert_eq!(drawn, [0; 5]);
     }
 }

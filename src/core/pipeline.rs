@@ -69,8 +69,12 @@ struct AssemblyScratch {
     /// Whether `codes` and `pos` hold this batch's values already (computed
     /// with the culling before lighting, [`drawn_vertices`]).
     positioned: bool,
-    /// Per vertex: whether a triangle that is drawn uses it ([`drawn_vertices`]).
-    drawn: Vec<bool>,
+    /// Per vertex: 1 where a triangle that is drawn uses it ([`drawn_vertices`]).
+    drawn: Vec<u8>,
+    /// The window x and y of each vertex inside the view volume (`pos`'s, for
+    /// the facing decided before lighting).
+    xs: Vec<f32>,
+    ys: Vec<f32>,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -148,7 +152,7 @@ fn transform_normals(ctx: &Context, pipe: &mut PipelineBuffers) {
 /// Lights every vertex (only those `drawn` marks, when it is given; the others
 /// keep zero colours, which no drawn primitive reads), splitting the batch
 /// where `glMaterial` was called inside it.
-fn light(ctx: &mut Context, pipe: &mut PipelineBuffers, drawn: Option<&[bool]>) {
+fn light(ctx: &mut Context, pipe: &mut PipelineBuffers, drawn: Option<&[u8]>) {
     let n = ctx.batch.len();
     let two_side = ctx.lighting().model.two_side;
     pipe.front.clear();
@@ -187,10 +191,10 @@ fn light(ctx: &mut Context, pipe: &mut PipelineBuffers, drawn: Option<&[bool]>) 
                 // mostly one run), each lit as its own segment.
                 let mut i = start;
                 while i < end {
-                    let Some(a) = (i..end).find(|&k| drawn[k]) else {
+                    let Some(a) = (i..end).find(|&k| drawn[k] != 0) else {
                         break;
                     };
-                    let b = (a..end).find(|&k| !drawn[k]).unwrap_or(end);
+                    let b = (a..end).find(|&k| drawn[k] == 0).unwrap_or(end);
                     light_segment(ctx, pipe, &mats, a, b, two_side);
                     i = b;
                 }
@@ -551,7 +555,12 @@ fn drawn_vertices(
         return false;
     }
     let AssemblyScratch {
-        codes, pos, drawn, ..
+        codes,
+        pos,
+        drawn,
+        xs,
+        ys,
+        ..
     } = scratch;
     window::positions(
         &window_map(ctx),
@@ -561,6 +570,11 @@ fn drawn_vertices(
         codes,
         pos,
     );
+    // Inside the view volume (every vertex, below): x and y as positioned.
+    xs.clear();
+    ys.clear();
+    xs.extend(pos.iter().map(|p| p.x));
+    ys.extend(pos.iter().map(|p| p.y));
     scratch.positioned = true;
     if codes.iter().any(|&c| c != 0) {
         return false;
@@ -572,8 +586,8 @@ fn drawn_vertices(
     }
     let rule = FaceRule::new(raster.front_face, Some(raster.cull_face));
     drawn.clear();
-    drawn.resize(n, false);
-    let (pos, drawn) = (&pos[..n], &mut drawn[..n]);
+    drawn.resize(n, 0);
+    let (xs, ys, drawn) = (&xs[..n], &ys[..n], &mut drawn[..n]);
     let k = count.saturating_sub(2);
     let closed = match (prim, indices) {
         (Primitive::Triangles, None) => Some((cull::Triangles::List, count / 3)),
@@ -585,13 +599,13 @@ fn drawn_vertices(
     };
     match closed {
         // The provoking vertex of these is one of the triangle's three.
-        Some((tris, count)) => cull::mark(tris, count, pos, rule, drawn),
+        Some((tris, count)) => cull::mark(tris, count, xs, ys, rule, drawn),
         None => {
             let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
             triangles(prim, count, quad_split(ctx, pipe, prim), |t, p| {
-                if cull::mark_one(t.map(ix), pos, rule, drawn) {
+                if cull::mark_one(t.map(ix), xs, ys, rule, drawn) {
                     if let Some(d) = drawn.get_mut(ix(p)) {
-                        *d = true;
+                        *d = 1;
                     }
                 }
             });
@@ -612,7 +626,7 @@ fn rasterize<const N: usize>(
         pos,
         ids,
         positioned,
-        drawn: _,
+        ..
     } = scratch;
     let positioned = std::mem::take(positioned);
     let planes = triangle_planes(ctx);

@@ -153,6 +153,18 @@ where
 }
 
 impl Plane<Vec4> {
+    /// [`Plane::new`] of four lanes, from [`Deltas::splat`]: the same
+    /// operations (glam's `Vec4 * f32` multiplies by the splatted scalar).
+    #[inline(always)]
+    fn new4(a: [Vec4; 3], d: &Deltas) -> Self {
+        let s = &d.splat;
+        let (a01, a20) = (a[0] - a[1], a[2] - a[0]);
+        let dx = (a01 * s.dy20 - a20 * s.dy01) * s.inv;
+        let dy = (a20 * s.dx01 - a01 * s.dx20) * s.inv;
+        let a0 = a[0] - (dx * s.x0h + dy * s.y0h);
+        Plane { a0, dx, dy }
+    }
+
     /// The plane of lane `k`.
     #[inline(always)]
     fn lane(&self, k: usize) -> Plane<f32> {
@@ -173,6 +185,22 @@ struct Deltas {
     dx20: f32,
     dy20: f32,
     inv: f32,
+    /// The same in every lane, for [`Plane::new4`]: each a whole register
+    /// stored and loaded as one (built from the scalars, the compiler would
+    /// load four neighbouring scalar stores as one vector, which the processor
+    /// cannot forward from the stores and waits for).
+    splat: Splats,
+}
+
+/// [`Deltas`]' values splatted (`x0h`, `y0h`: `x0 - 0.5`, `y0 - 0.5`).
+struct Splats {
+    x0h: Vec4,
+    y0h: Vec4,
+    dx01: Vec4,
+    dy01: Vec4,
+    dx20: Vec4,
+    dy20: Vec4,
+    inv: Vec4,
 }
 
 impl Deltas {
@@ -182,6 +210,7 @@ impl Deltas {
         let (x2, y2) = (v[2].x, height - v[2].y);
         let (dx01, dy01, dx20, dy20) = (x0 - x1, y0 - y1, x2 - x0, y2 - y0);
         let det = dx01 * dy20 - dx20 * dy01;
+        let inv = if det != 0.0 { 1.0 / det } else { 0.0 };
         Deltas {
             x0,
             y0,
@@ -189,7 +218,16 @@ impl Deltas {
             dy01,
             dx20,
             dy20,
-            inv: if det != 0.0 { 1.0 / det } else { 0.0 },
+            inv,
+            splat: Splats {
+                x0h: Vec4::splat(x0 - 0.5),
+                y0h: Vec4::splat(y0 - 0.5),
+                dx01: Vec4::splat(dx01),
+                dy01: Vec4::splat(dy01),
+                dx20: Vec4::splat(dx20),
+                dy20: Vec4::splat(dy20),
+                inv: Vec4::splat(inv),
+            },
         }
     }
 }
@@ -583,7 +621,7 @@ fn draw_covered<T: PixelTarget>(
     let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     // Depth and 1/w set up together, one lane each: the operations of two
     // scalar set-ups, so their values.
-    let zq = Plane::new([0, 1, 2].map(|i| Vec4::new(v[i].z, q[i], 0.0, 0.0)), &d);
+    let zq = Plane::new4([0, 1, 2].map(|i| Vec4::new(v[i].z, q[i], 0.0, 0.0)), &d);
     let (mut zplane, qplane) = (zq.lane(0), zq.lane(1));
     if let Some((factor, units)) = ops.offset {
         // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
@@ -594,7 +632,7 @@ fn draw_covered<T: PixelTarget>(
     // A NaN, zero or negative 1/w fails this too and takes the weights.
     let well_conditioned = qmin > 0.0 && qmax <= qmin * MAX_PLANE_RATIO;
     let planes_of = |a: [Vec4; 3]| {
-        Plane::new(
+        Plane::new4(
             [a[0] * v[0].inv_w, a[1] * v[1].inv_w, a[2] * v[2].inv_w],
             &d,
         )
@@ -911,15 +949,15 @@ mod tests {
             }
             let v = [&v[0], &v[1], &v[2]];
             let d = Deltas::new(v, 480.0);
-            let zq = Plane::new(
-                [0, 1, 2].map(|i| Vec4::new(v[i].z, v[i].inv_w, 0.0, 0.0)),
-                &d,
-            );
+            let lanes = [0, 1, 2].map(|i| Vec4::new(v[i].z, v[i].inv_w, 0.0, 0.0));
             let bits = |p: Plane<f32>| [p.a0, p.dx, p.dy].map(f32::to_bits);
             let z = Plane::new([v[0].z, v[1].z, v[2].z], &d);
             let q = Plane::new([v[0].inv_w, v[1].inv_w, v[2].inv_w], &d);
-            assert_eq!(bits(zq.lane(0)), bits(z), "case {case}: depth");
-            assert_eq!(bits(zq.lane(1)), bits(q), "case {case}: 1/w");
+            // The generic set-up and the splatted one the triangles use.
+            for zq in [Plane::new(lanes, &d), Plane::new4(lanes, &d)] {
+                assert_eq!(bits(zq.lane(0)), bits(z), "case {case}: depth");
+                assert_eq!(bits(zq.lane(1)), bits(q), "case {case}: 1/w");
+            }
         }
     }
 
