@@ -46,10 +46,12 @@ impl Triangles<'_> {
 
 /// Marks in `drawn` (1 for a vertex that is used) the three vertices of each
 /// of the first `count` triangles of `tris` that `rule` draws, by its (twice
-/// signed) area from the window positions `xs`, `ys`. Every vertex index must
-/// be below the length of `xs`, `ys` and `drawn`, and every triangle must exist
-/// (`Indexed` holding `3 * count` indices); the caller checks both (a triangle
-/// that breaks either marks nothing).
+/// signed) area from the window positions `xs`, `ys`, and sets bit `k % 8` of
+/// `kept[k / 8]` for each triangle `k` it draws (`kept` holds at least
+/// `count.div_ceil(8)` zero bytes). Every vertex index must be below the
+/// length of `xs`, `ys` and `drawn`, and every triangle must exist (`Indexed`
+/// holding `3 * count` indices); the caller checks both (a triangle that breaks
+/// either marks nothing and is not kept).
 pub fn mark(
     tris: Triangles<'_>,
     count: usize,
@@ -57,16 +59,17 @@ pub fn mark(
     ys: &[f32],
     rule: FaceRule,
     drawn: &mut [u8],
+    kept: &mut [u8],
 ) {
     #[cfg(target_arch = "x86_64")]
     if xs.len() < (1 << 30) && std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
         // requirement of a `#[target_feature(enable = "avx2")]` function.
-        let done = unsafe { avx2::mark(tris, count, xs, ys, rule, drawn) };
-        mark_each(tris, done..count, xs, ys, rule, drawn);
+        let done = unsafe { avx2::mark(tris, count, xs, ys, rule, drawn, kept) };
+        mark_each(tris, done..count, xs, ys, rule, drawn, kept);
         return;
     }
-    mark_each(tris, 0..count, xs, ys, rule, drawn);
+    mark_each(tris, 0..count, xs, ys, rule, drawn, kept);
 }
 
 /// [`mark`] one triangle at a time, for triangles `ks`.
@@ -77,10 +80,21 @@ pub fn mark_each(
     ys: &[f32],
     rule: FaceRule,
     drawn: &mut [u8],
+    kept: &mut [u8],
 ) {
     for k in ks {
-        mark_one(tris.at(k), xs, ys, rule, drawn);
+        if mark_one(tris.at(k), xs, ys, rule, drawn) {
+            if let Some(b) = kept.get_mut(k / 8) {
+                *b |= 1 << (k % 8);
+            }
+        }
     }
+}
+
+/// Whether bit `k` of [`mark`]'s `kept` is set (triangle `k` is drawn).
+#[inline(always)]
+pub fn is_kept(kept: &[u8], k: usize) -> bool {
+    kept.get(k / 8).is_some_and(|b| b & (1 << (k % 8)) != 0)
 }
 
 /// Marks triangle `v`'s vertices if `rule` draws it, and says whether it does
@@ -133,11 +147,12 @@ mod avx2 {
         ys: &[f32],
         rule: FaceRule,
         drawn: &mut [u8],
+        kept: &mut [u8],
     ) -> usize {
         let n = xs.len().min(ys.len()).min(drawn.len());
         let whole = count - count % 8;
         // Out of range: all to the checked scalar loop.
-        if whole == 0 || !in_range(tris, count, n) {
+        if whole == 0 || !in_range(tris, count, n) || kept.len() < whole / 8 {
             return 0;
         }
         let (xs, ys, drawn) = (&xs[..n], &ys[..n], &mut drawn[..n]);
@@ -195,10 +210,11 @@ mod avx2 {
                 _mm256_sub_ps(_mm256_mul_ps(p.0, q.1), _mm256_mul_ps(q.0, p.1))
             };
             let area = _mm256_add_ps(_mm256_add_ps(cross(a, b), cross(b, c)), cross(c, a));
-            let bits = kept(area, ccw, cw);
+            let bits = facing(area, ccw, cw);
             if bits == 0 {
                 continue;
             }
+            kept[t / 8] = bits as u8;
             match tris {
                 Triangles::Strip => {
                     // Vertex t + j is used by triangles t + j - 2 ..= t + j.
@@ -280,7 +296,7 @@ mod avx2 {
     /// `cw` is; zero and NaN never.
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn kept(area: __m256, ccw: bool, cw: bool) -> u32 {
+    fn facing(area: __m256, ccw: bool, cw: bool) -> u32 {
         let zero = _mm256_setzero_ps();
         let mut keep = zero;
         if ccw {
@@ -370,9 +386,17 @@ mod tests {
             ] {
                 for count in [0, 1, 7, 8, 9, 16, 17, most - 1, most] {
                     let (mut want, mut got) = (vec![0u8; n], vec![0u8; n]);
-                    mark_each(tris, 0..count, &xs, &ys, rule, &mut want);
-                    mark(tris, count, &xs, &ys, rule, &mut got);
+                    let (mut want_k, mut got_k) = (vec![0u8; n / 8 + 1], vec![0u8; n / 8 + 1]);
+                    mark_each(tris, 0..count, &xs, &ys, rule, &mut want, &mut want_k);
+                    mark(tris, count, &xs, &ys, rule, &mut got, &mut got_k);
                     assert_eq!(want, got, "{tris:?} {count} {rule:?}");
+                    assert_eq!(want_k, got_k, "{tris:?} {count} {rule:?}: kept");
+                    // Kept is exactly: a triangle the rule draws.
+                    for k in 0..count {
+                        let v = tris.at(k);
+                        let area = area3_xy(v.map(|i| [xs[i], ys[i]]));
+                        assert_eq!(is_kept(&got_k, k), rule.facing(area).is_some());
+                    }
                     // Strips and fans exactly fill their vertices: no room past them.
                     let m = match tris {
                         Triangles::List => 3 * count,
@@ -380,7 +404,17 @@ mod tests {
                         _ => count + 2,
                     };
                     let mut tight = vec![0u8; m];
-                    mark(tris, count, &xs[..m], &ys[..m], rule, &mut tight);
+                    let mut tight_k = vec![0u8; count.div_ceil(8)];
+                    mark(
+                        tris,
+                        count,
+                        &xs[..m],
+                        &ys[..m],
+                        rule,
+                        &mut tight,
+                        &mut tight_k,
+                    );
+                    assert_eq!(want_k[..count.div_ceil(8)], tight_k[..], "{tris:?} {count}");
                     assert_eq!(want[..m], tight[..], "{tris:?} {count}, tight");
                 }
             }
@@ -395,19 +429,52 @@ mod tests {
         let ix = [0, 1, 2, 1, 0, 2, 0, 3, 4];
         let back = FaceRule::new(FrontFace::Ccw, Some(Face::Back));
         let mut drawn = [0; 5];
-        mark(Triangles::Indexed(&ix), 3, &xs, &ys, back, &mut drawn);
+        mark(
+            Triangles::Indexed(&ix),
+            3,
+            &xs,
+            &ys,
+            back,
+            &mut drawn,
+            &mut [0],
+        );
         assert_eq!(drawn, [1, 1, 1, 0, 0]);
         let front = FaceRule::new(FrontFace::Ccw, Some(Face::Front));
         let mut drawn = [0; 5];
-        mark(Triangles::Indexed(&ix), 3, &xs, &ys, front, &mut drawn);
+        mark(
+            Triangles::Indexed(&ix),
+            3,
+            &xs,
+            &ys,
+            front,
+            &mut drawn,
+            &mut [0],
+        );
         assert_eq!(drawn, [1, 1, 1, 0, 0], "1 0 2 is the back face");
         let mut drawn = [0; 5];
-        mark(Triangles::Indexed(&ix[6..]), 1, &xs, &ys, back, &mut drawn);
+        mark(
+            Triangles::Indexed(&ix[6..]),
+            1,
+            &xs,
+            &ys,
+            back,
+            &mut drawn,
+            &mut [0],
+        );
         assert_eq!(drawn, [0; 5], "zero area");
         // An index out of range marks nothing, in every build.
         let mut drawn = [0; 5];
         let far = [0, 1, 9].repeat(9);
-        mark(Triangles::Indexed(&far), 9, &xs, &ys, back, &mut drawn);
-        assert_eq!(drawn, [0; 5]);
+        let mut kept = [0; 2];
+        mark(
+            Triangles::Indexed(&far),
+            9,
+            &xs,
+            &ys,
+            back,
+            &mut drawn,
+            &mut kept,
+        );
+        assert_eq!((drawn, kept), ([0; 5], [0; 2]));
     }
 }

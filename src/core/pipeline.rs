@@ -75,6 +75,11 @@ struct AssemblyScratch {
     /// the facing decided before lighting).
     xs: Vec<f32>,
     ys: Vec<f32>,
+    /// Bit `k % 8` of byte `k / 8`: triangle `k` of the batch is drawn, when
+    /// `kept_valid` ([`drawn_vertices`] decided it; the others are culled and
+    /// not even recorded).
+    kept: Vec<u8>,
+    kept_valid: bool,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -537,6 +542,7 @@ fn drawn_vertices(
     scratch: &mut AssemblyScratch,
 ) -> bool {
     scratch.positioned = false;
+    scratch.kept_valid = false;
     let raster = &ctx.raster;
     let queued = ctx.queue_triangles
         && !per_pixel_lighting(ctx)
@@ -560,6 +566,8 @@ fn drawn_vertices(
         drawn,
         xs,
         ys,
+        kept,
+        kept_valid,
         ..
     } = scratch;
     window::positions(
@@ -599,7 +607,12 @@ fn drawn_vertices(
     };
     match closed {
         // The provoking vertex of these is one of the triangle's three.
-        Some((tris, count)) => cull::mark(tris, count, xs, ys, rule, drawn),
+        Some((tris, count)) => {
+            kept.clear();
+            kept.resize(count.div_ceil(8), 0);
+            cull::mark(tris, count, xs, ys, rule, drawn, kept);
+            *kept_valid = true;
+        }
         None => {
             let ix = |k: usize| indices.map_or(k, |v| v[k] as usize);
             triangles(prim, count, quad_split(ctx, pipe, prim), |t, p| {
@@ -626,9 +639,12 @@ fn rasterize<const N: usize>(
         pos,
         ids,
         positioned,
+        kept,
+        kept_valid,
         ..
     } = scratch;
     let positioned = std::mem::take(positioned);
+    let kept = std::mem::take(kept_valid).then_some(&kept[..]);
     let planes = triangle_planes(ctx);
     let exact = exact_planes(ctx);
     let map = window_map(ctx);
@@ -799,7 +815,10 @@ fn rasterize<const N: usize>(
             // The triangles straight into the bin, one pass (reserved for the
             // most a primitive of `count` vertices makes).
             if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
-                record_triangles(&mut tris, prim, count, split, indices);
+                match kept {
+                    Some(kept) => record_kept(&mut tris, prim, count, split, indices, kept),
+                    None => record_triangles(&mut tris, prim, count, split, indices),
+                }
             }
             frame.queue(queued.take().expect("checked above"));
             ctx.batch.stipple_end = line_stipple.counter;
@@ -1085,6 +1104,77 @@ fn record_triangles(
         Some(ix) => triangles(prim, count, split, |t, p| {
             tris.push(t.map(|k| ix[k] as usize), ix[p] as usize)
         }),
+    }
+}
+
+/// [`record_triangles`] of only the triangles `kept` marks (the face rule culls
+/// the others: [`drawn_vertices`]), for the primitives [`cull::mark`] decides.
+#[inline(never)]
+fn record_kept(
+    tris: &mut MeshTriangles<'_>,
+    prim: Primitive,
+    count: usize,
+    split: QuadSplit,
+    indices: Option<&[u32]>,
+    kept: &[u8],
+) {
+    let n = count.saturating_sub(2);
+    let ks = |m: usize| Kept::new(kept, m);
+    match (prim, indices) {
+        (Primitive::Triangles, None) => tris.extend(count, ks(count / 3).map(list_triangle)),
+        (Primitive::Triangles, Some(ix)) if ix.len() >= count => {
+            let ix = &ix[..count];
+            let bound = ix.iter().fold(0, |a, &i| a | i) as usize + 1;
+            tris.extend(
+                bound,
+                ks(count / 3).map(|k| {
+                    let v = [ix[3 * k], ix[3 * k + 1], ix[3 * k + 2]].map(|i| i as usize);
+                    (v, v[2])
+                }),
+            )
+        }
+        (Primitive::TriangleStrip, None) => tris.extend(count, ks(n).map(strip_triangle)),
+        (Primitive::TriangleFan, None) => tris.extend(count, ks(n).map(fan_triangle)),
+        (Primitive::Polygon, None) => tris.extend(count, ks(n).map(polygon_triangle)),
+        // Not decided before lighting (`drawn_vertices` leaves no marks).
+        _ => record_triangles(tris, prim, count, split, indices),
+    }
+}
+
+/// The set bits of the first `count` bits of `kept`, in order.
+struct Kept<'a> {
+    kept: &'a [u8],
+    count: usize,
+    /// The byte being read, and its bits not yet taken.
+    byte: usize,
+    bits: u8,
+}
+
+impl<'a> Kept<'a> {
+    fn new(kept: &'a [u8], count: usize) -> Self {
+        Kept {
+            kept,
+            count,
+            byte: 0,
+            bits: kept.first().copied().unwrap_or(0),
+        }
+    }
+}
+
+impl Iterator for Kept<'_> {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        while self.bits == 0 {
+            self.byte += 1;
+            if self.byte * 8 >= self.count {
+                return None;
+            }
+            self.bits = self.kept.get(self.byte).copied().unwrap_or(0);
+        }
+        let k = self.byte * 8 + self.bits.trailing_zeros() as usize;
+        self.bits &= self.bits - 1;
+        (k < self.count).then_some(k)
     }
 }
 

@@ -28,3 +28,16 @@ fn closed_form_triangles_are_the_assembled_ones() {
         }
     }
 }
+
+/// `Kept` yields exactly the set bits below its count, in order.
+#[test]
+fn kept_bits_are_yielded_in_order_and_bounded() {
+    let kept = [0b1000_0101u8, 0, 0xff, 0b0000_0001];
+    let all: Vec<usize> = Kept::new(&kept, 32).collect();
+    assert_eq!(all, [0, 2, 7, 16, 17, 18, 19, 20, 21, 22, 23, 24]);
+    assert_eq!(Kept::new(&kept, 18).collect::<Vec<_>>(), [0, 2, 7, 16, 17]);
+    assert_eq!(Kept::new(&kept, 0).count(), 0);
+    assert_eq!(Kept::new(&[], 40).count(), 0);
+    // Bits past the slice's end are not there.
+    assert_eq!(Kept::new(&kept[..1], 40).collect::<Vec<_>>(), [0, 2, 7]);
+}
