@@ -80,6 +80,10 @@ struct AssemblyScratch {
     /// not even recorded).
     kept: Vec<u8>,
     kept_valid: bool,
+    /// With `kept`: the drawn vertices in order (those the bin records), and
+    /// each batch vertex's place among them.
+    order: Vec<u32>,
+    remap: Vec<u32>,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -641,6 +645,9 @@ fn rasterize<const N: usize>(
         positioned,
         kept,
         kept_valid,
+        drawn,
+        order,
+        remap,
         ..
     } = scratch;
     let positioned = std::mem::take(positioned);
@@ -802,7 +809,35 @@ fn rasterize<const N: usize>(
             // the window positions and colours alone (`win_vertex`'s values then),
             // from arrays cut to the batch so that no index is checked.
             let n = batch.len();
-            let mesh = if !fog_on && pipe.texcoords.is_empty() {
+            let plain = !fog_on && pipe.texcoords.is_empty();
+            let mesh = if let Some(kept) = kept {
+                // Culled before lighting: only the drawn vertices are recorded,
+                // and the kept triangles refer to them by their place in order.
+                order.clear();
+                remap.clear();
+                remap.resize(n, 0);
+                for (i, (&d, r)) in drawn[..n].iter().zip(remap.iter_mut()).enumerate() {
+                    *r = order.len() as u32;
+                    if d != 0 {
+                        order.push(i as u32);
+                    }
+                }
+                let mesh = if plain {
+                    let (pos, front) = (&pos[..n], &pipe.front[..n]);
+                    let back = if two_side { &pipe.back[..n] } else { front };
+                    bin.mesh(order.len(), facing, |j, b| {
+                        let i = order[j] as usize;
+                        let c = if b { &back[i] } else { &front[i] };
+                        queued_vertex(pos[i], c, 0.0, Vec4::ZERO)
+                    })
+                } else {
+                    bin.mesh(order.len(), facing, |j, b| win_vertex(order[j] as usize, b))
+                };
+                if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
+                    record_kept(&mut tris, prim, count, indices, kept, remap, order.len());
+                }
+                mesh
+            } else if plain {
                 let (pos, front) = (&pos[..n], &pipe.front[..n]);
                 let back = if two_side { &pipe.back[..n] } else { front };
                 bin.mesh(n, facing, |i, b| {
@@ -814,10 +849,9 @@ fn rasterize<const N: usize>(
             };
             // The triangles straight into the bin, one pass (reserved for the
             // most a primitive of `count` vertices makes).
-            if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
-                match kept {
-                    Some(kept) => record_kept(&mut tris, prim, count, split, indices, kept),
-                    None => record_triangles(&mut tris, prim, count, split, indices),
+            if kept.is_none() {
+                if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
+                    record_triangles(&mut tris, prim, count, split, indices);
                 }
             }
             frame.queue(queued.take().expect("checked above"));
@@ -1107,37 +1141,42 @@ fn record_triangles(
     }
 }
 
-/// [`record_triangles`] of only the triangles `kept` marks (the face rule culls
-/// the others: [`drawn_vertices`]), for the primitives [`cull::mark`] decides.
+/// Records only the triangles `kept` marks (the face rule culls the others:
+/// [`drawn_vertices`]), for the primitives [`cull::mark`] decides, each vertex
+/// `i` as `remap[i]` (its place among the `drawn` vertices the mesh holds).
 #[inline(never)]
 fn record_kept(
     tris: &mut MeshTriangles<'_>,
     prim: Primitive,
     count: usize,
-    split: QuadSplit,
     indices: Option<&[u32]>,
     kept: &[u8],
+    remap: &[u32],
+    drawn: usize,
 ) {
     let n = count.saturating_sub(2);
     let ks = |m: usize| Kept::new(kept, m);
+    let to = |(v, p): ([usize; 3], usize)| {
+        let at = |i: usize| remap.get(i).map_or(usize::MAX, |&r| r as usize);
+        (v.map(at), at(p))
+    };
     match (prim, indices) {
-        (Primitive::Triangles, None) => tris.extend(count, ks(count / 3).map(list_triangle)),
-        (Primitive::Triangles, Some(ix)) if ix.len() >= count => {
-            let ix = &ix[..count];
-            let bound = ix.iter().fold(0, |a, &i| a | i) as usize + 1;
-            tris.extend(
-                bound,
-                ks(count / 3).map(|k| {
-                    let v = [ix[3 * k], ix[3 * k + 1], ix[3 * k + 2]].map(|i| i as usize);
-                    (v, v[2])
-                }),
-            )
+        (Primitive::Triangles, None) => {
+            tris.extend(drawn, ks(count / 3).map(list_triangle).map(to))
         }
-        (Primitive::TriangleStrip, None) => tris.extend(count, ks(n).map(strip_triangle)),
-        (Primitive::TriangleFan, None) => tris.extend(count, ks(n).map(fan_triangle)),
-        (Primitive::Polygon, None) => tris.extend(count, ks(n).map(polygon_triangle)),
-        // Not decided before lighting (`drawn_vertices` leaves no marks).
-        _ => record_triangles(tris, prim, count, split, indices),
+        (Primitive::Triangles, Some(ix)) => tris.extend(
+            drawn,
+            ks(count / 3).map(|k| {
+                let v = [3 * k, 3 * k + 1, 3 * k + 2]
+                    .map(|j| ix.get(j).map_or(usize::MAX, |&i| i as usize));
+                to((v, v[2]))
+            }),
+        ),
+        (Primitive::TriangleStrip, None) => tris.extend(drawn, ks(n).map(strip_triangle).map(to)),
+        (Primitive::TriangleFan, None) => tris.extend(drawn, ks(n).map(fan_triangle).map(to)),
+        (Primitive::Polygon, None) => tris.extend(drawn, ks(n).map(polygon_triangle).map(to)),
+        // Not decided before lighting: `drawn_vertices` leaves no marks.
+        _ => {}
     }
 }
 
