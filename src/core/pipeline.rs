@@ -833,9 +833,15 @@ fn rasterize<const N: usize>(
                 } else {
                     bin.mesh(order.len(), facing, |j, b| win_vertex(order[j] as usize, b))
                 };
+                let before = bin.len();
                 if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
                     record_kept(&mut tris, prim, count, indices, kept, remap, order.len());
                 }
+                let all = match prim {
+                    Primitive::Triangles => count / 3,
+                    _ => count.saturating_sub(2),
+                };
+                bin.note_culled(all.saturating_sub(bin.len() - before));
                 mesh
             } else if plain {
                 let (pos, front) = (&pos[..n], &pipe.front[..n]);

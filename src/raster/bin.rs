@@ -46,11 +46,11 @@ pub const PARALLEL_MIN_PIXELS: u64 = 32 * 1024;
 /// Bins whose triangles' bounds average fewer pixels are drawn on the calling
 /// thread too.
 pub const PARALLEL_MIN_MEAN_PIXELS: f32 = 64.0;
-/// Bins whose triangles' bounds add up to this many times the clip rectangle
-/// are drawn deferred (`TriangleBin::plan`). A triangle covers about half
-/// its bounds, and a closed mesh culls about half its triangles: 8 is about
-/// two layers of fragments over every pixel.
-pub const DEFER_MIN_LAYERS: f32 = 8.0;
+/// Bins whose drawn triangles' bounds (those their face rule does not cull)
+/// add up to this many times the clip rectangle are drawn deferred
+/// (`TriangleBin::plan`). A triangle covers about half its bounds: 4 is
+/// about two layers of fragments over every pixel.
+pub const DEFER_MIN_LAYERS: f32 = 4.0;
 /// How many triangles [`TriangleBin::mean_area`] looks at.
 pub const MEAN_SAMPLE: usize = 64;
 
@@ -174,6 +174,8 @@ struct LitTri {
 /// Reusable record storage.
 #[derive(Default)]
 struct Storage {
+    /// Triangles culled before they were recorded ([`TriangleBin::note_culled`]).
+    culled: usize,
     verts: Vec<WinVertex>,
     /// The window position of every vertex (`verts[i].x`, `.y`), which the
     /// rejection of mesh triangles reads: an eighth of the records' bytes,
@@ -211,6 +213,7 @@ impl Storage {
     }
 
     fn clear(&mut self) {
+        self.culled = 0;
         self.verts.clear();
         self.xy.clear();
         self.tris.clear();
@@ -271,6 +274,19 @@ impl<'a> TriangleBin<'a> {
     /// The number of triangles recorded.
     pub fn len(&self) -> usize {
         self.store.tris.len()
+    }
+
+    /// Counts `n` triangles of this bin's primitives that were culled before
+    /// they could be recorded (`core::cull`): they count towards [`Self::seen`].
+    pub fn note_culled(&mut self, n: usize) {
+        self.store.culled = self.store.culled.saturating_add(n);
+    }
+
+    /// The triangles recorded and those culled before recording: how much of
+    /// a program's geometry went through the bin (the frame slot's measure of
+    /// how busy a framebuffer is, whatever culling keeps out).
+    pub fn seen(&self) -> usize {
+        self.store.tris.len().saturating_add(self.store.culled)
     }
 
     pub fn is_empty(&self) -> bool {
@@ -618,15 +634,16 @@ impl<'a> TriangleBin<'a> {
         if nbands <= 1 || self.store.tris.is_empty() || clip.is_empty() {
             return Plan::default();
         }
-        let mean = self.mean_area(fb.bounds());
-        let total = mean * self.store.tris.len() as f32;
+        let (mean, mean_drawn) = self.mean_areas(fb.bounds());
+        let len = self.store.tris.len() as f32;
+        let total = mean * len;
         let bands = total >= PARALLEL_MIN_PIXELS as f32 && mean >= PARALLEL_MIN_MEAN_PIXELS;
         let area = (clip.x1 - clip.x0) as f32 * (clip.y1 - clip.y0) as f32;
         let defer = bands
             && self.tex.is_none()
             && self.store.lits.is_empty()
             && Plain::allows(&self.ops, fb.has_depth())
-            && total >= DEFER_MIN_LAYERS * area;
+            && mean_drawn * len >= DEFER_MIN_LAYERS * area;
         Plan { bands, defer }
     }
 
@@ -736,6 +753,13 @@ impl<'a> TriangleBin<'a> {
     /// vertices of at most [`MEAN_SAMPLE`] triangles spread over the bin (NaN counts as nothing):
     /// decides how to schedule the drawing, never what is drawn.
     pub fn mean_area(&self, bounds: Rect) -> f32 {
+        self.mean_areas(bounds).0
+    }
+
+    /// [`Self::mean_area`], and the same with the triangles their mesh's face
+    /// rule culls counted as nothing (a bin culled before lighting holds
+    /// none of those; one culled when drawn holds them all).
+    fn mean_areas(&self, bounds: Rect) -> (f32, f32) {
         let clip = self.clip.intersect(&bounds);
         let (cx0, cy0, cx1, cy1) = (
             clip.x0 as f32,
@@ -744,7 +768,7 @@ impl<'a> TriangleBin<'a> {
             clip.y1 as f32,
         );
         let verts = &self.store.verts;
-        let mut total = 0.0f32;
+        let (mut total, mut drawn) = (0.0f32, 0.0f32);
         // Evenly spread over the bin (a sphere's first triangles are its pole's).
         let tris = &self.store.tris;
         let step = tris.len().div_ceil(MEAN_SAMPLE).max(1);
@@ -765,8 +789,16 @@ impl<'a> TriangleBin<'a> {
             let w = (b[2].min(cx1) - b[0].max(cx0) + 1.0).max(0.0);
             let h = (b[3].min(cy1) - b[1].max(cy0) + 1.0).max(0.0);
             total += w * h;
+            let culled = self.store.meshes.get(t.mesh as usize).is_some_and(|m| {
+                self.vertices(t)
+                    .is_none_or(|v| m.rule.facing(area3(v)).is_none())
+            });
+            if !culled {
+                drawn += w * h;
+            }
         }
-        total / count.max(1) as f32
+        let n = count.max(1) as f32;
+        (total / n, drawn / n)
     }
 
     /// Computes, for every triangle, rows (within the clip rectangle and `fb`)

@@ -252,7 +252,7 @@ impl FrameSlot {
     fn get_with(&mut self, mut then: Option<RowsDone>) -> &mut Framebuffer {
         if let Some(bin) = self.queued.take() {
             self.large = None;
-            self.submitted = self.submitted.saturating_add(bin.len() as u64);
+            self.submitted = self.submitted.saturating_add(bin.seen() as u64);
             self.draw_here(bin, self.warm(), then.take());
         }
         self.wait();
@@ -390,7 +390,7 @@ impl FrameSlot {
     fn submit(&mut self, mut bin: TriangleBin<'static>) {
         self.large = None;
         let warm = self.warm();
-        self.submitted = self.submitted.saturating_add(bin.len() as u64);
+        self.submitted = self.submitted.saturating_add(bin.seen() as u64);
         match warm.then(worker_pool).flatten() {
             Some(pool) => self.spawn(pool, move |fb, pool| {
                 bin.flush_in(fb, Some(pool));

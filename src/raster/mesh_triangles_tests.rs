@@ -40,3 +40,49 @@ fn mesh_triangles_extend_is_push() {
         }
     }
 }
+
+/// Triangles culled before recording count towards `seen` until the bin is
+/// emptied; the plan's drawn mean counts the triangles a mesh rule culls as
+/// nothing, the plain mean counts them all.
+#[test]
+fn culled_triangles_count_as_seen_and_not_as_drawn() {
+    use crate::core::types::{Face, FrontFace};
+    use crate::raster::fragment::FragmentOps;
+    let ops = FragmentOps::simple(None);
+    let clip = Rect {
+        x0: 0,
+        y0: 0,
+        x1: 64,
+        y1: 64,
+    };
+    let mut bin = TriangleBin::new(ops, clip, None);
+    let v = |x: f32, y: f32| WinVertex {
+        x,
+        y,
+        z: 0.5,
+        inv_w: 1.0,
+        color: glam::Vec4::ONE,
+        spec: glam::Vec4::ZERO,
+        fog: 0.0,
+        tex: glam::Vec4::ZERO,
+    };
+    let verts = [v(0.0, 0.0), v(16.0, 0.0), v(0.0, 16.0)];
+    let facing = Facing {
+        front_face: FrontFace::Ccw,
+        cull: Some(Face::Back),
+        two_side: false,
+        flat: false,
+    };
+    let m = bin.mesh(3, facing, |i, _| verts[i]);
+    bin.mesh_triangle(m, [0, 1, 2], 2); // counter-clockwise: drawn
+    bin.mesh_triangle(m, [0, 2, 1], 1); // clockwise: culled when drawn
+    bin.note_culled(5);
+    assert_eq!((bin.len(), bin.seen()), (2, 7));
+    let (all, drawn) = bin.mean_areas(clip);
+    assert!(
+        all > 0.0 && (drawn - all / 2.0).abs() < 1e-3,
+        "{all} {drawn}"
+    );
+    bin.store.clear();
+    assert_eq!(bin.seen(), 0);
+}
