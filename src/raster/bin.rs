@@ -14,8 +14,8 @@
 //! band, so the framebuffer ends up byte-identical to drawing the triangles one
 //! after another on one thread, whatever the thread count.
 //!
-//! A bin of many layers of large triangles (their bounds add up to
-//! [`DEFER_MIN_LAYERS`] times the clip rectangle) whose fragment state is
+//! A bin of many layers of large triangles (the bounds of those not culled add
+//! up to [`DEFER_MIN_LAYERS`] times the clip rectangle) whose fragment state is
 //! `Plain` is drawn in bands even on one thread, each band deferred
 //! (`raster::deferred`): every fragment's depth test, but one colour per pixel.
 //!
@@ -626,8 +626,9 @@ impl<'a> TriangleBin<'a> {
     /// large enough that their band lists cost little beside filling them),
     /// and whether deferred ([`super::deferred`]: when every triangle can be,
     /// no texture, no per-fragment lighting, a fragment state [`Plain`] takes,
-    /// and their bounds add up to at least [`DEFER_MIN_LAYERS`] times the clip
-    /// rectangle). Decides the speed only, never the bytes.
+    /// and the bounds of the triangles not culled add up to at least
+    /// [`DEFER_MIN_LAYERS`] times the clip rectangle). Decides the speed only,
+    /// never the bytes.
     fn plan(&self, fb: &Framebuffer) -> Plan {
         let nbands = ((fb.height.max(0) + BAND_ROWS - 1) / BAND_ROWS) as usize;
         let clip = self.clip.intersect(&fb.bounds());
