@@ -84,6 +84,8 @@ struct AssemblyScratch {
     /// each batch vertex's place among them.
     order: Vec<u32>,
     remap: Vec<u32>,
+    /// The kept triangles' numbers (`kept`'s set bits), for [`record_kept`].
+    kept_list: Vec<u32>,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -648,6 +650,7 @@ fn rasterize<const N: usize>(
         drawn,
         order,
         remap,
+        kept_list,
         ..
     } = scratch;
     let positioned = std::mem::take(positioned);
@@ -835,7 +838,10 @@ fn rasterize<const N: usize>(
                 };
                 let before = bin.len();
                 if let Some(mut tris) = bin.mesh_triangles(mesh, count) {
-                    record_kept(&mut tris, prim, count, indices, kept, remap, order.len());
+                    let drawn = order.len();
+                    record_kept(
+                        &mut tris, prim, count, indices, kept, kept_list, remap, drawn,
+                    );
                 }
                 let all = match prim {
                     Primitive::Triangles => count / 3,
@@ -1151,33 +1157,46 @@ fn record_triangles(
 /// [`drawn_vertices`]), for the primitives [`cull::mark`] decides, each vertex
 /// `i` as `remap[i]` (its place among the `drawn` vertices the mesh holds).
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 fn record_kept(
     tris: &mut MeshTriangles<'_>,
     prim: Primitive,
     count: usize,
     indices: Option<&[u32]>,
     kept: &[u8],
+    list: &mut Vec<u32>,
     remap: &[u32],
     drawn: usize,
 ) {
     let n = count.saturating_sub(2);
-    let ks = |m: usize| Kept::new(kept, m);
-    let to = |(v, p): ([usize; 3], usize)| {
-        let at = |i: usize| remap.get(i).map_or(usize::MAX, |&r| r as usize);
-        (v.map(at), at(p))
+    // The kept triangles' numbers first: the records then go in through an
+    // iterator of known length (one reservation, no check per triangle).
+    let m = if prim == Primitive::Triangles {
+        count / 3
+    } else {
+        n
     };
+    list.clear();
+    list.extend(Kept::new(kept, m).map(|k| k as u32));
+    let ks = |_: usize| list.iter().map(|&k| k as usize);
+    // Every vertex is below `remap.len()` (`drawn_vertices` checked the
+    // indices; the closed forms stay below the count).
+    let to = |(v, p): ([usize; 3], usize)| (v.map(|i| remap[i] as usize), remap[p] as usize);
     match (prim, indices) {
         (Primitive::Triangles, None) => {
             tris.extend(drawn, ks(count / 3).map(list_triangle).map(to))
         }
-        (Primitive::Triangles, Some(ix)) => tris.extend(
-            drawn,
-            ks(count / 3).map(|k| {
-                let v = [3 * k, 3 * k + 1, 3 * k + 2]
-                    .map(|j| ix.get(j).map_or(usize::MAX, |&i| i as usize));
-                to((v, v[2]))
-            }),
-        ),
+        (Primitive::Triangles, Some(ix)) => {
+            let ix = &ix[..count / 3 * 3];
+            tris.extend(
+                drawn,
+                list.iter().map(|&k| {
+                    let k = 3 * k as usize;
+                    let v = [ix[k], ix[k + 1], ix[k + 2]].map(|i| remap[i as usize] as usize);
+                    (v, v[2])
+                }),
+            )
+        }
         (Primitive::TriangleStrip, None) => tris.extend(drawn, ks(n).map(strip_triangle).map(to)),
         (Primitive::TriangleFan, None) => tris.extend(drawn, ks(n).map(fan_triangle).map(to)),
         (Primitive::Polygon, None) => tris.extend(drawn, ks(n).map(polygon_triangle).map(to)),
