@@ -336,15 +336,12 @@ mod avx2 {
 mod tests {
     use super::*;
     use crate::core::types::{Face, FrontFace};
+    use crate::raster::test_rng::Rng;
 
+    /// Uniform floats in [0, 1) from `seed`.
     fn rng(seed: u64) -> impl FnMut() -> f32 {
-        let mut s = seed;
-        move || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 40) as f32 / (1u64 << 24) as f32
-        }
+        let mut r = Rng(seed | 1);
+        move || r.range(0.0, 1.0)
     }
 
     /// Window positions with repeats (zero areas), huge and non-finite values.
@@ -425,56 +422,32 @@ mod tests {
     fn culled_and_degenerate_triangles_mark_nothing() {
         let xs = [0.0, 4.0, 0.0, 4.0, 8.0];
         let ys = [0.0, 0.0, 4.0, 4.0, 8.0];
+        // The marks of `count` triangles of index list `ix` under `rule`.
+        let marks = |ix: &[u32], count: usize, rule: FaceRule| {
+            let (mut drawn, mut kept) = ([0; 5], [0; 2]);
+            mark(
+                Triangles::Indexed(ix),
+                count,
+                &xs,
+                &ys,
+                rule,
+                &mut drawn,
+                &mut kept,
+            );
+            (drawn, kept)
+        };
         // 0 1 2 is counter-clockwise; 1 0 2 clockwise; 0 3 4 has no area.
         let ix = [0, 1, 2, 1, 0, 2, 0, 3, 4];
         let back = FaceRule::new(FrontFace::Ccw, Some(Face::Back));
-        let mut drawn = [0; 5];
-        mark(
-            Triangles::Indexed(&ix),
-            3,
-            &xs,
-            &ys,
-            back,
-            &mut drawn,
-            &mut [0],
-        );
-        assert_eq!(drawn, [1, 1, 1, 0, 0]);
+        assert_eq!(marks(&ix, 3, back), ([1, 1, 1, 0, 0], [0b001, 0]));
         let front = FaceRule::new(FrontFace::Ccw, Some(Face::Front));
-        let mut drawn = [0; 5];
-        mark(
-            Triangles::Indexed(&ix),
-            3,
-            &xs,
-            &ys,
-            front,
-            &mut drawn,
-            &mut [0],
+        assert_eq!(
+            marks(&ix, 3, front),
+            ([1, 1, 1, 0, 0], [0b010, 0]),
+            "1 0 2 is the back face"
         );
-        assert_eq!(drawn, [1, 1, 1, 0, 0], "1 0 2 is the back face");
-        let mut drawn = [0; 5];
-        mark(
-            Triangles::Indexed(&ix[6..]),
-            1,
-            &xs,
-            &ys,
-            back,
-            &mut drawn,
-            &mut [0],
-        );
-        assert_eq!(drawn, [0; 5], "zero area");
+        assert_eq!(marks(&ix[6..], 1, back), ([0; 5], [0; 2]), "zero area");
         // An index out of range marks nothing, in every build.
-        let mut drawn = [0; 5];
-        let far = [0, 1, 9].repeat(9);
-        let mut kept = [0; 2];
-        mark(
-            Triangles::Indexed(&far),
-            9,
-            &xs,
-            &ys,
-            back,
-            &mut drawn,
-            &mut kept,
-        );
-        assert_eq!((drawn, kept), ([0; 5], [0; 2]));
+        assert_eq!(marks(&[0, 1, 9].repeat(9), 9, back), ([0; 5], [0; 2]));
     }
 }

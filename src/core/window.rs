@@ -231,15 +231,12 @@ mod avx2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::test_rng::Rng;
 
+    /// Uniform floats in [0, 1) from `seed`.
     fn rng(seed: u64) -> impl FnMut() -> f32 {
-        let mut s = seed;
-        move || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 40) as f32 / (1u64 << 24) as f32
-        }
+        let mut r = Rng(seed | 1);
+        move || r.range(0.0, 1.0)
     }
 
     /// Clip coordinates inside, outside, on the planes, huge, zero-w and not finite.

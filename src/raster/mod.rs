@@ -30,7 +30,7 @@ pub mod shade;
 mod small;
 mod span;
 #[cfg(test)]
-mod test_rng;
+pub(crate) mod test_rng;
 pub mod triangle;
 
 use glam::Vec4;
