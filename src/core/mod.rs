@@ -18,6 +18,7 @@ pub mod lighting;
 pub mod matrix;
 pub mod pipeline;
 pub mod rasterpos;
+mod record;
 pub mod texture;
 pub mod transform;
 pub mod types;
