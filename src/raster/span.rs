@@ -599,6 +599,12 @@ fn test_lanes<const N: usize>(func: CompareFunc, zf: &[u32; N], d: &[u32; N]) ->
 mod tests {
     use super::*;
     use crate::raster::fragment::Fragment;
+
+    /// How many of `changed` are true (pixels written) and false (kept): the
+    /// tests check that their cases do both.
+    fn tally(changed: impl Iterator<Item = bool>) -> (u64, u64) {
+        changed.fold((0, 0), |(w, k), c| if c { (w + 1, k) } else { (w, k + 1) })
+    }
     use crate::raster::framebuffer::Framebuffer;
     use crate::raster::test_rng::Rng;
     use crate::raster::triangle::{snapped_bounds, Edge};
@@ -880,13 +886,11 @@ mod tests {
                 "case {case}: {r:?} {bits} bits {ops:?} z {z:?} edges {edges:?}"
             );
             cases += 1;
-            for i in 0..want.color.len() {
-                if want.depth[i] != start.depth[i] || want.color[i] != start.color[i] {
-                    written += 1;
-                } else {
-                    kept += 1;
-                }
-            }
+            let (w, k) = tally(
+                (0..want.color.len())
+                    .map(|i| want.depth[i] != start.depth[i] || want.color[i] != start.color[i]),
+            );
+            (written, kept) = (written + w, kept + k);
         }
         assert!(
             cases > 5_000 && written > 500_000 && kept > 500_000,
@@ -1083,16 +1087,12 @@ mod tests {
                     );
                 }
             }
-            for py in r.y0..r.y1 {
-                for x in r.x0..r.x1 {
-                    let i = (py * width + x) as usize;
-                    if general.color[i] != start.color[i] {
-                        written += 1;
-                    } else {
-                        kept += 1;
-                    }
-                }
-            }
+            let (w, k) = tally(
+                (r.y0..r.y1)
+                    .flat_map(|py| (r.x0..r.x1).map(move |x| (py * width + x) as usize))
+                    .map(|i| general.color[i] != start.color[i]),
+            );
+            (written, kept) = (written + w, kept + k);
         }
         // The cases both write and reject many fragments, at odd columns too.
         assert!(
