@@ -9,6 +9,7 @@ use super::{BATCH_CHUNK, MIN_BATCH_CHUNK};
 use crate::core::context::{Cap, Context};
 use crate::core::light::{LightParam, MaterialParam};
 use crate::core::types::{ColorMaterialMode, Face, PolygonMode, Primitive, ShadeModel};
+use crate::raster::frame::LightLaterMode;
 use glam::{Vec3, Vec4};
 
 const SIZE: i32 = 64;
@@ -32,6 +33,9 @@ struct Setup {
     zoom: bool,
     /// Cull this face.
     cull: Option<Face>,
+    /// Leave the lighting of every batch that can to its bin
+    /// (`core::lighting::later`).
+    light_later: bool,
 }
 
 /// Vertex `i` of `n` of a primitive of type `prim`: spirals around the centre,
@@ -107,6 +111,11 @@ fn render_queued(
     let mut c = Context::new(SIZE, SIZE, 24);
     c.queue_triangles = queue;
     c.batch_chunk = chunk;
+    c.fb.light_mode = if s.light_later {
+        LightLaterMode::Always
+    } else {
+        LightLaterMode::Never
+    };
     if s.zoom {
         // Mirrored, so that the polygons face backwards.
         c.ortho(0.45, -0.45, -0.45, 0.45, -1.0, 1.0).unwrap();
@@ -251,13 +260,22 @@ fn all_primitives(s: Setup) {
 /// Culling and two-sided lighting decided when queued triangles are drawn give
 /// the bytes of deciding them per batch, inside the view volume and clipped.
 /// Queued and lit, the vertices of culled triangles are not lit at all
-/// (`pipeline::drawn_vertices`); drawn per batch, every vertex is.
+/// (`pipeline::drawn_vertices`); drawn per batch, every vertex is. Queued
+/// with the lighting left to the bin (`core::lighting::later`: every batch
+/// that can, colour material among them), the bytes are the same again.
 #[test]
 fn culled_two_sided_primitives_are_identical_queued_or_not() {
     for cull in [Face::Front, Face::Back, Face::FrontAndBack] {
         for zoom in [false, true] {
             for flat in [false, true] {
-                for (two_side, material_every) in [(true, 0), (false, 0), (false, 7), (true, 5)] {
+                for (two_side, material_every, color_material) in [
+                    (true, 0, false),
+                    (false, 0, false),
+                    (false, 7, false),
+                    (true, 5, false),
+                    (true, 0, true),
+                    (false, 0, true),
+                ] {
                     let s = Setup {
                         zoom,
                         flat,
@@ -265,13 +283,25 @@ fn culled_two_sided_primitives_are_identical_queued_or_not() {
                         lit: true,
                         two_side,
                         material_every,
+                        color_material,
                         ..Setup::default()
+                    };
+                    let later = Setup {
+                        light_later: true,
+                        ..s
                     };
                     for prim in Primitive::ALL {
                         let (queued, _, _) = render_queued(prim, 206, s, usize::MAX, true);
+                        let (lit_later, _, _) = render_queued(prim, 206, later, usize::MAX, true);
                         let (unqueued, _, _) = render_queued(prim, 206, s, usize::MAX, false);
                         let diff = queued.iter().zip(&unqueued).filter(|(a, b)| a != b).count();
                         assert_eq!(diff, 0, "{prim:?} {s:?}: {diff} pixels differ");
+                        let diff = lit_later
+                            .iter()
+                            .zip(&unqueued)
+                            .filter(|(a, b)| a != b)
+                            .count();
+                        assert_eq!(diff, 0, "{prim:?} {later:?}: {diff} pixels differ");
                         if cull == Face::Back && !zoom && prim == Primitive::Triangles {
                             assert!(covered(&queued) > 60, "{prim:?} {s:?}: too little drawn");
                         }

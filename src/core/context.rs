@@ -193,7 +193,7 @@ pub struct Context {
     pub texture: MatrixStack,
     pub viewport: Viewport,
     lighting: LightingState,
-    pub(crate) compiled: Option<CompiledLighting>,
+    pub(crate) compiled: Option<std::sync::Arc<CompiledLighting>>,
     /// Bumped wherever `compiled` is marked stale: the approximate lighting path
     /// (`ApproxCache::prepare_at`) rebuilds its reduced state when it changes.
     pub(crate) lighting_generation: u64,
@@ -358,7 +358,9 @@ impl Context {
     /// Rebuilds the compiled lighting if stale.
     pub(crate) fn ensure_compiled(&mut self) {
         if self.compiled.is_none() {
-            self.compiled = Some(CompiledLighting::compile(&self.lighting));
+            self.compiled = Some(std::sync::Arc::new(CompiledLighting::compile(
+                &self.lighting,
+            )));
         }
     }
 

@@ -87,6 +87,9 @@ struct AssemblyScratch {
     remap: Vec<u32>,
     /// The kept triangles' numbers (`kept`'s set bits), for [`record_kept`].
     kept_list: Vec<u32>,
+    /// Whether the batch's vertices are left unlit, for its bin to light
+    /// ([`may_light_later`]).
+    light_later: bool,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -109,7 +112,14 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         // Culling decided first: the vertices of culled triangles go unlit.
         let drawn = drawn_vertices(ctx, &pipe, prim, &mut scratch);
         transform_normals(ctx, &mut pipe);
-        light(ctx, &mut pipe, drawn.then_some(&scratch.drawn[..]));
+        scratch.light_later = drawn && may_light_later(ctx, &scratch) && ctx.fb.lights_later();
+        if scratch.light_later {
+            // The bin lights the drawn vertices before it is drawn.
+            ctx.ensure_compiled();
+            unlit(&mut pipe, n, ctx.lighting().model.two_side);
+        } else {
+            light(ctx, &mut pipe, drawn.then_some(&scratch.drawn[..]));
+        }
     } else {
         scratch.positioned = false;
         pipe.front.clear();
@@ -159,6 +169,30 @@ fn transform_normals(ctx: &Context, pipe: &mut PipelineBuffers) {
         super::transform::NormalMode::AsIs
     };
     super::transform::normals(&nm, mode, &ctx.batch.normals, &mut pipe.normals);
+}
+
+/// Whether a batch whose culling [`drawn_vertices`] decided may leave its
+/// lighting to the bin it is queued in (`core::lighting::later`): it is
+/// recorded as a mesh of its drawn vertices with colours alone (the kept
+/// triangles known, no fog distance, no texture coordinates), lit by the
+/// compiled routine with one set of materials (no `glMaterial` inside it).
+fn may_light_later(ctx: &Context, scratch: &AssemblyScratch) -> bool {
+    scratch.kept_valid
+        && ctx.lighting_path == LightingPath::Compiled
+        && ctx.batch.material_events.is_empty()
+        && !ctx.is_enabled(Cap::Other(GL_FOG))
+        && !texturing(ctx)
+}
+
+/// Zero colours for the `n` vertices of a batch whose lighting is left to
+/// its bin (both faces with two-sided lighting).
+fn unlit(pipe: &mut PipelineBuffers, n: usize, two_side: bool) {
+    pipe.front.clear();
+    pipe.front.resize(n, LitColor::ZERO);
+    pipe.back.clear();
+    if two_side {
+        pipe.back.resize(n, LitColor::ZERO);
+    }
 }
 
 /// Lights every vertex (only those `drawn` marks, when it is given; the others
@@ -652,9 +686,14 @@ fn rasterize<const N: usize>(
         order,
         remap,
         kept_list,
+        light_later,
         ..
     } = scratch;
     let positioned = std::mem::take(positioned);
+    // The compiled lighting and materials the bin lights this batch with.
+    let later = std::mem::take(light_later)
+        .then(|| Some((ctx.compiled.clone()?, ctx.lighting().materials)))
+        .flatten();
     let kept = std::mem::take(kept_valid).then_some(&kept[..]);
     let planes = triangle_planes(ctx);
     let exact = exact_planes(ctx);
@@ -826,7 +865,25 @@ fn rasterize<const N: usize>(
                         order.push(i as u32);
                     }
                 }
-                let mesh = if plain {
+                let mesh = if let Some((lighting, materials)) = &later {
+                    // Unlit (`may_light_later` made sure the mesh is plain):
+                    // positions now, colours when the bin is drawn.
+                    let pos = &pos[..n];
+                    let mesh = bin.mesh(order.len(), facing, |j, _| {
+                        queued_vertex(pos[order[j] as usize], &LitColor::ZERO, 0.0, Vec4::ZERO)
+                    });
+                    let (eye, normals) = (&pipe.eye[..], &pipe.normals[..]);
+                    bin.light_later(
+                        mesh,
+                        lighting,
+                        materials,
+                        order,
+                        eye,
+                        normals,
+                        &batch.colors,
+                    );
+                    mesh
+                } else if plain {
                     let (pos, front) = (&pos[..n], &pipe.front[..n]);
                     let back = if two_side { &pipe.back[..n] } else { front };
                     bin.mesh(order.len(), facing, |j, b| {
@@ -872,6 +929,11 @@ fn rasterize<const N: usize>(
             return;
         }
     }
+    // Only a batch recorded as a mesh above is left unlit.
+    debug_assert!(
+        later.is_none(),
+        "a batch left unlit was not queued as a mesh"
+    );
     let mut poly = Polygon {
         verts: [clip_vertex(0); MAX_POLY],
         edges: [false; MAX_POLY],

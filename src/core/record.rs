@@ -43,8 +43,9 @@ pub(super) fn record_triangles(
 }
 
 /// Records only the triangles `kept` marks (the face rule culls the others:
-/// [`drawn_vertices`]), for the primitives [`cull::mark`] decides, each vertex
-/// `i` as `remap[i]` (its place among the `drawn` vertices the mesh holds).
+/// `drawn_vertices` in [`super::pipeline`]), for the primitives
+/// [`super::cull::mark`] decides, each vertex `i` as `remap[i]` (its place
+/// among the `drawn` vertices the mesh holds).
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn record_kept(

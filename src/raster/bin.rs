@@ -32,8 +32,10 @@ use super::span::Plain;
 use super::triangle::{draw_inline, draw_lit_triangle, draw_small};
 use super::{area3, pool, reject, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
+use crate::core::lighting::compiled::CompiledLighting;
+use crate::core::lighting::later::{LightLater, MeshVertices};
 use crate::core::types::{Face, FrontFace};
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -190,6 +192,9 @@ struct Storage {
     bounds: Vec<Rect>,
     /// Triangle indices per band.
     bands: Vec<Vec<u32>>,
+    /// Mesh vertices whose colours are computed when the bin is drawn
+    /// ([`TriangleBin::light_later`]).
+    later: LightLater,
 }
 
 /// Vertices and triangles a new storage makes room for at once: a bin is
@@ -220,6 +225,7 @@ impl Storage {
         self.flats.clear();
         self.lits.clear();
         self.meshes.clear();
+        self.later.clear();
     }
 }
 
@@ -344,6 +350,51 @@ impl<'a> TriangleBin<'a> {
             rule: FaceRule::new(facing.front_face, facing.cull),
         });
         (self.store.meshes.len() - 1) as u32
+    }
+
+    /// Leaves the colours of mesh `mesh` (recorded by [`TriangleBin::mesh`]
+    /// with any colours) to be computed before the bin is drawn: its vertex
+    /// `j` is lit from `eye`, `normals` and `colors` at `order[j]`, with
+    /// `lighting` and `materials`, for both faces if the mesh is two-sided
+    /// (`core::lighting::later`). Each colour is then the one lighting would
+    /// have given at once.
+    #[allow(clippy::too_many_arguments)]
+    pub fn light_later(
+        &mut self,
+        mesh: u32,
+        lighting: &Arc<CompiledLighting>,
+        materials: &Materials,
+        order: &[u32],
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+    ) {
+        let Some(m) = self.store.meshes.get(mesh as usize) else {
+            return;
+        };
+        let at = MeshVertices {
+            front: m.front,
+            back: m.back,
+        };
+        let two_side = m.facing.two_side;
+        self.store.later.push(
+            lighting, materials, two_side, order, eye, normals, colors, at,
+        );
+    }
+
+    /// Computes the colours [`TriangleBin::light_later`] left, into the mesh
+    /// vertices.
+    fn light_pending(&mut self) {
+        if self.store.later.is_empty() {
+            return;
+        }
+        let Storage { later, verts, .. } = &mut self.store;
+        later.run(|id, c| {
+            if let Some(v) = verts.get_mut(id as usize) {
+                v.color = c.primary;
+                v.spec = c.secondary;
+            }
+        });
     }
 
     /// Records triangle `v` of mesh `mesh` (vertex indices within the mesh, in
@@ -679,6 +730,7 @@ impl<'a> TriangleBin<'a> {
         plan: Plan,
         then: Option<RowsDone>,
     ) -> bool {
+        self.light_pending();
         // Bands for the pool, and for deferred drawing (whose per-pixel ids
         // then stay in cache) on one thread too.
         let Plan { bands, defer } = plan;

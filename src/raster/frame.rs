@@ -71,6 +71,23 @@ pub const PARALLEL_CLEAR_PIXELS: usize = 256 * 1024;
 /// reused) if it drew one.
 type Done = Option<TriangleBin<'static>>;
 
+/// Lit batches are counted in steps of this many: [`FrameSlot::lights_later`]
+/// leaves the lighting of `share` of every `LIGHT_SHARE_STEPS` of them to the
+/// queue thread.
+pub const LIGHT_SHARE_STEPS: u32 = 16;
+
+/// Who lights the vertices of batches queued as meshes
+/// ([`FrameSlot::lights_later`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightLaterMode {
+    /// The queue thread takes a share of them while it would otherwise wait.
+    Balance,
+    /// Always whoever draws the bin (tests).
+    Always,
+    /// Always the pipeline, at once.
+    Never,
+}
+
 /// The framebuffer, shared with the jobs in flight; the slot alone holds it
 /// when none is (then it is reached without locking).
 type SharedFramebuffer = Arc<Mutex<Framebuffer>>;
@@ -185,6 +202,15 @@ pub struct FrameSlot {
     /// thread ([`ASYNC_AFTER_TRIANGLES`]; tests lower it).
     submitted: u64,
     async_after: u64,
+    /// Who lights queued meshes, the share of lit batches left to the queue
+    /// thread (of [`LIGHT_SHARE_STEPS`]) and the running count that spreads
+    /// them out.
+    pub light_mode: LightLaterMode,
+    light_share: u32,
+    light_count: u32,
+    /// Whether the framebuffer was read since the last bin was handed on:
+    /// the queue thread then ran dry because it was waited for.
+    drained: bool,
     width: i32,
     height: i32,
     depth_bits: u32,
@@ -207,6 +233,10 @@ impl FrameSlot {
             large: None,
             submitted: 0,
             async_after: ASYNC_AFTER_TRIANGLES,
+            light_mode: LightLaterMode::Balance,
+            light_share: 0,
+            light_count: 0,
+            drained: false,
         }
     }
 
@@ -256,6 +286,7 @@ impl FrameSlot {
             self.draw_here(bin, self.warm(), then.take());
         }
         self.wait();
+        self.drained = true;
         let fb = self.fb_here();
         if let Some(then) = then {
             then(0, fb.height, &fb.color);
@@ -385,6 +416,49 @@ impl FrameSlot {
         self.submitted >= self.async_after
     }
 
+    /// Whether the lit batch about to be queued as a mesh is to leave its
+    /// lighting to whoever draws its bin (`TriangleBin::light_later`): under
+    /// [`LightLaterMode::Balance`] a share of the batches, once the queue
+    /// thread runs. The share follows the queue thread's load, from how many
+    /// bins are still in flight whenever one is handed on
+    /// (`FrameSlot::balance_lighting`). Decides who computes the colours,
+    /// never what they are.
+    pub fn lights_later(&mut self) -> bool {
+        match self.light_mode {
+            LightLaterMode::Always => true,
+            LightLaterMode::Never => false,
+            LightLaterMode::Balance => {
+                if self.light_share == 0 || !self.warm() {
+                    return false;
+                }
+                self.light_count += self.light_share;
+                if self.light_count >= LIGHT_SHARE_STEPS {
+                    self.light_count -= LIGHT_SHARE_STEPS;
+                    true
+                } else {
+                    false
+                }
+            }
+        }
+    }
+
+    /// Adjusts the share of lighting left to the queue thread as a bin is
+    /// handed to it: the queue thread had run out of work (no job in flight)
+    /// — more; a backlog of two or more — less. One bin in flight keeps
+    /// both threads busy. The first bin after the framebuffer was read says
+    /// nothing (everything was waited for).
+    fn balance_lighting(&mut self) {
+        if std::mem::take(&mut self.drained) {
+            return;
+        }
+        let busy = if self.idle() { 0 } else { self.in_flight };
+        if busy == 0 {
+            self.light_share = (self.light_share + 1).min(LIGHT_SHARE_STEPS);
+        } else if busy >= 2 {
+            self.light_share = self.light_share.saturating_sub(1);
+        }
+    }
+
     /// Draws `bin` on a worker while the caller goes on; on one thread (or
     /// without a pool) draws it at once.
     fn submit(&mut self, mut bin: TriangleBin<'static>) {
@@ -392,10 +466,13 @@ impl FrameSlot {
         let warm = self.warm();
         self.submitted = self.submitted.saturating_add(bin.seen() as u64);
         match warm.then(worker_pool).flatten() {
-            Some(pool) => self.spawn(pool, move |fb, pool| {
-                bin.flush_in(fb, Some(pool));
-                Some(bin)
-            }),
+            Some(pool) => {
+                self.balance_lighting();
+                self.spawn(pool, move |fb, pool| {
+                    bin.flush_in(fb, Some(pool));
+                    Some(bin)
+                })
+            }
             None => self.draw_here(bin, self.warm(), None),
         }
     }
@@ -738,6 +815,73 @@ mod tests {
         let fb = slot.get();
         assert!(fb.color == want.color, "colour");
         assert!(fb.depth == want.depth, "depth");
+        pool::set_thread_count(None);
+    }
+
+    /// The share of lit batches left to the queue thread grows by one step
+    /// each time a bin is handed on with nothing in flight (the queue thread
+    /// ran dry), up to all of them; it falls by one when two are still in
+    /// flight; [`FrameSlot::lights_later`] spreads it over the batches. A
+    /// frame's first bin after the framebuffer is read changes nothing.
+    #[test]
+    fn the_lighting_share_follows_the_queue_threads_load() {
+        let (w, h) = (96, 80);
+        let n = SUBMIT_TRIANGLES;
+        let steps = LIGHT_SHARE_STEPS as usize;
+        let tris = random_triangles((steps + 7) * n, w as f32, h as f32, 9, |_| 8.0);
+        let ops = FragmentOps::simple(Some(CompareFunc::Less));
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: w,
+            y1: h,
+        };
+        let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| {
+            let mut bin = slot.bin(ops, clip);
+            for t in part {
+                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+            }
+            slot.queue(bin);
+        };
+        let share_of = |slot: &mut FrameSlot| (0..steps).filter(|_| slot.lights_later()).count();
+        pool::set_thread_count(Some(2));
+        let mut slot = FrameSlot::new(w, h, 16);
+        slot.async_after = 0;
+        assert_eq!(share_of(&mut slot), 0, "a new slot lights at once");
+        let mut parts = tris.chunks(n);
+        // Each bin drawn before the next is handed on: the share grows.
+        for k in 1..=steps + 2 {
+            record(&mut slot, parts.next().unwrap());
+            slot.wait();
+            assert_eq!(slot.light_share as usize, k.min(steps), "bin {k}");
+        }
+        assert_eq!(share_of(&mut slot), steps);
+        // Held up, the queue thread has one bin, then two in flight.
+        let (tx, hold) = channel::<()>();
+        let release = Release(Some(tx));
+        let stall: pool::Job = Box::new(move || {
+            let _ = hold.recv();
+        });
+        assert!(pool::send_job(stall).is_ok(), "no queue thread");
+        for want in [steps, steps, steps - 1] {
+            record(&mut slot, parts.next().unwrap());
+            assert_eq!(slot.light_share as usize, want);
+        }
+        drop(release);
+        slot.wait();
+        assert_eq!(share_of(&mut slot), steps - 1);
+        // After a read back the first bin says nothing, the next one does.
+        slot.get();
+        record(&mut slot, parts.next().unwrap());
+        assert_eq!(slot.light_share as usize, steps - 1, "after a read back");
+        slot.wait();
+        record(&mut slot, parts.next().unwrap());
+        assert_eq!(slot.light_share as usize, steps);
+        // Under the other modes the share does not matter.
+        slot.light_mode = LightLaterMode::Never;
+        assert_eq!(share_of(&mut slot), 0);
+        slot.light_mode = LightLaterMode::Always;
+        assert_eq!(share_of(&mut slot), steps);
         pool::set_thread_count(None);
     }
 

@@ -196,6 +196,11 @@ impl CompiledLighting {
         }
     }
 
+    /// Whether colour material makes the current colours an input.
+    pub fn reads_colors(&self) -> bool {
+        self.color_material.is_some()
+    }
+
     /// The colour-material mode that applies to `face`, if any.
     fn tracked(&self, back: bool) -> Option<ColorMaterialMode> {
         super::tracked_mode(self.color_material, back)

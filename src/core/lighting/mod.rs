@@ -24,6 +24,7 @@
 pub mod approx;
 pub mod compiled;
 pub mod general;
+pub mod later;
 
 use glam::Vec4;
 
@@ -33,6 +34,14 @@ use glam::Vec4;
 pub struct LitColor {
     pub primary: Vec4,
     pub secondary: Vec4,
+}
+
+impl LitColor {
+    /// Black, with no secondary colour: the colour of a vertex not lit (yet).
+    pub const ZERO: LitColor = LitColor {
+        primary: Vec4::ZERO,
+        secondary: Vec4::ZERO,
+    };
 }
 
 /// Colour material as the specialized paths keep it (section 2.14.3): the face

@@ -1,0 +1,318 @@
+//! Lighting run later, by whoever draws a queued mesh (section 2.14.1).
+//!
+//! A batch whose triangles all go into the frame's queued bin
+//! (`raster/frame.rs`) as a mesh may leave its vertices unlit: the bin keeps
+//! their eye-space positions, normals and current colours with the compiled
+//! lighting and the materials of the batch, and [`LightLater::run`] computes
+//! their colours just before the bin is drawn — on the queue thread, which in a
+//! vertex-bound frame would otherwise wait for the next bin. It is the same
+//! routine ([`CompiledLighting::run`]) on the same values as lighting the batch
+//! at once, so the colours are bit for bit the same whichever thread computes
+//! them and whenever; only the work moves.
+
+use super::compiled::{CompiledLighting, Scratch};
+use super::{LitColor, Vertices};
+use crate::core::light::Materials;
+use glam::{Vec3, Vec4};
+use std::sync::{Arc, Mutex};
+
+/// One mesh's vertices to light: `len` of them from `start` in the arrays of
+/// [`LightLater`], whose colours go to the mesh's vertices `front + i` (and,
+/// two-sided, `back + i` for the back face).
+#[derive(Clone, Debug)]
+struct Job {
+    lighting: Arc<CompiledLighting>,
+    materials: Materials,
+    two_side: bool,
+    /// Where the job's current colours start in `colors`, when the lighting
+    /// reads them (colour material); else it is given zeros.
+    colors: Option<usize>,
+    start: usize,
+    len: usize,
+    front: u32,
+    back: u32,
+}
+
+/// The vertices of a bin's meshes waiting for their colours, and the lighting
+/// routine's working storage (reused with the bin: nothing is allocated per
+/// vertex, and per batch only once the arrays have grown to a bin's worth).
+#[derive(Default, Debug)]
+pub struct LightLater {
+    jobs: Vec<Job>,
+    eye: Vec<Vec4>,
+    normals: Vec<Vec3>,
+    colors: Vec<Vec4>,
+    lit: Vec<LitColor>,
+    /// Zero colours for the jobs whose lighting does not read them.
+    zeros: Vec<Vec4>,
+    /// Behind a lock only so that a bin stays `Sync` (the scratch's normal
+    /// matrix cache is a `Cell`); [`LightLater::run`] has it exclusively.
+    scratch: Mutex<Scratch>,
+}
+
+/// Where a mesh's vertices are in its bin: the front face's from `front`,
+/// the back face's from `back` (the same without two-sided lighting).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshVertices {
+    pub front: u32,
+    pub back: u32,
+}
+
+impl LightLater {
+    /// Whether no vertex waits for its colours.
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
+    }
+
+    /// Forgets every job (their vertices are drawn or dropped).
+    pub fn clear(&mut self) {
+        self.jobs.clear();
+        self.eye.clear();
+        self.normals.clear();
+        self.colors.clear();
+    }
+
+    /// Adds the vertices `order` (ascending) of a batch (eye-space points
+    /// `eye`, normals `normals` as the vertex stage leaves them, current
+    /// colours `colors`), to be lit with `lighting` and `materials` into the
+    /// mesh at `at`, one- or two-sided. Nothing is added if an index is past
+    /// any of the arrays (the pipeline never passes one).
+    #[allow(clippy::too_many_arguments)]
+    pub fn push(
+        &mut self,
+        lighting: &Arc<CompiledLighting>,
+        materials: &Materials,
+        two_side: bool,
+        order: &[u32],
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+        at: MeshVertices,
+    ) {
+        let reads_colors = lighting.reads_colors();
+        let n = eye.len().min(normals.len());
+        let n = if reads_colors { n.min(colors.len()) } else { n };
+        if order.iter().any(|&i| i as usize >= n) {
+            return;
+        }
+        let (start, color_start) = (self.eye.len(), self.colors.len());
+        // Runs of consecutive vertices (the visible side of a strip or a mesh
+        // is mostly one), each copied as a slice.
+        let mut j = 0;
+        while j < order.len() {
+            let a = order[j] as usize;
+            let mut k = j + 1;
+            while k < order.len() && order[k] as usize == a + (k - j) {
+                k += 1;
+            }
+            let r = a..a + (k - j);
+            self.eye.extend_from_slice(&eye[r.clone()]);
+            self.normals.extend_from_slice(&normals[r.clone()]);
+            if reads_colors {
+                self.colors.extend_from_slice(&colors[r]);
+            }
+            j = k;
+        }
+        self.jobs.push(Job {
+            lighting: Arc::clone(lighting),
+            materials: *materials,
+            two_side,
+            colors: reads_colors.then_some(color_start),
+            start,
+            len: order.len(),
+            front: at.front,
+            back: at.back,
+        });
+    }
+
+    /// Lights every job's vertices, handing each colour to `set` with the id
+    /// of the mesh vertex it belongs to, then forgets the jobs.
+    pub fn run(&mut self, mut set: impl FnMut(u32, &LitColor)) {
+        let LightLater {
+            jobs,
+            eye,
+            normals,
+            colors,
+            lit,
+            zeros,
+            scratch,
+        } = self;
+        // Poisoned only by a run that panicked, the storage is still sound:
+        // the per-light terms are keyed once computed, blocks are reloaded.
+        let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
+        for job in jobs.iter() {
+            let (r, len) = (job.start..job.start + job.len, job.len);
+            let c = match job.colors {
+                Some(c) => &colors[c..c + len],
+                None => {
+                    if zeros.len() < len {
+                        zeros.resize(len, Vec4::ZERO);
+                    }
+                    &zeros[..len]
+                }
+            };
+            let v = Vertices::new(&eye[r.clone()], &normals[r], c);
+            if lit.len() < len {
+                lit.resize(len, LitColor::ZERO);
+            }
+            let lit = &mut lit[..len];
+            let faces = [
+                Some((&job.materials.front, false, job.front)),
+                job.two_side
+                    .then_some((&job.materials.back, true, job.back)),
+            ];
+            for (mat, back, first) in faces.into_iter().flatten() {
+                // Every colour is written (`run` lights all `len` vertices).
+                job.lighting.run(mat, back, v, scratch, lit);
+                for (i, c) in lit.iter().enumerate() {
+                    set(first.wrapping_add(i as u32), c);
+                }
+            }
+        }
+        self.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::light::{LightingState, MaterialParam};
+    use crate::core::types::{ColorMaterialMode, Face};
+
+    /// A lit state with two positional lights, local viewer, separate
+    /// specular and two-sided lighting, and distinct front and back materials.
+    fn state() -> (LightingState, Materials) {
+        let mut s = LightingState {
+            enabled: true,
+            ..LightingState::default()
+        };
+        s.model.local_viewer = true;
+        s.model.two_side = true;
+        s.model.separate_specular = true;
+        for (k, p) in [
+            Vec4::new(1.0, 2.0, 3.0, 1.0),
+            Vec4::new(-2.0, 0.5, 1.0, 1.0),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let l = &mut s.lights[k];
+            l.enabled = true;
+            l.position = p;
+            l.specular = Vec4::new(0.9, 0.8, 0.7, 1.0);
+            l.linear_attenuation = 0.1;
+        }
+        let mut m = s.materials;
+        m.apply(
+            Face::FrontAndBack,
+            MaterialParam::Specular(Vec4::new(0.6, 0.6, 0.5, 1.0)),
+        );
+        m.apply(Face::Front, MaterialParam::Shininess(17.0));
+        m.apply(
+            Face::Back,
+            MaterialParam::Diffuse(Vec4::new(0.2, 0.9, 0.3, 1.0)),
+        );
+        (s, m)
+    }
+
+    /// Colours lit later, through the jobs of several meshes with vertices
+    /// picked out of order, are the colours of lighting each mesh's vertices
+    /// at once, bit for bit, front and back, with the meshes' lighting
+    /// alternating between colour material and none (jobs that read the
+    /// current colours among jobs that do not).
+    #[test]
+    fn later_colours_are_the_colours_of_lighting_at_once() {
+        let (s, m) = state();
+        let mut tracking = s.clone();
+        tracking.color_material.enabled = true;
+        tracking.color_material.face = Face::FrontAndBack;
+        tracking.color_material.mode = ColorMaterialMode::AmbientAndDiffuse;
+        let cls = [s, tracking].map(|s| Arc::new(CompiledLighting::compile(&s)));
+        for first in 0..2 {
+            compare(&[&cls[first], &cls[1 - first]], &m);
+        }
+    }
+
+    /// Lights three meshes later with lightings `cls` in turn and compares.
+    fn compare(cls: &[&Arc<CompiledLighting>; 2], m: &Materials) {
+        let m = *m;
+        let n = 37;
+        let eye: Vec<Vec4> = (0..n)
+            .map(|i| {
+                Vec4::new(
+                    i as f32 * 0.1 - 1.5,
+                    (i % 5) as f32 * 0.3,
+                    -3.0 - i as f32 * 0.05,
+                    1.0,
+                )
+            })
+            .collect();
+        let normals: Vec<Vec3> = (0..n)
+            .map(|i| Vec3::new((i as f32).sin(), (i as f32 * 0.7).cos(), 0.5).normalize())
+            .collect();
+        let colors: Vec<Vec4> = (0..n)
+            .map(|i| {
+                Vec4::new(
+                    0.2 + (i % 4) as f32 * 0.2,
+                    0.5,
+                    1.0 - (i % 7) as f32 * 0.1,
+                    1.0,
+                )
+            })
+            .collect();
+        let orders: [Vec<u32>; 3] = [
+            (0..n as u32).collect(),
+            (0..n as u32).filter(|i| i % 3 != 1).collect(),
+            vec![5, 2, 30, 31, 0],
+        ];
+        let mut later = LightLater::default();
+        let mut next = 0u32;
+        let mut meshes = Vec::new();
+        for (k, order) in orders.iter().enumerate() {
+            let two_side = k != 1;
+            let len = order.len() as u32;
+            let at = MeshVertices {
+                front: next,
+                back: if two_side { next + len } else { next },
+            };
+            next += if two_side { 2 * len } else { len };
+            let cl = cls[k % 2];
+            later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
+            meshes.push((cl, order, two_side, at));
+        }
+        let mut got = vec![None; next as usize];
+        later.run(|id, c| got[id as usize] = Some(*c));
+        assert!(later.is_empty());
+        let mut scratch = Scratch::default();
+        let bits = |v: Vec4| v.to_array().map(f32::to_bits);
+        for (cl, order, two_side, at) in meshes {
+            let pick = |v: &[Vec4]| order.iter().map(|&i| v[i as usize]).collect::<Vec<_>>();
+            let (e, c) = (pick(&eye), pick(&colors));
+            let nn: Vec<Vec3> = order.iter().map(|&i| normals[i as usize]).collect();
+            let faces = [(&m.front, false, at.front), (&m.back, true, at.back)];
+            for (mat, back, first) in faces.into_iter().take(1 + two_side as usize) {
+                let mut want = vec![LitColor::ZERO; order.len()];
+                cl.run(
+                    mat,
+                    back,
+                    Vertices::new(&e, &nn, &c),
+                    &mut scratch,
+                    &mut want,
+                );
+                for (i, w) in want.iter().enumerate() {
+                    let g = got[first as usize + i].expect("every vertex lit");
+                    assert_eq!(bits(g.primary), bits(w.primary), "vertex {i} back {back}");
+                    assert_eq!(
+                        bits(g.secondary),
+                        bits(w.secondary),
+                        "vertex {i} back {back}"
+                    );
+                }
+                assert!(
+                    want.iter().any(|w| w.secondary != Vec4::ZERO),
+                    "no highlight to compare"
+                );
+            }
+        }
+    }
+}
