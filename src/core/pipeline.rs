@@ -88,8 +88,9 @@ struct AssemblyScratch {
     /// The kept triangles' numbers (`kept`'s set bits), for [`record_kept`].
     kept_list: Vec<u32>,
     /// Whether the batch's vertices are left unlit, for its bin to light
-    /// ([`may_light_later`]).
+    /// ([`may_light_later`]), and whether it lights them right away.
     light_later: bool,
+    light_now: bool,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -112,9 +113,11 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         // Culling decided first: the vertices of culled triangles go unlit.
         let drawn = drawn_vertices(ctx, &pipe, prim, &mut scratch);
         transform_normals(ctx, &mut pipe);
-        scratch.light_later = drawn && may_light_later(ctx, &scratch) && ctx.fb.lights_later();
+        scratch.light_later = drawn && may_light_later(ctx, &scratch);
         if scratch.light_later {
-            // The bin lights the drawn vertices before it is drawn.
+            // The drawn vertices are lit together into the mesh: before its
+            // bin is drawn, or (`light_now`) as soon as it is recorded.
+            scratch.light_now = !ctx.fb.lights_later();
             ctx.ensure_compiled();
             unlit(&mut pipe, n, ctx.lighting().model.two_side);
         } else {
@@ -687,6 +690,7 @@ fn rasterize<const N: usize>(
         remap,
         kept_list,
         light_later,
+        light_now,
         ..
     } = scratch;
     let positioned = std::mem::take(positioned);
@@ -873,15 +877,12 @@ fn rasterize<const N: usize>(
                         queued_vertex(pos[order[j] as usize], &LitColor::ZERO, 0.0, Vec4::ZERO)
                     });
                     let (eye, normals) = (&pipe.eye[..], &pipe.normals[..]);
-                    bin.light_later(
-                        mesh,
-                        lighting,
-                        materials,
-                        order,
-                        eye,
-                        normals,
-                        &batch.colors,
-                    );
+                    let colors = &batch.colors[..];
+                    if *light_now {
+                        bin.light_now(mesh, lighting, materials, order, eye, normals, colors);
+                    } else {
+                        bin.light_later(mesh, lighting, materials, order, eye, normals, colors);
+                    }
                     mesh
                 } else if plain {
                     let (pos, front) = (&pos[..n], &pipe.front[..n]);

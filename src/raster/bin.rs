@@ -389,12 +389,42 @@ impl<'a> TriangleBin<'a> {
             return;
         }
         let Storage { later, verts, .. } = &mut self.store;
-        later.run(|id, c| {
-            if let Some(v) = verts.get_mut(id as usize) {
-                v.color = c.primary;
-                v.spec = c.secondary;
-            }
-        });
+        later.run(|id, c| set_color(verts, id, c));
+    }
+
+    /// [`TriangleBin::light_later`], but lit now (the drawn vertices of a
+    /// batch together, in full blocks).
+    #[allow(clippy::too_many_arguments)]
+    pub fn light_now(
+        &mut self,
+        mesh: u32,
+        lighting: &CompiledLighting,
+        materials: &Materials,
+        order: &[u32],
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+    ) {
+        let Some(m) = self.store.meshes.get(mesh as usize) else {
+            return;
+        };
+        let at = MeshVertices {
+            front: m.front,
+            back: m.back,
+        };
+        let two_side = m.facing.two_side;
+        let Storage { later, verts, .. } = &mut self.store;
+        later.light_now(
+            lighting,
+            materials,
+            two_side,
+            order,
+            eye,
+            normals,
+            colors,
+            at,
+            |id, c| set_color(verts, id, c),
+        );
     }
 
     /// Records triangle `v` of mesh `mesh` (vertex indices within the mesh, in
@@ -892,6 +922,15 @@ impl<'a> TriangleBin<'a> {
             bounds.push(if r.is_empty() { Rect::EMPTY } else { r });
         }
         self.store.bounds = bounds;
+    }
+}
+
+/// Gives vertex `id` of `verts` (if there is one) the colours `c`.
+#[inline(always)]
+fn set_color(verts: &mut [WinVertex], id: u32, c: &crate::core::lighting::LitColor) {
+    if let Some(v) = verts.get_mut(id as usize) {
+        v.color = c.primary;
+        v.spec = c.secondary;
     }
 }
 

@@ -72,6 +72,42 @@ impl LightLater {
         self.colors.clear();
     }
 
+    /// Appends the eye points, normals and (`reads_colors`) current colours
+    /// of the vertices `order`, run by run; appends nothing and says so if an
+    /// index is past any of the arrays.
+    fn gather(
+        &mut self,
+        reads_colors: bool,
+        order: &[u32],
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+    ) -> bool {
+        let n = eye.len().min(normals.len());
+        let n = if reads_colors { n.min(colors.len()) } else { n };
+        if order.iter().any(|&i| i as usize >= n) {
+            return false;
+        }
+        // Runs of consecutive vertices (the visible side of a strip or a mesh
+        // is mostly one), each copied as a slice.
+        let mut j = 0;
+        while j < order.len() {
+            let a = order[j] as usize;
+            let mut k = j + 1;
+            while k < order.len() && order[k] as usize == a + (k - j) {
+                k += 1;
+            }
+            let r = a..a + (k - j);
+            self.eye.extend_from_slice(&eye[r.clone()]);
+            self.normals.extend_from_slice(&normals[r.clone()]);
+            if reads_colors {
+                self.colors.extend_from_slice(&colors[r]);
+            }
+            j = k;
+        }
+        true
+    }
+
     /// Adds the vertices `order` (ascending) of a batch (eye-space points
     /// `eye`, normals `normals` as the vertex stage leaves them, current
     /// colours `colors`), to be lit with `lighting` and `materials` into the
@@ -90,28 +126,9 @@ impl LightLater {
         at: MeshVertices,
     ) {
         let reads_colors = lighting.reads_colors();
-        let n = eye.len().min(normals.len());
-        let n = if reads_colors { n.min(colors.len()) } else { n };
-        if order.iter().any(|&i| i as usize >= n) {
-            return;
-        }
         let (start, color_start) = (self.eye.len(), self.colors.len());
-        // Runs of consecutive vertices (the visible side of a strip or a mesh
-        // is mostly one), each copied as a slice.
-        let mut j = 0;
-        while j < order.len() {
-            let a = order[j] as usize;
-            let mut k = j + 1;
-            while k < order.len() && order[k] as usize == a + (k - j) {
-                k += 1;
-            }
-            let r = a..a + (k - j);
-            self.eye.extend_from_slice(&eye[r.clone()]);
-            self.normals.extend_from_slice(&normals[r.clone()]);
-            if reads_colors {
-                self.colors.extend_from_slice(&colors[r]);
-            }
-            j = k;
+        if !self.gather(reads_colors, order, eye, normals, colors) {
+            return;
         }
         self.jobs.push(Job {
             lighting: Arc::clone(lighting),
@@ -128,6 +145,70 @@ impl LightLater {
     /// Lights every job's vertices, handing each colour to `set` with the id
     /// of the mesh vertex it belongs to, then forgets the jobs.
     pub fn run(&mut self, mut set: impl FnMut(u32, &LitColor)) {
+        for k in 0..self.jobs.len() {
+            self.light_job(k, &mut set);
+        }
+        self.clear();
+    }
+
+    /// Lights the vertices `order` of a batch as [`LightLater::push`] takes
+    /// them, at once, into `set` (ids as [`LightLater::run`] gives them):
+    /// gathered into full blocks first unless they are consecutive already.
+    #[allow(clippy::too_many_arguments)]
+    pub fn light_now(
+        &mut self,
+        lighting: &CompiledLighting,
+        materials: &Materials,
+        two_side: bool,
+        order: &[u32],
+        eye: &[Vec4],
+        normals: &[Vec3],
+        colors: &[Vec4],
+        at: MeshVertices,
+        mut set: impl FnMut(u32, &LitColor),
+    ) {
+        let (Some(&a), Some(&b)) = (order.first(), order.last()) else {
+            return;
+        };
+        let (a, b) = (a as usize, b as usize);
+        let n = eye.len().min(normals.len()).min(colors.len());
+        if b - a + 1 == order.len() && b < n {
+            // One run: lit where it is.
+            let v = Vertices::new(&eye[a..=b], &normals[a..=b], &colors[a..=b]);
+            let Self { lit, scratch, .. } = self;
+            let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
+            light_vertices(lighting, materials, two_side, v, at, lit, scratch, &mut set);
+            return;
+        }
+        let (start, color_start) = (self.eye.len(), self.colors.len());
+        if !self.gather(lighting.reads_colors(), order, eye, normals, colors) {
+            return;
+        }
+        let Self {
+            eye: e,
+            normals: ns,
+            colors: cs,
+            lit,
+            zeros,
+            scratch,
+            ..
+        } = self;
+        let len = order.len();
+        let c = if lighting.reads_colors() {
+            &cs[color_start..color_start + len]
+        } else {
+            zeros_of(zeros, len)
+        };
+        let v = Vertices::new(&e[start..start + len], &ns[start..start + len], c);
+        let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
+        light_vertices(lighting, materials, two_side, v, at, lit, scratch, &mut set);
+        self.eye.truncate(start);
+        self.normals.truncate(start);
+        self.colors.truncate(color_start);
+    }
+
+    /// Lights job `k` (which exists) into `set`.
+    fn light_job(&mut self, k: usize, set: &mut impl FnMut(u32, &LitColor)) {
         let LightLater {
             jobs,
             eye,
@@ -137,39 +218,62 @@ impl LightLater {
             zeros,
             scratch,
         } = self;
-        // Poisoned only by a run that panicked, the storage is still sound:
-        // the per-light terms are keyed once computed, blocks are reloaded.
         let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
-        for job in jobs.iter() {
-            let (r, len) = (job.start..job.start + job.len, job.len);
-            let c = match job.colors {
-                Some(c) => &colors[c..c + len],
-                None => {
-                    if zeros.len() < len {
-                        zeros.resize(len, Vec4::ZERO);
-                    }
-                    &zeros[..len]
-                }
-            };
-            let v = Vertices::new(&eye[r.clone()], &normals[r], c);
-            if lit.len() < len {
-                lit.resize(len, LitColor::ZERO);
-            }
-            let lit = &mut lit[..len];
-            let faces = [
-                Some((&job.materials.front, false, job.front)),
-                job.two_side
-                    .then_some((&job.materials.back, true, job.back)),
-            ];
-            for (mat, back, first) in faces.into_iter().flatten() {
-                // Every colour is written (`run` lights all `len` vertices).
-                job.lighting.run(mat, back, v, scratch, lit);
-                for (i, c) in lit.iter().enumerate() {
-                    set(first.wrapping_add(i as u32), c);
-                }
-            }
+        let job = &jobs[k];
+        let (r, len) = (job.start..job.start + job.len, job.len);
+        let c = match job.colors {
+            Some(c) => &colors[c..c + len],
+            None => zeros_of(zeros, len),
+        };
+        let v = Vertices::new(&eye[r.clone()], &normals[r], c);
+        let at = MeshVertices {
+            front: job.front,
+            back: job.back,
+        };
+        let (lighting, materials) = (&*job.lighting, &job.materials);
+        light_vertices(lighting, materials, job.two_side, v, at, lit, scratch, set);
+    }
+}
+
+/// The first `len` of `zeros`, grown to hold them.
+fn zeros_of(zeros: &mut Vec<Vec4>, len: usize) -> &[Vec4] {
+    if zeros.len() < len {
+        zeros.resize(len, Vec4::ZERO);
+    }
+    &zeros[..len]
+}
+
+/// Lights `v` with `lighting` and `materials` for the front face (and the back
+/// one, two-sided), handing vertex `i`'s colours to `set` with id `at.front + i`
+/// (`at.back + i`). `lit` is working storage. (A scratch poisoned by an
+/// earlier panic is still sound: the per-light terms are keyed once computed,
+/// blocks are reloaded.)
+#[allow(clippy::too_many_arguments)]
+fn light_vertices(
+    lighting: &CompiledLighting,
+    materials: &Materials,
+    two_side: bool,
+    v: Vertices<'_>,
+    at: MeshVertices,
+    lit: &mut Vec<LitColor>,
+    scratch: &mut Scratch,
+    set: &mut impl FnMut(u32, &LitColor),
+) {
+    let len = v.len();
+    if lit.len() < len {
+        lit.resize(len, LitColor::ZERO);
+    }
+    let lit = &mut lit[..len];
+    let faces = [
+        Some((&materials.front, false, at.front)),
+        two_side.then_some((&materials.back, true, at.back)),
+    ];
+    for (mat, back, first) in faces.into_iter().flatten() {
+        // Every colour is written (`run` lights all `len` vertices).
+        lighting.run(mat, back, v, scratch, lit);
+        for (i, c) in lit.iter().enumerate() {
+            set(first.wrapping_add(i as u32), c);
         }
-        self.clear();
     }
 }
 
@@ -216,8 +320,9 @@ mod tests {
     }
 
     /// Colours lit later, through the jobs of several meshes with vertices
-    /// picked out of order, are the colours of lighting each mesh's vertices
-    /// at once, bit for bit, front and back, with the meshes' lighting
+    /// picked out of order (or lit now, some while others wait), are the
+    /// colours of lighting each mesh's vertices at once, bit for bit, front
+    /// and back, with the meshes' lighting
     /// alternating between colour material and none (jobs that read the
     /// current colours among jobs that do not).
     #[test]
@@ -260,12 +365,12 @@ mod tests {
                 )
             })
             .collect();
-        let orders: [Vec<u32>; 3] = [
+        let orders: [Vec<u32>; 4] = [
             (0..n as u32).collect(),
             (0..n as u32).filter(|i| i % 3 != 1).collect(),
             vec![5, 2, 30, 31, 0],
+            (3..20).collect(),
         ];
-        let mut later = LightLater::default();
         let mut next = 0u32;
         let mut meshes = Vec::new();
         for (k, order) in orders.iter().enumerate() {
@@ -276,13 +381,26 @@ mod tests {
                 back: if two_side { next + len } else { next },
             };
             next += if two_side { 2 * len } else { len };
-            let cl = cls[k % 2];
-            later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
-            meshes.push((cl, order, two_side, at));
+            meshes.push((cls[k % 2], order, two_side, at));
         }
+        // Every mesh later; then every other one now, among pending ones.
         let mut got = vec![None; next as usize];
+        let mut now = vec![None; next as usize];
+        let mut later = LightLater::default();
+        for &(cl, order, two_side, at) in &meshes {
+            later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
+        }
         later.run(|id, c| got[id as usize] = Some(*c));
         assert!(later.is_empty());
+        for (k, &(cl, order, two_side, at)) in meshes.iter().enumerate() {
+            if k % 2 == 0 {
+                later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
+            } else {
+                let set = |id: u32, c: &LitColor| now[id as usize] = Some(*c);
+                later.light_now(cl, &m, two_side, order, &eye, &normals, &colors, at, set);
+            }
+        }
+        later.run(|id, c| now[id as usize] = Some(*c));
         let mut scratch = Scratch::default();
         let bits = |v: Vec4| v.to_array().map(f32::to_bits);
         for (cl, order, two_side, at) in meshes {
@@ -300,13 +418,15 @@ mod tests {
                     &mut want,
                 );
                 for (i, w) in want.iter().enumerate() {
-                    let g = got[first as usize + i].expect("every vertex lit");
-                    assert_eq!(bits(g.primary), bits(w.primary), "vertex {i} back {back}");
-                    assert_eq!(
-                        bits(g.secondary),
-                        bits(w.secondary),
-                        "vertex {i} back {back}"
-                    );
+                    for g in [got[first as usize + i], now[first as usize + i]] {
+                        let g = g.expect("every vertex lit");
+                        assert_eq!(bits(g.primary), bits(w.primary), "vertex {i} back {back}");
+                        assert_eq!(
+                            bits(g.secondary),
+                            bits(w.secondary),
+                            "vertex {i} back {back}"
+                        );
+                    }
                 }
                 assert!(
                     want.iter().any(|w| w.secondary != Vec4::ZERO),
