@@ -172,7 +172,7 @@ impl LightLater {
         };
         let (a, b) = (a as usize, b as usize);
         let n = eye.len().min(normals.len()).min(colors.len());
-        if b - a + 1 == order.len() && b < n {
+        if b >= a && b - a + 1 == order.len() && b < n {
             // One run: lit where it is.
             let v = Vertices::new(&eye[a..=b], &normals[a..=b], &colors[a..=b]);
             let Self { lit, scratch, .. } = self;
