@@ -649,8 +649,18 @@ fn draw_covered<T: PixelTarget>(
             })
         };
         let bits = fb.depth_bits();
-        if let Some(p) = Plain::of(ops, shading, zplane, bits > 0, bits, smooth_planes) {
-            fb.fill_plain(&p, &mut covered, r, path != Path::Portable);
+        let simd = path != Path::Portable;
+        let plain = || Plain::of(ops, shading, zplane, bits > 0, bits, smooth_planes);
+        // A small triangle's `Plain` of its own, which no out-of-line call
+        // sees: it stays in registers (the spans' is written to memory, and
+        // reading it back field by field stalls on the stores).
+        if let Covered::Small(mask) = covered {
+            if let Some(p) = plain() {
+                fb.fill_plain(&p, &mut Covered::Small(mask), r, simd);
+                return;
+            }
+        } else if let Some(p) = plain() {
+            fb.fill_plain(&p, &mut covered, r, simd);
             return;
         }
     }
