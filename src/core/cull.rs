@@ -97,6 +97,25 @@ pub fn is_kept(kept: &[u8], k: usize) -> bool {
     kept.get(k / 8).is_some_and(|b| b & (1 << (k % 8)) != 0)
 }
 
+/// The largest of the indices `ix` (0 for none): one pass, eight at a time
+/// with AVX2 where the CPU has it (the baseline build compares unsigned
+/// integers four at a time through sign flips).
+pub fn max_index(ix: &[u32]) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked on this line), the only
+        // requirement of a `#[target_feature(enable = "avx2")]` function.
+        return unsafe { avx2::max_index(ix) };
+    }
+    max_of(ix)
+}
+
+/// [`max_index`] as written, by a fold that vectorizes (no early exit).
+#[inline(always)]
+fn max_of(ix: &[u32]) -> u32 {
+    ix.iter().fold(0, |m, &i| m.max(i))
+}
+
 /// Marks triangle `v`'s vertices if `rule` draws it, and says whether it does
 /// (a triangle with an index out of range marks nothing).
 #[inline(always)]
@@ -281,6 +300,12 @@ mod avx2 {
         }
     }
 
+    /// [`super::max_index`] compiled for AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn max_index(ix: &[u32]) -> u32 {
+        max_of(ix)
+    }
+
     /// The lanes of `v`.
     #[target_feature(enable = "avx2")]
     #[inline]
@@ -324,9 +349,9 @@ mod avx2 {
             // The loads of the last group reach vertex count + 1 + 8.
             Triangles::Strip | Triangles::Fan | Triangles::Polygon => count + 2 <= n,
             Triangles::Indexed(ix) => {
-                // The largest index by a fold that vectorizes (no early exit).
-                ix.len() >= 3 * count
-                    && (ix[..3 * count].iter().fold(0, |m, &i| m.max(i)) as usize) < n
+                // SAFETY: called only from `mark` above, which runs after the
+                // CPU's AVX2 support is checked.
+                ix.len() >= 3 * count && (unsafe { max_index(&ix[..3 * count]) } as usize) < n
             }
         }
     }
@@ -356,6 +381,25 @@ mod tests {
                 _ => (r() * 64.0, r() * 64.0),
             })
             .unzip()
+    }
+
+    /// The largest index, unsigned (values past `i32::MAX` too), at every
+    /// length around the eight lanes, is the plain fold's.
+    #[test]
+    fn max_index_is_the_largest_index() {
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        assert_eq!(max_index(&[]), 0);
+        for n in 0..70 {
+            for spread in [10u32, 1 << 20, u32::MAX] {
+                let ix: Vec<u32> = (0..n).map(|_| (r.next() as u32) % spread).collect();
+                assert_eq!(
+                    max_index(&ix),
+                    ix.iter().copied().max().unwrap_or(0),
+                    "{ix:?}"
+                );
+            }
+        }
+        assert_eq!(max_index(&[3, u32::MAX, 7, 1 << 31]), u32::MAX);
     }
 
     #[test]

@@ -633,7 +633,7 @@ fn drawn_vertices(
     }
     let indices = ctx.batch.indices.as_deref();
     let count = indices.map_or(n, |v| v.len());
-    if indices.is_some_and(|ix| ix.iter().fold(0, |m, &i| m.max(i)) as usize >= n) {
+    if indices.is_some_and(|ix| cull::max_index(ix) as usize >= n) {
         return false;
     }
     let rule = FaceRule::new(raster.front_face, Some(raster.cull_face));
