@@ -33,7 +33,7 @@ use super::triangle::{draw_inline, draw_lit_triangle, draw_small};
 use super::{area3, pool, reject, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
 use crate::core::lighting::compiled::CompiledLighting;
-use crate::core::lighting::later::{LightLater, MeshVertices};
+use crate::core::lighting::later::{light_now, LightLater, MeshVertices};
 use crate::core::types::{Face, FrontFace};
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
@@ -413,8 +413,8 @@ impl<'a> TriangleBin<'a> {
             back: m.back,
         };
         let two_side = m.facing.two_side;
-        let Storage { later, verts, .. } = &mut self.store;
-        later.light_now(
+        let verts = &mut self.store.verts;
+        light_now(
             lighting,
             materials,
             two_side,

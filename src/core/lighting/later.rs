@@ -9,12 +9,17 @@
 //! routine ([`CompiledLighting::run`]) on the same values as lighting the batch
 //! at once, so the colours are bit for bit the same whichever thread computes
 //! them and whenever; only the work moves.
+//!
+//! A bin keeps only the vertices waiting; the lighting routine's working
+//! storage (its blocks, the colours of one job, a batch's drawn vertices
+//! gathered for [`light_now`]) is kept per thread, grown once.
 
 use super::compiled::{CompiledLighting, Scratch};
 use super::{LitColor, Vertices};
 use crate::core::light::Materials;
 use glam::{Vec3, Vec4};
-use std::sync::{Arc, Mutex};
+use std::cell::RefCell;
+use std::sync::Arc;
 
 /// One mesh's vertices to light: `len` of them from `start` in the arrays of
 /// [`LightLater`], whose colours go to the mesh's vertices `front + i` (and,
@@ -25,7 +30,7 @@ struct Job {
     materials: Materials,
     two_side: bool,
     /// Where the job's current colours start in `colors`, when the lighting
-    /// reads them (colour material); else it is given zeros.
+    /// reads them (colour material).
     colors: Option<usize>,
     start: usize,
     len: usize,
@@ -33,40 +38,17 @@ struct Job {
     back: u32,
 }
 
-/// The vertices of a bin's meshes waiting for their colours, and the lighting
-/// routine's working storage (reused with the bin: nothing is allocated per
-/// vertex, and per batch only once the arrays have grown to a bin's worth).
+/// Eye points, normals and current colours of vertices picked out of a
+/// batch, run by run.
 #[derive(Default, Debug)]
-pub struct LightLater {
-    jobs: Vec<Job>,
+struct Gathered {
     eye: Vec<Vec4>,
     normals: Vec<Vec3>,
     colors: Vec<Vec4>,
-    lit: Vec<LitColor>,
-    /// Zero colours for the jobs whose lighting does not read them.
-    zeros: Vec<Vec4>,
-    /// Behind a lock only so that a bin stays `Sync` (the scratch's normal
-    /// matrix cache is a `Cell`); [`LightLater::run`] has it exclusively.
-    scratch: Mutex<Scratch>,
 }
 
-/// Where a mesh's vertices are in its bin: the front face's from `front`,
-/// the back face's from `back` (the same without two-sided lighting).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct MeshVertices {
-    pub front: u32,
-    pub back: u32,
-}
-
-impl LightLater {
-    /// Whether no vertex waits for its colours.
-    pub fn is_empty(&self) -> bool {
-        self.jobs.is_empty()
-    }
-
-    /// Forgets every job (their vertices are drawn or dropped).
-    pub fn clear(&mut self) {
-        self.jobs.clear();
+impl Gathered {
+    fn clear(&mut self) {
         self.eye.clear();
         self.normals.clear();
         self.colors.clear();
@@ -108,6 +90,84 @@ impl LightLater {
         true
     }
 
+    /// The `len` vertices from `start` (colours from `colors`, or none read).
+    fn vertices(&self, start: usize, len: usize, colors: Option<usize>) -> Vertices<'_> {
+        let (eye, normals) = (
+            &self.eye[start..start + len],
+            &self.normals[start..start + len],
+        );
+        Vertices::new(eye, normals, colors_or_unread(&self.colors, colors, eye))
+    }
+}
+
+/// `len` current colours from `colors[c..]`, or, for lighting that does not
+/// read them (no colour material), any `len` values: `unread` (the kernel
+/// takes colours of the vertices' count and looks at them only to track them).
+fn colors_or_unread<'a>(colors: &'a [Vec4], c: Option<usize>, unread: &'a [Vec4]) -> &'a [Vec4] {
+    match c {
+        Some(c) => &colors[c..c + unread.len()],
+        None => unread,
+    }
+}
+
+/// The vertices of a bin's meshes waiting for their colours (reused with the
+/// bin: nothing is allocated per vertex, and per batch only until the arrays
+/// have grown to a bin's worth).
+#[derive(Default, Debug)]
+pub struct LightLater {
+    jobs: Vec<Job>,
+    vertices: Gathered,
+}
+
+/// Where a mesh's vertices are in its bin: the front face's from `front`,
+/// the back face's from `back` (the same without two-sided lighting).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshVertices {
+    pub front: u32,
+    pub back: u32,
+}
+
+/// A thread's working storage for lighting: the kernel's blocks and terms,
+/// one face's colours of a job, and a batch's gathered vertices.
+#[derive(Default)]
+struct Working {
+    scratch: Scratch,
+    lit: Vec<LitColor>,
+    gathered: Gathered,
+}
+
+thread_local! {
+    static WORKING: RefCell<Working> = RefCell::new(Working::default());
+}
+
+/// Runs `f` with this thread's working storage (a fresh one if it is in use
+/// further up the stack, or gone at thread exit).
+fn with_working<R>(f: impl FnOnce(&mut Working) -> R) -> R {
+    let mut f = Some(f);
+    let ran = WORKING.try_with(|w| {
+        let mut w = w.try_borrow_mut().ok()?;
+        f.take().map(|f| f(&mut w))
+    });
+    match (ran, f) {
+        (Ok(Some(r)), _) => r,
+        (_, Some(f)) => f(&mut Working::default()),
+        // `f` is taken only when it runs, and then its result is kept.
+        (_, None) => unreachable!("the working storage's closure ran without a result"),
+    }
+}
+
+impl LightLater {
+    /// Whether no vertex waits for its colours.
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
+    }
+
+    /// Forgets every job (their vertices are drawn or dropped).
+    pub fn clear(&mut self) {
+        self.jobs.clear();
+        self.vertices.clear();
+    }
+
     /// Adds the vertices `order` (ascending) of a batch (eye-space points
     /// `eye`, normals `normals` as the vertex stage leaves them, current
     /// colours `colors`), to be lit with `lighting` and `materials` into the
@@ -126,8 +186,9 @@ impl LightLater {
         at: MeshVertices,
     ) {
         let reads_colors = lighting.reads_colors();
-        let (start, color_start) = (self.eye.len(), self.colors.len());
-        if !self.gather(reads_colors, order, eye, normals, colors) {
+        let g = &mut self.vertices;
+        let (start, color_start) = (g.eye.len(), g.colors.len());
+        if !g.gather(reads_colors, order, eye, normals, colors) {
             return;
         }
         self.jobs.push(Job {
@@ -145,109 +206,77 @@ impl LightLater {
     /// Lights every job's vertices, handing each colour to `set` with the id
     /// of the mesh vertex it belongs to, then forgets the jobs.
     pub fn run(&mut self, mut set: impl FnMut(u32, &LitColor)) {
-        for k in 0..self.jobs.len() {
-            self.light_job(k, &mut set);
-        }
+        with_working(|w| {
+            for job in &self.jobs {
+                let v = self.vertices.vertices(job.start, job.len, job.colors);
+                let at = MeshVertices {
+                    front: job.front,
+                    back: job.back,
+                };
+                let Working { scratch, lit, .. } = w;
+                let (lighting, materials) = (&*job.lighting, &job.materials);
+                light_vertices(
+                    lighting,
+                    materials,
+                    job.two_side,
+                    v,
+                    at,
+                    lit,
+                    scratch,
+                    &mut set,
+                );
+            }
+        });
         self.clear();
-    }
-
-    /// Lights the vertices `order` of a batch as [`LightLater::push`] takes
-    /// them, at once, into `set` (ids as [`LightLater::run`] gives them):
-    /// gathered into full blocks first unless they are consecutive already.
-    #[allow(clippy::too_many_arguments)]
-    pub fn light_now(
-        &mut self,
-        lighting: &CompiledLighting,
-        materials: &Materials,
-        two_side: bool,
-        order: &[u32],
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
-        at: MeshVertices,
-        mut set: impl FnMut(u32, &LitColor),
-    ) {
-        let (Some(&a), Some(&b)) = (order.first(), order.last()) else {
-            return;
-        };
-        let (a, b) = (a as usize, b as usize);
-        let n = eye.len().min(normals.len()).min(colors.len());
-        if b >= a && b - a + 1 == order.len() && b < n {
-            // One run: lit where it is.
-            let v = Vertices::new(&eye[a..=b], &normals[a..=b], &colors[a..=b]);
-            let Self { lit, scratch, .. } = self;
-            let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
-            light_vertices(lighting, materials, two_side, v, at, lit, scratch, &mut set);
-            return;
-        }
-        let (start, color_start) = (self.eye.len(), self.colors.len());
-        if !self.gather(lighting.reads_colors(), order, eye, normals, colors) {
-            return;
-        }
-        let Self {
-            eye: e,
-            normals: ns,
-            colors: cs,
-            lit,
-            zeros,
-            scratch,
-            ..
-        } = self;
-        let len = order.len();
-        let c = if lighting.reads_colors() {
-            &cs[color_start..color_start + len]
-        } else {
-            zeros_of(zeros, len)
-        };
-        let v = Vertices::new(&e[start..start + len], &ns[start..start + len], c);
-        let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
-        light_vertices(lighting, materials, two_side, v, at, lit, scratch, &mut set);
-        self.eye.truncate(start);
-        self.normals.truncate(start);
-        self.colors.truncate(color_start);
-    }
-
-    /// Lights job `k` (which exists) into `set`.
-    fn light_job(&mut self, k: usize, set: &mut impl FnMut(u32, &LitColor)) {
-        let LightLater {
-            jobs,
-            eye,
-            normals,
-            colors,
-            lit,
-            zeros,
-            scratch,
-        } = self;
-        let scratch = scratch.get_mut().unwrap_or_else(|e| e.into_inner());
-        let job = &jobs[k];
-        let (r, len) = (job.start..job.start + job.len, job.len);
-        let c = match job.colors {
-            Some(c) => &colors[c..c + len],
-            None => zeros_of(zeros, len),
-        };
-        let v = Vertices::new(&eye[r.clone()], &normals[r], c);
-        let at = MeshVertices {
-            front: job.front,
-            back: job.back,
-        };
-        let (lighting, materials) = (&*job.lighting, &job.materials);
-        light_vertices(lighting, materials, job.two_side, v, at, lit, scratch, set);
     }
 }
 
-/// The first `len` of `zeros`, grown to hold them.
-fn zeros_of(zeros: &mut Vec<Vec4>, len: usize) -> &[Vec4] {
-    if zeros.len() < len {
-        zeros.resize(len, Vec4::ZERO);
-    }
-    &zeros[..len]
+/// Lights the vertices `order` of a batch as [`LightLater::push`] takes them,
+/// at once, into `set` (ids as [`LightLater::run`] gives them): gathered into
+/// full blocks first (this thread's working storage) unless they are
+/// consecutive already. (An index past the arrays, which the pipeline never
+/// passes, lights nothing.)
+#[allow(clippy::too_many_arguments)]
+pub fn light_now(
+    lighting: &CompiledLighting,
+    materials: &Materials,
+    two_side: bool,
+    order: &[u32],
+    eye: &[Vec4],
+    normals: &[Vec3],
+    colors: &[Vec4],
+    at: MeshVertices,
+    mut set: impl FnMut(u32, &LitColor),
+) {
+    let (Some(&a), Some(&b)) = (order.first(), order.last()) else {
+        return;
+    };
+    let (a, b) = (a as usize, b as usize);
+    let n = eye.len().min(normals.len()).min(colors.len());
+    with_working(|w| {
+        let Working {
+            scratch,
+            lit,
+            gathered,
+        } = w;
+        if b >= a && b - a + 1 == order.len() && b < n {
+            // One run: lit where it is.
+            let v = Vertices::new(&eye[a..=b], &normals[a..=b], &colors[a..=b]);
+            light_vertices(lighting, materials, two_side, v, at, lit, scratch, &mut set);
+            return;
+        }
+        gathered.clear();
+        let reads_colors = lighting.reads_colors();
+        if gathered.gather(reads_colors, order, eye, normals, colors) {
+            let v = gathered.vertices(0, order.len(), reads_colors.then_some(0));
+            light_vertices(lighting, materials, two_side, v, at, lit, scratch, &mut set);
+        }
+    })
 }
 
 /// Lights `v` with `lighting` and `materials` for the front face (and the back
 /// one, two-sided), handing vertex `i`'s colours to `set` with id `at.front + i`
-/// (`at.back + i`). `lit` is working storage. (A scratch poisoned by an
-/// earlier panic is still sound: the per-light terms are keyed once computed,
-/// blocks are reloaded.)
+/// (`at.back + i`). `lit` is working storage.
 #[allow(clippy::too_many_arguments)]
 fn light_vertices(
     lighting: &CompiledLighting,
@@ -397,7 +426,7 @@ mod tests {
                 later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
             } else {
                 let set = |id: u32, c: &LitColor| now[id as usize] = Some(*c);
-                later.light_now(cl, &m, two_side, order, &eye, &normals, &colors, at, set);
+                light_now(cl, &m, two_side, order, &eye, &normals, &colors, at, set);
             }
         }
         later.run(|id, c| now[id as usize] = Some(*c));
