@@ -17,6 +17,7 @@ use super::context::{Cap, Context, LightingPath, RasterState};
 use super::cull;
 use super::light::Materials;
 use super::lighting::approx::ApproxCache;
+use super::lighting::later::DrawnVertices;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor, Vertices};
 use super::matrix::inverse_or_identity;
 use super::record::{record_kept, record_triangles};
@@ -871,17 +872,24 @@ fn rasterize<const N: usize>(
                 }
                 let mesh = if let Some((lighting, materials)) = &later {
                     // Unlit (`may_light_later` made sure the mesh is plain):
-                    // positions now, colours when the bin is drawn.
+                    // positions first, then the colours, now or when the bin
+                    // is drawn.
                     let pos = &pos[..n];
                     let mesh = bin.mesh(order.len(), facing, |j, _| {
                         queued_vertex(pos[order[j] as usize], &LitColor::ZERO, 0.0, Vec4::ZERO)
                     });
-                    let (eye, normals) = (&pipe.eye[..], &pipe.normals[..]);
-                    let colors = &batch.colors[..];
+                    let d = DrawnVertices {
+                        lighting,
+                        materials,
+                        order,
+                        eye: &pipe.eye,
+                        normals: &pipe.normals,
+                        colors: &batch.colors,
+                    };
                     if *light_now {
-                        bin.light_now(mesh, lighting, materials, order, eye, normals, colors);
+                        bin.light_now(mesh, &d);
                     } else {
-                        bin.light_later(mesh, lighting, materials, order, eye, normals, colors);
+                        bin.light_later(mesh, &d);
                     }
                     mesh
                 } else if plain {

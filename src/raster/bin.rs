@@ -32,10 +32,9 @@ use super::span::Plain;
 use super::triangle::{draw_inline, draw_lit_triangle, draw_small};
 use super::{area3, pool, reject, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
-use crate::core::lighting::compiled::CompiledLighting;
-use crate::core::lighting::later::{light_now, LightLater, MeshVertices};
+use crate::core::lighting::later::{light_now, DrawnVertices, LightLater, MeshVertices};
 use crate::core::types::{Face, FrontFace};
-use glam::{Vec3, Vec4};
+use glam::Vec4;
 use rayon::prelude::*;
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -354,32 +353,32 @@ impl<'a> TriangleBin<'a> {
 
     /// Leaves the colours of mesh `mesh` (recorded by [`TriangleBin::mesh`]
     /// with any colours) to be computed before the bin is drawn: its vertex
-    /// `j` is lit from `eye`, `normals` and `colors` at `order[j]`, with
-    /// `lighting` and `materials`, for both faces if the mesh is two-sided
+    /// `j` is lit as `d` says, for both faces if the mesh is two-sided
     /// (`core::lighting::later`). Each colour is then the one lighting would
     /// have given at once.
-    #[allow(clippy::too_many_arguments)]
-    pub fn light_later(
-        &mut self,
-        mesh: u32,
-        lighting: &Arc<CompiledLighting>,
-        materials: &Materials,
-        order: &[u32],
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
-    ) {
-        let Some(m) = self.store.meshes.get(mesh as usize) else {
-            return;
-        };
+    pub fn light_later(&mut self, mesh: u32, d: &DrawnVertices<'_>) {
+        if let Some((at, two_side)) = self.mesh_vertices(mesh) {
+            self.store.later.push(d, two_side, at);
+        }
+    }
+
+    /// [`TriangleBin::light_later`], but lit now (the drawn vertices of a
+    /// batch together, in full blocks).
+    pub fn light_now(&mut self, mesh: u32, d: &DrawnVertices<'_>) {
+        if let Some((at, two_side)) = self.mesh_vertices(mesh) {
+            let verts = &mut self.store.verts;
+            light_now(d, two_side, at, |id, c| set_color(verts, id, c));
+        }
+    }
+
+    /// Where mesh `mesh`'s vertices are, and whether it is two-sided.
+    fn mesh_vertices(&self, mesh: u32) -> Option<(MeshVertices, bool)> {
+        let m = self.store.meshes.get(mesh as usize)?;
         let at = MeshVertices {
             front: m.front,
             back: m.back,
         };
-        let two_side = m.facing.two_side;
-        self.store.later.push(
-            lighting, materials, two_side, order, eye, normals, colors, at,
-        );
+        Some((at, m.facing.two_side))
     }
 
     /// Computes the colours [`TriangleBin::light_later`] left, into the mesh
@@ -390,41 +389,6 @@ impl<'a> TriangleBin<'a> {
         }
         let Storage { later, verts, .. } = &mut self.store;
         later.run(|id, c| set_color(verts, id, c));
-    }
-
-    /// [`TriangleBin::light_later`], but lit now (the drawn vertices of a
-    /// batch together, in full blocks).
-    #[allow(clippy::too_many_arguments)]
-    pub fn light_now(
-        &mut self,
-        mesh: u32,
-        lighting: &CompiledLighting,
-        materials: &Materials,
-        order: &[u32],
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
-    ) {
-        let Some(m) = self.store.meshes.get(mesh as usize) else {
-            return;
-        };
-        let at = MeshVertices {
-            front: m.front,
-            back: m.back,
-        };
-        let two_side = m.facing.two_side;
-        let verts = &mut self.store.verts;
-        light_now(
-            lighting,
-            materials,
-            two_side,
-            order,
-            eye,
-            normals,
-            colors,
-            at,
-            |id, c| set_color(verts, id, c),
-        );
     }
 
     /// Records triangle `v` of mesh `mesh` (vertex indices within the mesh, in

@@ -733,6 +733,15 @@ mod tests {
         pool::set_thread_count(None);
     }
 
+    /// Queues the smooth-shaded triangles `part` in one bin of `slot`.
+    fn queue(slot: &mut FrameSlot, ops: FragmentOps, clip: Rect, part: &[[WinVertex; 3]]) {
+        let mut bin = slot.bin(ops, clip);
+        for t in part {
+            bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+        }
+        slot.queue(bin);
+    }
+
     /// Sends its message when dropped (also when a test fails).
     struct Release(Option<std::sync::mpsc::Sender<()>>);
 
@@ -778,13 +787,7 @@ mod tests {
         slot.async_after = 0;
         let b = slot.bounds();
         slot.get().clear_depth(b, 1.0);
-        let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| {
-            let mut bin = slot.bin(ops, clip);
-            for t in part {
-                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
-            }
-            slot.queue(bin);
-        };
+        let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| queue(slot, ops, clip, part);
         let (tx, hold) = channel::<()>();
         let release = Release(Some(tx));
         let stall: pool::Job = Box::new(move || {
@@ -836,13 +839,7 @@ mod tests {
             x1: w,
             y1: h,
         };
-        let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| {
-            let mut bin = slot.bin(ops, clip);
-            for t in part {
-                bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
-            }
-            slot.queue(bin);
-        };
+        let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| queue(slot, ops, clip, part);
         let share_of = |slot: &mut FrameSlot| (0..steps).filter(|_| slot.lights_later()).count();
         pool::set_thread_count(Some(2));
         let mut slot = FrameSlot::new(w, h, 16);

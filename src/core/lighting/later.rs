@@ -127,6 +127,19 @@ pub struct MeshVertices {
     pub back: u32,
 }
 
+/// A batch's drawn vertices and what they are lit with: vertex `j` is
+/// `order[j]` of `eye` (eye-space points), `normals` (as the vertex stage
+/// leaves them) and `colors` (current colours, read under colour material).
+#[derive(Clone, Copy, Debug)]
+pub struct DrawnVertices<'a> {
+    pub lighting: &'a Arc<CompiledLighting>,
+    pub materials: &'a Materials,
+    pub order: &'a [u32],
+    pub eye: &'a [Vec4],
+    pub normals: &'a [Vec3],
+    pub colors: &'a [Vec4],
+}
+
 /// A thread's working storage for lighting: the kernel's blocks and terms,
 /// one face's colours of a job, and a batch's gathered vertices.
 #[derive(Default)]
@@ -168,36 +181,23 @@ impl LightLater {
         self.vertices.clear();
     }
 
-    /// Adds the vertices `order` (ascending) of a batch (eye-space points
-    /// `eye`, normals `normals` as the vertex stage leaves them, current
-    /// colours `colors`), to be lit with `lighting` and `materials` into the
-    /// mesh at `at`, one- or two-sided. Nothing is added if an index is past
-    /// any of the arrays (the pipeline never passes one).
-    #[allow(clippy::too_many_arguments)]
-    pub fn push(
-        &mut self,
-        lighting: &Arc<CompiledLighting>,
-        materials: &Materials,
-        two_side: bool,
-        order: &[u32],
-        eye: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
-        at: MeshVertices,
-    ) {
-        let reads_colors = lighting.reads_colors();
+    /// Adds the drawn vertices `d` (`order` ascending) of a batch, to be lit
+    /// into the mesh at `at`, one- or two-sided. Nothing is added if an index
+    /// is past any of the arrays (the pipeline never passes one).
+    pub fn push(&mut self, d: &DrawnVertices<'_>, two_side: bool, at: MeshVertices) {
+        let reads_colors = d.lighting.reads_colors();
         let g = &mut self.vertices;
         let (start, color_start) = (g.eye.len(), g.colors.len());
-        if !g.gather(reads_colors, order, eye, normals, colors) {
+        if !g.gather(reads_colors, d.order, d.eye, d.normals, d.colors) {
             return;
         }
         self.jobs.push(Job {
-            lighting: Arc::clone(lighting),
-            materials: *materials,
+            lighting: Arc::clone(d.lighting),
+            materials: *d.materials,
             two_side,
             colors: reads_colors.then_some(color_start),
             start,
-            len: order.len(),
+            len: d.order.len(),
             front: at.front,
             back: at.back,
         });
@@ -231,23 +231,24 @@ impl LightLater {
     }
 }
 
-/// Lights the vertices `order` of a batch as [`LightLater::push`] takes them,
-/// at once, into `set` (ids as [`LightLater::run`] gives them): gathered into
-/// full blocks first (this thread's working storage) unless they are
-/// consecutive already. (An index past the arrays, which the pipeline never
-/// passes, lights nothing.)
-#[allow(clippy::too_many_arguments)]
+/// Lights the drawn vertices `d` of a batch at once, into `set` (ids as
+/// [`LightLater::run`] gives them): gathered into full blocks first (this
+/// thread's working storage) unless they are consecutive already. (An index
+/// past the arrays, which the pipeline never passes, lights nothing.)
 pub fn light_now(
-    lighting: &CompiledLighting,
-    materials: &Materials,
+    d: &DrawnVertices<'_>,
     two_side: bool,
-    order: &[u32],
-    eye: &[Vec4],
-    normals: &[Vec3],
-    colors: &[Vec4],
     at: MeshVertices,
     mut set: impl FnMut(u32, &LitColor),
 ) {
+    let DrawnVertices {
+        lighting,
+        materials,
+        order,
+        eye,
+        normals,
+        colors,
+    } = *d;
     let (Some(&a), Some(&b)) = (order.first(), order.last()) else {
         return;
     };
@@ -412,21 +413,29 @@ mod tests {
             next += if two_side { 2 * len } else { len };
             meshes.push((cls[k % 2], order, two_side, at));
         }
+        let drawn = |lighting, order| DrawnVertices {
+            lighting,
+            materials: &m,
+            order,
+            eye: &eye,
+            normals: &normals,
+            colors: &colors,
+        };
         // Every mesh later; then every other one now, among pending ones.
         let mut got = vec![None; next as usize];
         let mut now = vec![None; next as usize];
         let mut later = LightLater::default();
         for &(cl, order, two_side, at) in &meshes {
-            later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
+            later.push(&drawn(cl, order), two_side, at);
         }
         later.run(|id, c| got[id as usize] = Some(*c));
         assert!(later.is_empty());
         for (k, &(cl, order, two_side, at)) in meshes.iter().enumerate() {
             if k % 2 == 0 {
-                later.push(cl, &m, two_side, order, &eye, &normals, &colors, at);
+                later.push(&drawn(cl, order), two_side, at);
             } else {
                 let set = |id: u32, c: &LitColor| now[id as usize] = Some(*c);
-                light_now(cl, &m, two_side, order, &eye, &normals, &colors, at, set);
+                light_now(&drawn(cl, order), two_side, at, set);
             }
         }
         later.run(|id, c| now[id as usize] = Some(*c));
