@@ -188,15 +188,14 @@ fn may_light_later(ctx: &Context, scratch: &AssemblyScratch) -> bool {
         && !texturing(ctx)
 }
 
-/// Zero colours for the `n` vertices of a batch whose lighting is left to
-/// its bin (both faces with two-sided lighting).
+/// Colour arrays of the batch's length for the `n` vertices of a batch lit
+/// into its mesh (both faces with two-sided lighting). Their values are not
+/// read: the mesh takes its colours from `core::lighting::later`, so they
+/// keep whatever they held (no clearing, which cost a pass over them).
 fn unlit(pipe: &mut PipelineBuffers, n: usize, two_side: bool) {
-    pipe.front.clear();
     pipe.front.resize(n, LitColor::ZERO);
-    pipe.back.clear();
-    if two_side {
-        pipe.back.resize(n, LitColor::ZERO);
-    }
+    pipe.back
+        .resize(if two_side { n } else { 0 }, LitColor::ZERO);
 }
 
 /// Lights every vertex (only those `drawn` marks, when it is given; the others
