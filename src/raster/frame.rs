@@ -591,14 +591,19 @@ mod tests {
 
     /// `n` triangles over a `w` x `h` framebuffer, depth-tested, clipped to it.
     fn scene(w: i32, h: i32, n: usize) -> (Vec<[WinVertex; 3]>, FragmentOps, Rect) {
+        let (ops, clip) = depth_tested(w, h);
+        (triangles(n, w as f32, h as f32), ops, clip)
+    }
+
+    /// A `GL_LESS` depth test, clipped to a `w` x `h` framebuffer.
+    fn depth_tested(w: i32, h: i32) -> (FragmentOps, Rect) {
         let clip = Rect {
             x0: 0,
             y0: 0,
             x1: w,
             y1: h,
         };
-        let ops = FragmentOps::simple(Some(CompareFunc::Less));
-        (triangles(n, w as f32, h as f32), ops, clip)
+        (FragmentOps::simple(Some(CompareFunc::Less)), clip)
     }
 
     /// Drawing through the slot, in "batches" of varying size with a state change
@@ -766,13 +771,7 @@ mod tests {
         let mid = MAX_IN_FLIGHT * n + n / 3;
         // Small, heavily overlapping triangles: every pixel sees many, in order.
         let tris = random_triangles(total, w as f32, h as f32, 5, |_| 8.0);
-        let ops = FragmentOps::simple(Some(CompareFunc::Less));
-        let clip = Rect {
-            x0: 0,
-            y0: 0,
-            x1: w,
-            y1: h,
-        };
+        let (ops, clip) = depth_tested(w, h);
         let mut want = Framebuffer::new(w, h, 16);
         want.clear_depth(want.bounds(), 1.0);
         let mut snapshot = (Vec::new(), Vec::new());
@@ -832,13 +831,7 @@ mod tests {
         let n = SUBMIT_TRIANGLES;
         let steps = LIGHT_SHARE_STEPS as usize;
         let tris = random_triangles((steps + 7) * n, w as f32, h as f32, 9, |_| 8.0);
-        let ops = FragmentOps::simple(Some(CompareFunc::Less));
-        let clip = Rect {
-            x0: 0,
-            y0: 0,
-            x1: w,
-            y1: h,
-        };
+        let (ops, clip) = depth_tested(w, h);
         let record = |slot: &mut FrameSlot, part: &[[WinVertex; 3]]| queue(slot, ops, clip, part);
         let share_of = |slot: &mut FrameSlot| (0..steps).filter(|_| slot.lights_later()).count();
         pool::set_thread_count(Some(2));
