@@ -46,6 +46,7 @@ struct Crossing {
 }
 
 impl Crossing {
+    #[inline(always)]
     fn new(e: i64, s: i64, row: i64) -> Self {
         Crossing {
             quot: e.div_euclid(s),
@@ -56,7 +57,7 @@ impl Crossing {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn step(&mut self) {
         self.quot += self.row_quot;
         self.rem += self.row_rem;
@@ -210,31 +211,67 @@ impl Spans {
             }
             Rows::Narrow => Self::row_bits(self.e, self.dx, w),
             Rows::Wide(c) => {
-                let (x0, x1) = (self.x0 as i64, self.x1 as i64);
-                let (mut lo, mut hi) = (x0, x1);
-                for k in 0..3 {
-                    let d = self.dx[k];
-                    if d > 0 {
-                        // smallest t with e + d t >= 0: -floor(e / d)
-                        lo = lo.max(x0 - c[k].quot);
-                    } else if d < 0 {
-                        // largest t with e + d t >= 0: floor(e / -d)
-                        hi = hi.min(x0 + c[k].quot + 1);
-                    } else if self.e[k] < 0 {
-                        hi = x0;
-                    }
-                    c[k].step();
+                let run = Self::wide_run(self.x0, self.x1, self.e, self.dx, c);
+                for c in c.iter_mut() {
+                    c.step();
                 }
                 for k in 0..3 {
                     self.e[k] += self.dy[k];
                 }
-                return (lo.min(x1) as i32, hi.max(x0) as i32);
+                return run;
             }
         };
         for k in 0..3 {
             self.e[k] += self.dy[k];
         }
         Self::run(self.x0, bits)
+    }
+
+    /// The covered pixels `[lo, hi)` of the current row of a wide box from
+    /// `x0` to `x1`: from the edges' crossings `c` with it.
+    #[inline(always)]
+    fn wide_run(x0: i32, x1: i32, e: [i64; 3], dx: [i64; 3], c: &[Crossing; 3]) -> (i32, i32) {
+        let (x0, x1) = (x0 as i64, x1 as i64);
+        let (mut lo, mut hi) = (x0, x1);
+        for k in 0..3 {
+            let d = dx[k];
+            if d > 0 {
+                // smallest t with e + d t >= 0: -floor(e / d)
+                lo = lo.max(x0 - c[k].quot);
+            } else if d < 0 {
+                // largest t with e + d t >= 0: floor(e / -d)
+                hi = hi.min(x0 + c[k].quot + 1);
+            } else if e[k] < 0 {
+                hi = x0;
+            }
+        }
+        (lo.min(x1) as i32, hi.max(x0) as i32)
+    }
+
+    /// The covered pixels of the current row of a narrow or wide box (what
+    /// [`Spans::next_row`] returns), without moving on.
+    #[inline(always)]
+    fn row(&self) -> (i32, i32) {
+        let w = self.x1 - self.x0;
+        match &self.rows {
+            Rows::Mask(m) => Self::run(self.x0, (*m & ((1u64 << w) - 1)) as u32),
+            Rows::Narrow => Self::run(self.x0, Self::row_bits(self.e, self.dx, w)),
+            Rows::Wide(c) => Self::wide_run(self.x0, self.x1, self.e, self.dx, c),
+        }
+    }
+
+    /// Moves a narrow or wide box's edge functions (and crossings) on to the
+    /// next row.
+    #[inline(always)]
+    fn advance(&mut self) {
+        if let Rows::Wide(c) = &mut self.rows {
+            for c in c.iter_mut() {
+                c.step();
+            }
+        }
+        for k in 0..3 {
+            self.e[k] += self.dy[k];
+        }
     }
 
     /// The run of set bits of `bits` (one run: the edge conditions are monotone
@@ -270,12 +307,11 @@ impl Spans {
             return skip;
         }
         for skip in 0..rows {
-            let mut probe = *self;
-            let (lo, hi) = probe.next_row();
+            let (lo, hi) = self.row();
             if lo < hi {
                 return skip;
             }
-            *self = probe;
+            self.advance();
         }
         rows
     }

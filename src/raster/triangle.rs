@@ -524,7 +524,6 @@ pub(crate) fn draw_small<T: PixelTarget>(
     small: ([i64; 3], [i64; 3], Rect, u32),
 ) {
     let (xs, ys, r, mask) = small;
-    let covered = Covered::Small(mask);
     draw_covered(
         fb,
         ops,
@@ -533,7 +532,7 @@ pub(crate) fn draw_small<T: PixelTarget>(
         tex,
         None,
         Path::Fastest,
-        covered,
+        &mut Covered::Small(mask),
         r,
         &xs,
         &ys,
@@ -578,25 +577,37 @@ fn draw<T: PixelTarget>(
     // Most triangles of a finely tessellated mesh cover no pixel centre at all:
     // they end here, before any plane setup.
     let small = matches!(path, Path::Fastest | Path::Portable) && small::fits(&bbox);
-    let (covered, r) = if small {
+    let mut r = r;
+    // Built in place and lent on: the spans are large, and each move of them a copy.
+    let mut covered = if small {
         let mask = small::coverage(&xs, &ys, r);
         if mask == 0 {
             return;
         }
-        (Covered::Small(mask), r)
+        Covered::Small(mask)
     } else {
-        let mut spans = Spans::new(&edges_of(&xs, &ys), r);
+        Covered::Spans(Spans::new(&edges_of(&xs, &ys), r))
+    };
+    if let Covered::Spans(spans) = &mut covered {
         let skipped = spans.skip_empty(r.y1 - r.y0);
         if skipped == r.y1 - r.y0 {
             return;
         }
-        let r = Rect {
-            y0: r.y0 + skipped,
-            ..r
-        };
-        (Covered::Spans(spans), r)
-    };
-    draw_covered(fb, ops, v, shading, tex, lit, path, covered, r, &xs, &ys);
+        r.y0 += skipped;
+    }
+    draw_covered(
+        fb,
+        ops,
+        v,
+        shading,
+        tex,
+        lit,
+        path,
+        &mut covered,
+        r,
+        &xs,
+        &ys,
+    );
 }
 
 /// The rest of [`draw`] for a triangle that covers some pixel centre of `r`:
@@ -612,7 +623,7 @@ fn draw_covered<T: PixelTarget>(
     tex: Option<&TexStage>,
     lit: Option<(&FragmentLighting, [&LitVertex; 3])>,
     path: Path,
-    mut covered: Covered,
+    covered: &mut Covered,
     r: Rect,
     xs: &[i64; 3],
     ys: &[i64; 3],
@@ -654,13 +665,13 @@ fn draw_covered<T: PixelTarget>(
         // A small triangle's `Plain` of its own, which no out-of-line call
         // sees: it stays in registers (the spans' is written to memory, and
         // reading it back field by field stalls on the stores).
-        if let Covered::Small(mask) = covered {
+        if let Covered::Small(mask) = *covered {
             if let Some(p) = plain() {
                 fb.fill_plain(&p, &mut Covered::Small(mask), r, simd);
                 return;
             }
         } else if let Some(p) = plain() {
-            fb.fill_plain(&p, &mut covered, r, simd);
+            fb.fill_plain(&p, covered, r, simd);
             return;
         }
     }
@@ -668,7 +679,7 @@ fn draw_covered<T: PixelTarget>(
     // (`super::deferred`) first draws what it holds, to keep primitive order.
     fb.settle();
     let spans = match covered {
-        Covered::Spans(spans) => spans,
+        Covered::Spans(spans) => *spans,
         Covered::Small(_) => Spans::new(&edges_of(xs, ys), r),
     };
     let (flat_c, flat_s) = match shading {
