@@ -198,7 +198,7 @@ fn render_queued(
     c.end().unwrap();
     assert_eq!(c.take_error(), None);
     let state = format!("{:?} {:?}", c.lighting().materials, c.current.color);
-    (c.fb.get().color.clone(), largest, state)
+    (c.fb.get().color.to_vec(), largest, state)
 }
 
 fn covered(img: &[[u8; 4]]) -> usize {
@@ -458,7 +458,7 @@ fn a_display_list_keeps_a_long_primitive_whole_and_replays_it_identically() {
         let mut c = Context::new(SIZE, SIZE, 24);
         c.batch_chunk = MIN_BATCH_CHUNK;
         draw(&mut c);
-        c.fb.get().color.clone()
+        c.fb.get().color.to_vec()
     };
     let mut c = Context::new(SIZE, SIZE, 24);
     c.batch_chunk = MIN_BATCH_CHUNK;

@@ -159,7 +159,7 @@ type Outcome = (Vec<[u8; 4]>, Vec<u32>, String);
 
 fn outcome(c: &mut Context) -> Outcome {
     (
-        c.fb.get().color.clone(),
+        c.fb.get().color.to_vec(),
         c.fb.get().depth.clone(),
         format!("{:?}", c.current),
     )

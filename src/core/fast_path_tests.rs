@@ -216,7 +216,7 @@ fn draw(
         }
     }
     c.end().unwrap();
-    (c.fb.get().color.clone(), format!("{:?}", c.current))
+    (c.fb.get().color.to_vec(), format!("{:?}", c.current))
 }
 
 #[test]

@@ -1,12 +1,15 @@
 //! The OSMesa offscreen-context API (Mesa's `GL/osmesa.h`): contexts that render
 //! into a buffer the client owns.
 //!
-//! Rendering goes into the context's own framebuffer; it is copied into the
-//! client's buffer, converted to the context's pixel format, at `glFlush` and
-//! `glFinish` (Mesa's OSMesa does the same), bottom row first unless
-//! `OSMESA_Y_UP` is set to 0, with `OSMESA_ROW_LENGTH` pixels per row. A
-//! frame's last bin drawn in bands has each band's rows copied by the task
-//! that drew them.
+//! A client buffer of the framebuffer's own layout (`OSMESA_RGBA`,
+//! `GL_UNSIGNED_BYTE`, `OSMESA_Y_UP` 1, rows `width` pixels apart) is the
+//! colour buffer itself, as in Mesa's OSMesa: it is drawn into directly
+//! (`raster::color_buffer`), and `glFlush`/`glFinish` only wait for the drawing.
+//! Any other buffer is filled from the context's own colour buffer at `glFlush`
+//! and `glFinish`, converted to the context's pixel format, bottom row first
+//! unless `OSMESA_Y_UP` is set to 0, with `OSMESA_ROW_LENGTH` pixels per row; a
+//! frame's last bin drawn in bands has each band's rows copied by the task that
+//! drew them.
 
 use super::current::{current_ptr, set_current};
 use super::enums::*;
@@ -72,12 +75,48 @@ impl OsContext {
         }
     }
 
-    /// Copies the framebuffer into the client buffer (glFlush/glFinish), once
-    /// everything queued is drawn. Rows reach the buffer as they are finished:
+    /// Whether the client buffer's layout is the framebuffer's, so that it can
+    /// be the colour buffer itself.
+    fn direct(&self) -> bool {
+        !self.buffer.is_null()
+            && self.format == OSMESA_RGBA
+            && self.buffer_type == GL_UNSIGNED_BYTE
+            && self.y_up
+            && (self.row_length == 0 || self.row_length == self.width)
+    }
+
+    /// Makes the client buffer the colour buffer when its layout allows
+    /// ([`OsContext::direct`]), else gives the framebuffer pixels of its own:
+    /// a copy of the lent ones while they are the bound buffer's, fresh ones
+    /// when `moved` (the binding has moved to other memory: the old buffer is
+    /// never read again, the client may have freed it). Waits for the drawing
+    /// queued so far.
+    fn bind_color(&mut self, moved: bool) {
+        let direct = self.direct();
+        let n = self.width.max(0) as usize * self.height.max(0) as usize;
+        let fb = self.gl.fb.get();
+        match std::ptr::NonNull::new(self.buffer as *mut [u8; 4]) {
+            // SAFETY: OSMesaMakeCurrent's contract: the buffer holds width *
+            // height RGBA8 pixels (`direct`) and outlives the binding; the
+            // context waits for its drawing before the binding moves or ends
+            // (here, `finish_current`, `FrameSlot`'s drop).
+            Some(ptr) if direct => unsafe { fb.color.lend(ptr, n) },
+            _ if moved => fb.color.zero_fill(n),
+            _ => fb.color.keep(),
+        }
+    }
+
+    /// Brings the client buffer up to date (glFlush/glFinish), once everything
+    /// queued is drawn: nothing more when it is the colour buffer, else the
+    /// framebuffer copied into it. Rows reach the buffer as they are finished:
     /// a last bin drawn in bands has each band's rows copied by the task that
     /// drew it, while they are in its cache (`FrameSlot::get_then`).
     pub(crate) fn copy_out(&mut self) {
         if self.buffer.is_null() {
+            return;
+        }
+        if self.direct() {
+            self.gl.fb.get();
             return;
         }
         let (fw, fh) = (self.gl.fb.width(), self.gl.fb.height());
@@ -306,6 +345,16 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     OSMesaCreateContextExt(format, depth, stencil, accum, sharelist)
 }
 
+/// Waits for the drawing queued by the calling thread's current context, if it
+/// has one.
+fn finish_current() {
+    let p = current_ptr();
+    if !p.is_null() {
+        // SAFETY: the current pointer is a live context (see current.rs).
+        unsafe { &mut *p }.gl.fb.get();
+    }
+}
+
 /// # Safety
 /// `ctx` must be null or a context from `OSMesaCreateContext*` not yet destroyed.
 #[no_mangle]
@@ -334,6 +383,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     height: GLsizei,
 ) -> GLboolean {
     if ctx.is_null() {
+        finish_current();
         set_current(std::ptr::null_mut());
         return GL_TRUE;
     }
@@ -352,17 +402,27 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
     {
         return GL_FALSE;
     }
-    let rebound = os.buffer != buffer as *mut u8 || os.width != width || os.height != height;
+    // The drawing of the context current so far reaches its buffer before
+    // the binding changes (Mesa flushes it too): the client may free the
+    // buffer once it is unbound.
+    finish_current();
+    let moved = os.buffer != buffer as *mut u8;
+    let rebound = moved || os.width != width || os.height != height;
     os.buffer = buffer as *mut u8;
     os.buffer_type = type_;
     os.width = width;
     os.height = height;
+    // Lent first: a framebuffer resized keeps lent pixels of its new size.
+    os.bind_color(moved);
     os.gl.fb.resize(width, height);
     if rebound {
         // Pages the frames will write, faulted in together (see `prefault`);
         // binding the same buffer again finds them there.
         let fb = os.gl.fb.get();
-        let _ = super::prefault::for_write(fb.color.as_mut_ptr() as *mut u8, 4 * fb.color.len());
+        if !fb.color.is_lent() {
+            let _ =
+                super::prefault::for_write(fb.color.as_mut_ptr() as *mut u8, 4 * fb.color.len());
+        }
         let _ = super::prefault::for_write(fb.depth.as_mut_ptr() as *mut u8, 4 * fb.depth.len());
         let row_len = if os.row_length > 0 {
             os.row_length
@@ -395,8 +455,14 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     // SAFETY: the current pointer is a live context (see current.rs).
     let os = unsafe { &mut *p };
     match pname {
-        OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value,
-        OSMESA_Y_UP => os.y_up = value != 0,
+        OSMESA_ROW_LENGTH if value >= 0 => {
+            os.row_length = value;
+            os.bind_color(false);
+        }
+        OSMESA_Y_UP => {
+            os.y_up = value != 0;
+            os.bind_color(false);
+        }
         _ => super::current::raise(
             &mut os.gl,
             "OSMesaPixelStore",

@@ -634,7 +634,7 @@ mod tests {
         for (i, t) in tris.iter().enumerate() {
             draw_now(&mut want, &ops_of(i), clip, t);
             if i == 6999 {
-                snapshot = want.color.clone();
+                snapshot = want.color.to_vec();
             }
         }
         for threads in [1, 2, 3, 7] {
@@ -777,7 +777,7 @@ mod tests {
         let mut snapshot = (Vec::new(), Vec::new());
         for (i, t) in tris.iter().enumerate() {
             if i == mid {
-                snapshot = (want.color.clone(), want.depth.clone());
+                snapshot = (want.color.to_vec(), want.depth.clone());
             }
             draw_now(&mut want, &ops, clip, t);
         }

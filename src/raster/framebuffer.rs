@@ -1,9 +1,11 @@
 //! The context's framebuffer: an RGBA8 colour buffer and an optional depth
 //! buffer of 16, 24 or 32 bits, stored bottom row first (GL window coordinates).
 //!
-//! The client's buffer (OSMesa) is separate: the context copies the pixels
-//! out (`OsContext::copy_out` in `ffi/osmesa.rs`) on `glFlush`/`glFinish`, as Mesa's OSMesa does.
+//! The colour pixels are the framebuffer's own or, when its layout is theirs, the
+//! client's OSMesa buffer itself ([`ColorBuffer`]); otherwise the context copies
+//! them out (`OsContext::copy_out` in `ffi/osmesa.rs`) on `glFlush`/`glFinish`.
 
+use super::color_buffer::ColorBuffer;
 use super::span::Plain;
 use super::triangle::Covered;
 use super::Rect;
@@ -13,7 +15,7 @@ pub struct Framebuffer {
     pub width: i32,
     pub height: i32,
     /// RGBA8 pixels, row `y` (bottom = 0) at `y * width`.
-    pub color: Vec<[u8; 4]>,
+    pub color: ColorBuffer,
     /// Depth values in `0..=depth_max`; empty when there is no depth buffer.
     pub depth: Vec<u32>,
     pub depth_bits: u32,
@@ -54,7 +56,7 @@ impl Framebuffer {
         Framebuffer {
             width,
             height,
-            color: vec![[0, 0, 0, 0]; n],
+            color: ColorBuffer::zeroed(n),
             depth: if depth_bits > 0 {
                 vec![0; n]
             } else {
@@ -72,7 +74,10 @@ impl Framebuffer {
         let n = (width.max(0) as usize) * (height.max(0) as usize);
         self.width = width;
         self.height = height;
-        zero_fill(&mut self.color, n);
+        // Lent pixels of the new size are the client's (`ColorBuffer::lend`).
+        if !(self.color.is_lent() && self.color.len() == n) {
+            self.color.zero_fill(n);
+        }
         if self.depth_bits > 0 {
             zero_fill(&mut self.depth, n);
         }

@@ -17,6 +17,7 @@
 //! Lines and points are drawn on the calling thread.
 
 pub mod bin;
+pub mod color_buffer;
 mod deferred;
 pub mod fragment;
 pub mod frame;

@@ -485,7 +485,7 @@ mod tests {
                 continue;
             }
             let mut fb = Framebuffer::new(16, 16, 0);
-            let before = fb.color.clone();
+            let before = fb.color.to_vec();
             draw_inline(
                 &mut fb,
                 &ops,

@@ -1494,7 +1494,7 @@ mod tests {
             drawn += general
                 .color
                 .iter()
-                .zip(&start.color)
+                .zip(start.color.iter())
                 .filter(|(a, b)| a != b)
                 .count() as u32;
             for path in [Path::Fastest, Path::Portable] {

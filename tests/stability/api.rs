@@ -662,8 +662,12 @@ fn destroying_the_current_context_leaves_no_context_current() {
 #[test]
 fn osmesa_row_length_below_the_width_overlaps_rows_like_mesa() {
     let _s = serial();
-    let t = Target::new(8, 4);
+    // The row length set before anything is drawn: with the default one the
+    // buffer is the colour buffer itself, drawn into at once.
+    let t = Target::unbound(8, 4);
+    t.make_current();
     OSMesaPixelStore(OSMESA_ROW_LENGTH, 4);
+    glViewport(0, 0, 8, 4);
     glClearColor(1.0, 0.0, 0.0, 1.0);
     glClear(GL_COLOR_BUFFER_BIT);
     let ((), panics) = count_panics(|| glFinish());
@@ -679,6 +683,111 @@ fn osmesa_row_length_below_the_width_overlaps_rows_like_mesa() {
         };
         assert_eq!(*p, want, "pixel {i}");
     }
+}
+
+/// `img`'s pixel at column `x` of the `row`th row of memory (bottom first
+/// unless the rows were stored top first).
+fn stored(img: &Image, x: i32, row: i32) -> [u8; 4] {
+    img.px[(row * img.w + x) as usize]
+}
+
+#[test]
+fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_binding() {
+    let _s = serial();
+    let (blue, bg, mark) = ([0, 0, 255, 255], [BG[0], BG[1], BG[2], 255], [1, 2, 3, 4]);
+    let t = Target::new(8, 4);
+    // The bottom row blue.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 8, 1);
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    let img = t.finish();
+    assert_eq!((stored(&img, 5, 0), stored(&img, 5, 1)), (blue, bg));
+    // A pixel the client writes is in the colour buffer (as in Mesa's OSMesa,
+    // whose colour buffer is the client's memory).
+    let at = 4 * (2 * 8 + 3);
+    // SAFETY: pixel (3, 2) of the 8 x 4 RGBA buffer; nothing draws meanwhile.
+    unsafe { std::ptr::copy_nonoverlapping(mark.as_ptr(), t.buffer_ptr().add(at), 4) };
+    let mut px = [0u8; 4];
+    // SAFETY: one RGBA pixel.
+    unsafe {
+        glReadPixels(
+            3,
+            2,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(px, mark, "the client's pixel read back");
+    // Rows stored top first: the image copied out at glFinish, flipped.
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    let img = t.finish();
+    assert_eq!(
+        (stored(&img, 5, 3), stored(&img, 5, 0)),
+        (blue, bg),
+        "top first"
+    );
+    assert_eq!(stored(&img, 3, 1), mark);
+    // Bottom first again: the buffer is the colour buffer again, with the image.
+    OSMesaPixelStore(OSMESA_Y_UP, 1);
+    let img = t.finish();
+    assert_eq!(
+        (stored(&img, 5, 0), stored(&img, 5, 3)),
+        (blue, bg),
+        "bottom first"
+    );
+    assert_eq!(stored(&img, 3, 2), mark);
+    // Another buffer: its contents are the colour buffer's now, and what is
+    // drawn next reaches only it.
+    let mut other = vec![0xEEu8; 8 * 4 * 4];
+    // SAFETY: `other` holds 8 x 4 RGBA pixels and outlives the binding (it is
+    // unbound below before it is freed).
+    let ok = unsafe { OSMesaMakeCurrent(t.ctx, other.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 4) };
+    assert_eq!(ok, GL_TRUE);
+    // SAFETY: one RGBA pixel.
+    unsafe {
+        glReadPixels(
+            3,
+            2,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(px, [0xEE; 4], "the new buffer's pixel read back");
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    // Unbinding waits for the drawing: the buffer may be freed right after,
+    // and is never touched again.
+    // SAFETY: a null context unbinds.
+    unsafe { OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0) };
+    assert!(
+        other.chunks_exact(4).all(|p| p == [255, 0, 0, 255]),
+        "drawn once unbound"
+    );
+    drop(other);
+    let img = t.image();
+    assert_eq!(
+        (stored(&img, 5, 0), stored(&img, 3, 2)),
+        (blue, mark),
+        "the old buffer left alone"
+    );
+    t.make_current();
+    let img = t.finish();
+    assert_eq!(
+        (stored(&img, 5, 0), stored(&img, 3, 2)),
+        (blue, mark),
+        "bound again"
+    );
+    glClear(GL_COLOR_BUFFER_BIT);
+    assert!(t.finish().px.iter().all(|p| *p == [255, 0, 0, 255]));
+    assert_eq!(errors(), vec![]);
 }
 
 // ---- glReadPixels at the end of the int range ----

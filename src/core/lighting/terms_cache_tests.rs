@@ -211,7 +211,7 @@ fn render(path: LightingPath, upto: usize) -> Vec<[u8; 4]> {
         cell += 2;
         assert_eq!(c.take_error(), None, "{name}");
     }
-    c.fb.get().color.clone()
+    c.fb.get().color.to_vec()
 }
 
 #[test]

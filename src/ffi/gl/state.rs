@@ -83,7 +83,8 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     })
 }
 
-/// `glFlush`: rendering is complete at every call here; the image is copied to the client buffer.
+/// `glFlush`: rendering is complete at every call here, and the client buffer
+/// holds the image (`OsContext::copy_out`).
 #[no_mangle]
 pub extern "C" fn glFlush() {
     with_os("glFlush", |os| {
