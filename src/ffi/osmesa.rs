@@ -116,7 +116,11 @@ impl OsContext {
             return;
         }
         if self.direct() {
-            self.gl.fb.get();
+            if !self.gl.fb.get().color.is_lent() {
+                // Pixels of its own after all (a framebuffer started anew):
+                // lending the buffer copies them there.
+                self.bind_color(false);
+            }
             return;
         }
         let (fw, fh) = (self.gl.fb.width(), self.gl.fb.height());

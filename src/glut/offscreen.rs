@@ -53,13 +53,24 @@ impl Offscreen {
         }
     }
 
-    /// Replaces the buffer with a `w`x`h` one (contents lost) and re-binds.
+    /// Replaces the buffer with a `w`x`h` one (contents lost) and re-binds. The
+    /// old buffer is freed only once the binding has moved (the drawing queued
+    /// into it finished first); when OSMesa refuses the new size the window
+    /// keeps the old buffer and size.
     pub fn resize(&mut self, w: i32, h: i32) -> bool {
         let (w, h) = (w.max(1), h.max(1));
-        self.buf = vec![0u8; w as usize * h as usize * 4];
-        self.width = w;
-        self.height = h;
-        self.make_current()
+        let new = vec![0u8; w as usize * h as usize * 4];
+        let old = (
+            std::mem::replace(&mut self.buf, new),
+            self.width,
+            self.height,
+        );
+        (self.width, self.height) = (w, h);
+        if self.make_current() {
+            return true;
+        }
+        (self.buf, self.width, self.height) = old;
+        false
     }
 
     pub fn size(&self) -> (i32, i32) {

@@ -685,6 +685,17 @@ fn osmesa_row_length_below_the_width_overlaps_rows_like_mesa() {
     }
 }
 
+/// A viewport-wide quad of `rgb` from `y0` to `y1` (normalized device
+/// coordinates, identity matrices): triangles that wait in the frame's queue.
+fn band(y0: f32, y1: f32, rgb: [f32; 3]) {
+    glColor3f(rgb[0], rgb[1], rgb[2]);
+    glBegin(GL_QUADS);
+    for (x, y) in [(-1.0, y0), (1.0, y0), (1.0, y1), (-1.0, y1)] {
+        glVertex2f(x, y);
+    }
+    glEnd();
+}
+
 /// `img`'s pixel at column `x` of the `row`th row of memory (bottom first
 /// unless the rows were stored top first).
 fn stored(img: &Image, x: i32, row: i32) -> [u8; 4] {
@@ -741,6 +752,10 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
         "bottom first"
     );
     assert_eq!(stored(&img, 3, 2), mark);
+    // The top row green, not waited for: binding another buffer finishes it
+    // into this one first.
+    let green = [0, 255, 0, 255];
+    band(0.5, 1.0, [0.0, 1.0, 0.0]);
     // Another buffer: its contents are the colour buffer's now, and what is
     // drawn next reaches only it.
     let mut other = vec![0xEEu8; 8 * 4 * 4];
@@ -748,6 +763,12 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
     // unbound below before it is freed).
     let ok = unsafe { OSMesaMakeCurrent(t.ctx, other.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 4) };
     assert_eq!(ok, GL_TRUE);
+    let img = t.image();
+    assert_eq!(
+        (stored(&img, 6, 3), stored(&img, 6, 2)),
+        (green, bg),
+        "finished before the move"
+    );
     // SAFETY: one RGBA pixel.
     unsafe {
         glReadPixels(
@@ -761,8 +782,7 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
         )
     };
     assert_eq!(px, [0xEE; 4], "the new buffer's pixel read back");
-    glClearColor(1.0, 0.0, 0.0, 1.0);
-    glClear(GL_COLOR_BUFFER_BIT);
+    band(-1.0, 1.0, [1.0, 0.0, 0.0]);
     // Unbinding waits for the drawing: the buffer may be freed right after,
     // and is never touched again.
     // SAFETY: a null context unbinds.
@@ -785,6 +805,7 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
         (blue, mark),
         "bound again"
     );
+    glClearColor(1.0, 0.0, 0.0, 1.0);
     glClear(GL_COLOR_BUFFER_BIT);
     assert!(t.finish().px.iter().all(|p| *p == [255, 0, 0, 255]));
     assert_eq!(errors(), vec![]);
