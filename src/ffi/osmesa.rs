@@ -86,11 +86,11 @@ impl OsContext {
     }
 
     /// Makes the client buffer the colour buffer when its layout allows
-    /// ([`OsContext::direct`]), else gives the framebuffer pixels of its own:
-    /// a copy of the lent ones while they are the bound buffer's, fresh ones
-    /// when `moved` (the binding has moved to other memory: the old buffer is
-    /// never read again, the client may have freed it). Waits for the drawing
-    /// queued so far.
+    /// ([`OsContext::direct`]), else gives the framebuffer pixels of its own
+    /// (kept if it has them): a copy of lent ones while they are the bound
+    /// buffer's, fresh ones when `moved` (the binding has moved to other
+    /// memory: the old buffer is never read again, the client may have freed
+    /// it). Waits for the drawing queued so far.
     fn bind_color(&mut self, moved: bool) {
         let direct = self.direct();
         let n = self.width.max(0) as usize * self.height.max(0) as usize;
@@ -101,7 +101,7 @@ impl OsContext {
             // context waits for its drawing before the binding moves or ends
             // (here, `finish_current`, `FrameSlot`'s drop).
             Some(ptr) if direct => unsafe { fb.color.lend(ptr, n) },
-            _ if moved => fb.color.zero_fill(n),
+            _ if moved && fb.color.is_lent() => fb.color.zero_fill(n),
             _ => fb.color.keep(),
         }
     }

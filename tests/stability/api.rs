@@ -811,6 +811,44 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
     assert_eq!(errors(), vec![]);
 }
 
+#[test]
+fn a_buffer_of_another_layout_is_filled_at_glfinish_and_rebinding_keeps_the_image() {
+    let _s = serial();
+    let ctx = OSMesaCreateContextExt(OSMESA_BGRA, 16, 0, 0, null_mut());
+    assert!(!ctx.is_null());
+    let (mut a, mut b) = (vec![7u8; 4 * 4 * 4], vec![9u8; 4 * 4 * 4]);
+    // SAFETY: `a` holds 4 x 4 BGRA pixels and outlives the binding (rebound
+    // to `b` below, which outlives the context).
+    assert_eq!(
+        unsafe { OSMesaMakeCurrent(ctx, a.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4) },
+        GL_TRUE
+    );
+    glClearColor(1.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    assert!(a.iter().all(|&v| v == 7), "untouched before glFinish");
+    glFinish();
+    assert!(
+        a.chunks_exact(4).all(|p| p == [0, 0, 255, 255]),
+        "red as BGRA"
+    );
+    // SAFETY: as above, for `b`.
+    assert_eq!(
+        unsafe { OSMesaMakeCurrent(ctx, b.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4) },
+        GL_TRUE
+    );
+    glFinish();
+    assert!(
+        b.chunks_exact(4).all(|p| p == [0, 0, 255, 255]),
+        "the image in the new buffer"
+    );
+    // SAFETY: unbinds, then destroys the context once.
+    unsafe {
+        OSMesaMakeCurrent(null_mut(), null_mut(), 0, 0, 0);
+        OSMesaDestroyContext(ctx);
+    }
+    assert_eq!(errors(), vec![]);
+}
+
 // ---- glReadPixels at the end of the int range ----
 
 #[test]
