@@ -696,6 +696,24 @@ fn band(y0: f32, y1: f32, rgb: [f32; 3]) {
     glEnd();
 }
 
+/// The current framebuffer's pixel at window position (`x`, `y`).
+fn read_pixel(x: i32, y: i32) -> [u8; 4] {
+    let mut px = [0u8; 4];
+    // SAFETY: one RGBA pixel.
+    unsafe {
+        glReadPixels(
+            x,
+            y,
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            px.as_mut_ptr().cast(),
+        )
+    };
+    px
+}
+
 /// `img`'s pixel at column `x` of the `row`th row of memory (bottom first
 /// unless the rows were stored top first).
 fn stored(img: &Image, x: i32, row: i32) -> [u8; 4] {
@@ -720,38 +738,19 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
     let at = 4 * (2 * 8 + 3);
     // SAFETY: pixel (3, 2) of the 8 x 4 RGBA buffer; nothing draws meanwhile.
     unsafe { std::ptr::copy_nonoverlapping(mark.as_ptr(), t.buffer_ptr().add(at), 4) };
-    let mut px = [0u8; 4];
-    // SAFETY: one RGBA pixel.
-    unsafe {
-        glReadPixels(
-            3,
-            2,
-            1,
-            1,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            px.as_mut_ptr().cast(),
-        )
-    };
-    assert_eq!(px, mark, "the client's pixel read back");
-    // Rows stored top first: the image copied out at glFinish, flipped.
-    OSMesaPixelStore(OSMESA_Y_UP, 0);
-    let img = t.finish();
-    assert_eq!(
-        (stored(&img, 5, 3), stored(&img, 5, 0)),
-        (blue, bg),
-        "top first"
-    );
-    assert_eq!(stored(&img, 3, 1), mark);
-    // Bottom first again: the buffer is the colour buffer again, with the image.
-    OSMesaPixelStore(OSMESA_Y_UP, 1);
-    let img = t.finish();
-    assert_eq!(
-        (stored(&img, 5, 0), stored(&img, 5, 3)),
-        (blue, bg),
-        "bottom first"
-    );
-    assert_eq!(stored(&img, 3, 2), mark);
+    assert_eq!(read_pixel(3, 2), mark, "the client's pixel read back");
+    // Rows stored top first (the image copied out at glFinish, flipped), then
+    // bottom first again (the buffer is the colour buffer again, with the image).
+    for (y_up, rows) in [(0, [3, 0, 1]), (1, [0, 3, 2])] {
+        OSMesaPixelStore(OSMESA_Y_UP, y_up);
+        let img = t.finish();
+        let got = [
+            stored(&img, 5, rows[0]),
+            stored(&img, 5, rows[1]),
+            stored(&img, 3, rows[2]),
+        ];
+        assert_eq!(got, [blue, bg, mark], "OSMESA_Y_UP {y_up}");
+    }
     // The top row green, not waited for: binding another buffer finishes it
     // into this one first.
     let green = [0, 255, 0, 255];
@@ -769,19 +768,11 @@ fn an_rgba_client_buffer_is_the_colour_buffer_and_its_image_moves_with_the_bindi
         (green, bg),
         "finished before the move"
     );
-    // SAFETY: one RGBA pixel.
-    unsafe {
-        glReadPixels(
-            3,
-            2,
-            1,
-            1,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            px.as_mut_ptr().cast(),
-        )
-    };
-    assert_eq!(px, [0xEE; 4], "the new buffer's pixel read back");
+    assert_eq!(
+        read_pixel(3, 2),
+        [0xEE; 4],
+        "the new buffer's pixel read back"
+    );
     band(-1.0, 1.0, [1.0, 0.0, 0.0]);
     // Unbinding waits for the drawing: the buffer may be freed right after,
     // and is never touched again.
