@@ -299,25 +299,23 @@ mod avx2 {
         // centres outside the clipped box: its sign bit is clear exactly where
         // some centre is covered.
         // Byte `4 j + i`: the lanes (bit l) where centre (i, j) is covered.
-        let mut all = ones;
-        let mut centres = [0u8; 16];
-        let mut row = edges.map(|(c, _, _)| c);
-        for j in 0..small::SIZE {
-            let out_row = _mm256_cmpgt_epi32(_mm256_set1_epi32(j + 1), h);
-            let mut e = row;
-            for i in 0..small::SIZE {
-                let out = _mm256_or_si256(out_row, _mm256_cmpgt_epi32(_mm256_set1_epi32(i + 1), w));
-                let v = _mm256_or_si256(_mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]), out);
-                all = _mm256_and_si256(all, v);
-                centres[(small::SIZE * j + i) as usize] = bits(_mm256_cmpgt_epi32(v, ones));
-                for k in 0..3 {
-                    e[k] = _mm256_add_epi32(e[k], edges[k].1);
-                }
-            }
-            for k in 0..3 {
-                row[k] = _mm256_add_epi32(row[k], edges[k].2);
-            }
-        }
+        // Only the columns and rows some small box kept has (a square of 2, 3
+        // or 4, each loop unrolled): every centre past them is outside all of
+        // those boxes, and the other lanes' centres are not used.
+        let small_kept = _mm256_and_si256(keep, fits);
+        let widest = |v: __m256i| {
+            let v = _mm256_and_si256(v, small_kept);
+            let m = _mm_max_epi32(_mm256_castsi256_si128(v), _mm256_extracti128_si256::<1>(v));
+            let m = _mm_max_epi32(m, _mm_shuffle_epi32::<0b01_00_11_10>(m));
+            let m = _mm_max_epi32(m, _mm_shuffle_epi32::<0b10_11_00_01>(m));
+            _mm_cvtsi128_si32(m)
+        };
+        let side = widest(w).max(widest(h));
+        let (all, centres) = match side {
+            ..=2 => centres_of::<2>(&edges, w, h),
+            3 => centres_of::<3>(&edges, w, h),
+            _ => centres_of::<{ small::SIZE }>(&edges, w, h),
+        };
         let covered = _mm256_cmpgt_epi32(all, ones);
         // A small box is drawn only with a nonzero area and a covered centre.
         let small_drawn = _mm256_andnot_si256(flat, covered);
@@ -375,6 +373,44 @@ mod avx2 {
             out.mask[l as usize] = _mm_movemask_epi8(at_top) as u16;
         }
         out
+    }
+
+    /// The centres of the first `N` columns and rows of every lane's box (`w`
+    /// by `h` pixels, `edges` its edge functions at the first centre with their
+    /// steps per column and row): the AND over them of `e0 | e1 | e2`, with
+    /// every bit set at centres outside the box (its sign bit is clear exactly
+    /// where some centre is covered), and per centre `4 j + i` the lanes (bit
+    /// `l`) where it is covered.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn centres_of<const N: i32>(
+        edges: &[(__m256i, __m256i, __m256i); 3],
+        w: __m256i,
+        h: __m256i,
+    ) -> (__m256i, [u8; 16]) {
+        let ones = _mm256_set1_epi32(-1);
+        let mut all = ones;
+        let mut centres = [0u8; 16];
+        let mut row = edges.map(|(c, _, _)| c);
+        for j in 0..N {
+            let out_row = _mm256_cmpgt_epi32(_mm256_set1_epi32(j + 1), h);
+            let mut e = row;
+            for i in 0..N {
+                let out = _mm256_or_si256(out_row, _mm256_cmpgt_epi32(_mm256_set1_epi32(i + 1), w));
+                let v = _mm256_or_si256(_mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]), out);
+                all = _mm256_and_si256(all, v);
+                let covered = _mm256_cmpgt_epi32(v, ones);
+                centres[(small::SIZE * j + i) as usize] =
+                    _mm256_movemask_ps(_mm256_castsi256_ps(covered)) as u8;
+                for k in 0..3 {
+                    e[k] = _mm256_add_epi32(e[k], edges[k].1);
+                }
+            }
+            for k in 0..3 {
+                row[k] = _mm256_add_epi32(row[k], edges[k].2);
+            }
+        }
+        (all, centres)
     }
 
     /// [`super::positions`] by gathers, once every id is known to be in
@@ -610,15 +646,25 @@ mod tests {
                 }
             };
             let mut p = Positions::default();
+            // Every third group all tiny (boxes of 1 to 3 pixels: the coverage
+            // loops of 2 and 3 columns), the others of any size.
+            let tiny = case % 3 == 1;
             for l in 0..LANES {
                 let (bx, by) = (rng.range(-2.0, 18.0), rng.range(-2.0, 18.0));
                 let collinear = rng.chance(4);
                 for k in 0..3 {
-                    p.x[k][l] = coord(&mut rng, bx);
+                    let mut at = |base: f32| {
+                        if tiny {
+                            base + rng.range(-0.9, 0.9)
+                        } else {
+                            coord(&mut rng, base)
+                        }
+                    };
+                    p.x[k][l] = at(bx);
                     p.y[k][l] = if collinear {
                         p.x[k][l] * 0.5 + 1.0
                     } else {
-                        coord(&mut rng, by)
+                        at(by)
                     };
                 }
             }
