@@ -26,7 +26,7 @@
 
 use super::deferred;
 use super::fragment::FragmentOps;
-use super::framebuffer::{Band, Framebuffer, PixelTarget};
+use super::framebuffer::{clear_in, Band, Clear, Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
 use super::span::Plain;
 use super::triangle::{draw_inline, draw_lit_triangle, draw_small};
@@ -248,6 +248,9 @@ pub struct TriangleBin<'a> {
     tex: Option<&'a TexStage<'a>>,
     lighting: Option<BatchLighting<'a>>,
     store: Storage,
+    /// A clear to carry out before the bin's triangles (`FrameSlot::clear`):
+    /// drawn in bands, each band clears its rows just before drawing them.
+    clear: Option<Clear>,
 }
 
 impl<'a> TriangleBin<'a> {
@@ -261,7 +264,18 @@ impl<'a> TriangleBin<'a> {
             tex,
             lighting: None,
             store,
+            clear: None,
         }
+    }
+
+    /// Makes `clear` the bin's first operation (none: no clear).
+    pub fn clear_first(&mut self, clear: Option<Clear>) {
+        self.clear = clear;
+    }
+
+    /// The clear [`TriangleBin::clear_first`] gave, taken back.
+    pub fn take_clear(&mut self) -> Option<Clear> {
+        self.clear.take()
     }
 
     /// The fragment operations and clip rectangle the bin draws with.
@@ -273,6 +287,7 @@ impl<'a> TriangleBin<'a> {
     pub fn reset(&mut self, ops: FragmentOps, clip: Rect) {
         self.ops = ops;
         self.clip = clip;
+        self.clear = None;
         self.store.clear();
     }
 
@@ -651,6 +666,9 @@ impl<'a> TriangleBin<'a> {
     /// cache); otherwise for all rows at once when everything is drawn.
     pub fn flush_then(&mut self, fb: &mut Framebuffer, then: Option<RowsDone>) -> bool {
         if self.store.tris.is_empty() {
+            if let Some(clear) = self.clear.take() {
+                clear_in(fb, &clear, None);
+            }
             self.store.clear();
             if let Some(then) = then {
                 then(0, fb.height, &fb.color);
@@ -729,7 +747,11 @@ impl<'a> TriangleBin<'a> {
         // then stay in cache) on one thread too.
         let Plan { bands, defer } = plan;
         let parallel = pool.is_some() && bands;
+        let clear = self.clear.take();
         if !(parallel || defer) {
+            if let Some(clear) = &clear {
+                clear_in(fb, clear, pool.map(|p| &**p));
+            }
             self.draw_all(fb);
             self.store.clear();
             if let Some(then) = then {
@@ -759,6 +781,9 @@ impl<'a> TriangleBin<'a> {
         let mut bands = fb.bands(BAND_ROWS);
         let this = &*self;
         let draw_band = |band: &mut Band, list: &Vec<u32>| {
+            if let Some(clear) = &clear {
+                band.clear(clear);
+            }
             if defer {
                 deferred::with(band, |d| {
                     for &i in list {

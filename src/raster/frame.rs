@@ -24,9 +24,9 @@
 
 use super::bin::{RowsDone, TriangleBin};
 use super::fragment::FragmentOps;
-use super::framebuffer::{fill_masked, Framebuffer};
+pub use super::framebuffer::Clear;
+use super::framebuffer::{clear_in, Framebuffer};
 use super::{pool, Rect};
-use rayon::prelude::*;
 use rayon::ThreadPool;
 use std::sync::mpsc::{channel, Receiver, Sender, TryRecvError};
 use std::sync::{Arc, Mutex};
@@ -122,14 +122,6 @@ impl Drop for Report {
     }
 }
 
-/// A `glClear` (section 4.2.3): the rectangle, the colour with its mask, the depth.
-#[derive(Clone, Copy, Debug)]
-pub struct Clear {
-    pub rect: Rect,
-    pub color: Option<([u8; 4], [bool; 4])>,
-    pub depth: Option<f32>,
-}
-
 /// The worker pool for the calling thread's thread count, if that is above 1.
 fn worker_pool() -> Option<Arc<ThreadPool>> {
     let threads = pool::thread_count();
@@ -137,48 +129,6 @@ fn worker_pool() -> Option<Arc<ThreadPool>> {
         pool::pool(threads)
     } else {
         None
-    }
-}
-
-/// Carries out `clear` on `fb`; with a pool and a large full-width region, one
-/// band of rows per task (each pixel is written once either way).
-fn clear_in(fb: &mut Framebuffer, clear: &Clear, pool: Option<&Arc<ThreadPool>>) {
-    let r = clear.rect.intersect(&fb.bounds());
-    if r.is_empty() {
-        return;
-    }
-    let w = fb.width as usize;
-    let full_rows = r.x0 == 0 && r.x1 == fb.width;
-    let big = (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= PARALLEL_CLEAR_PIXELS;
-    let rows = r.y0 as usize * w..r.y1 as usize * w;
-    match pool {
-        Some(pool) if full_rows && big => {
-            const BAND: usize = 64;
-            let depth = clear
-                .depth
-                .filter(|_| fb.has_depth())
-                .map(|d| fb.depth_to_fixed(d));
-            pool.install(|| {
-                if let Some((value, mask)) = clear.color {
-                    fb.color[rows.clone()]
-                        .par_chunks_mut(BAND * w)
-                        .for_each(|band| fill_masked(band, value, mask));
-                }
-                if let Some(v) = depth {
-                    fb.depth[rows.clone()]
-                        .par_chunks_mut(BAND * w)
-                        .for_each(|band| band.fill(v));
-                }
-            });
-        }
-        _ => {
-            if let Some((value, mask)) = clear.color {
-                fb.clear_color(r, value, mask);
-            }
-            if let Some(d) = clear.depth {
-                fb.clear_depth(r, d);
-            }
-        }
     }
 }
 
@@ -198,6 +148,9 @@ pub struct FrameSlot {
     spares: Vec<TriangleBin<'static>>,
     /// Whether the queued bin's triangles are large (measured once it is big).
     large: Option<bool>,
+    /// A clear left to the next bin ([`FrameSlot::clear`]); only while no bin
+    /// is queued.
+    pending_clear: Option<Clear>,
     /// Triangles handed on so far, and how many make the slot use the queue
     /// thread ([`ASYNC_AFTER_TRIANGLES`]; tests lower it).
     submitted: u64,
@@ -231,6 +184,7 @@ impl FrameSlot {
             queued: None,
             spares: Vec::new(),
             large: None,
+            pending_clear: None,
             submitted: 0,
             async_after: ASYNC_AFTER_TRIANGLES,
             light_mode: LightLaterMode::Balance,
@@ -280,6 +234,7 @@ impl FrameSlot {
     }
 
     fn get_with(&mut self, mut then: Option<RowsDone>) -> &mut Framebuffer {
+        self.settle_clear();
         if let Some(bin) = self.queued.take() {
             self.large = None;
             self.submitted = self.submitted.saturating_add(bin.seen() as u64);
@@ -327,19 +282,25 @@ impl FrameSlot {
             }
             self.submit(bin);
         }
-        match self.spares.pop() {
+        let mut bin = match self.spares.pop() {
             Some(mut bin) => {
                 bin.reset(ops, clip);
                 bin
             }
             None => TriangleBin::new(ops, clip, None),
-        }
+        };
+        // A clear waiting for the next bin is that bin's first operation (it
+        // came after everything queued: `clear` handed the queued bin on).
+        bin.clear_first(self.pending_clear.take());
+        bin
     }
 
     /// Queues the triangles recorded into `bin` (from [`FrameSlot::bin`]); a full
     /// bin goes to a worker.
-    pub fn queue(&mut self, bin: TriangleBin<'static>) {
+    pub fn queue(&mut self, mut bin: TriangleBin<'static>) {
         if bin.is_empty() {
+            // Its clear (if it took one) waits for the next bin again.
+            self.pending_clear = bin.take_clear();
             self.keep(bin);
         } else if self.full(&bin) {
             self.submit(bin);
@@ -389,25 +350,46 @@ impl FrameSlot {
     }
 
     /// Clears (after everything queued before) on a worker while the caller goes
-    /// on; on one thread, at once.
+    /// on: as the first operation of the next bin, whose bands (when it is drawn
+    /// in bands) each clear their rows just before drawing into them, so that a
+    /// fill-bound frame's clear costs no pass of its own over memory; or on its
+    /// own when something else comes first (a read of the framebuffer, another
+    /// clear). On one thread, at once.
     pub fn clear(&mut self, clear: Clear) {
         if let Some(bin) = self.queued.take() {
             self.submit(bin);
         }
-        if self.warm() {
-            if let Some(pool) = worker_pool() {
-                self.spawn(pool, move |fb, pool| {
-                    clear_in(fb, &clear, Some(pool));
-                    None
-                });
-                return;
-            }
+        if self.warm() && worker_pool().is_some() {
+            // Left to the next bin, whose bands each clear their rows just
+            // before drawing into them, while they are in cache (a clear still
+            // pending goes first, on its own).
+            self.settle_clear();
+            self.pending_clear = Some(clear);
+            return;
         }
         let r = clear.rect.intersect(&self.bounds());
         let big = !r.is_empty()
             && (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= PARALLEL_CLEAR_PIXELS;
         let pool = if big { worker_pool() } else { None };
-        clear_in(self.get(), &clear, pool.as_ref());
+        clear_in(self.get(), &clear, pool.as_deref());
+    }
+
+    /// Carries out the clear left for the next bin ([`FrameSlot::clear`]) now,
+    /// after everything before it: on the queue thread when there is a pool.
+    fn settle_clear(&mut self) {
+        let Some(clear) = self.pending_clear.take() else {
+            return;
+        };
+        match worker_pool() {
+            Some(pool) => self.spawn(pool, move |fb, pool| {
+                clear_in(fb, &clear, Some(pool));
+                None
+            }),
+            None => {
+                self.wait();
+                clear_in(self.fb_here(), &clear, None);
+            }
+        }
     }
 
     /// Whether this framebuffer has had enough triangles that the queue thread
@@ -676,7 +658,7 @@ mod tests {
     #[test]
     fn clears_are_ordered_with_triangles_and_equal_direct_clears() {
         let (w, h) = (700, 500);
-        let (tris, ops, clip) = scene(w, h, 9000);
+        let (_, ops, clip) = scene(w, h, 0);
         let clears = [
             Clear {
                 rect: clip,
@@ -704,36 +686,65 @@ mod tests {
                 depth: Some(0.6),
             },
         ];
-        let mut want = Framebuffer::new(w, h, 24);
-        for (k, t) in tris.iter().enumerate() {
-            if k % 2500 == 0 {
-                let c = clears[k / 2500];
-                if let Some((v, m)) = c.color {
-                    want.clear_color(c.rect, v, m);
-                }
-                if let Some(d) = c.depth {
-                    want.clear_depth(c.rect, d);
-                }
+        let apply = |fb: &mut Framebuffer, c: &Clear| {
+            if let Some((v, m)) = c.color {
+                fb.clear_color(c.rect, v, m);
             }
-            draw_now(&mut want, &ops, clip, t);
-        }
-        for threads in [1, 2, 3] {
-            pool::set_thread_count(Some(threads));
-            let mut slot = FrameSlot::new(w, h, 24);
-            slot.async_after = 0;
+            if let Some(d) = c.depth {
+                fb.clear_depth(c.rect, d);
+            }
+        };
+        // Small triangles (bins drawn whole) and large ones (in bands, which
+        // each clear their rows before drawing them, and deferred).
+        for (n, size) in [(9000, 0.0), (4000, 120.0)] {
+            let tris = random_triangles(n, w as f32, h as f32, 99, |i| match size {
+                0.0 if i % 97 == 0 => 300.0,
+                0.0 => 5.0,
+                s => s,
+            });
+            // Per chunk of 2500 triangles: a clear, the second chunk's followed
+            // by an empty bin and a second clear; a last clear before the read.
+            let mut want = Framebuffer::new(w, h, 24);
             for (k, chunk) in tris.chunks(2500).enumerate() {
-                slot.clear(clears[k]);
-                for part in chunk.chunks(1000) {
-                    let mut bin = slot.bin(ops, clip);
-                    for t in part {
-                        bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
-                    }
-                    slot.queue(bin);
+                apply(&mut want, &clears[k % 4]);
+                if k == 1 {
+                    apply(&mut want, &clears[3]);
+                }
+                for t in chunk {
+                    draw_now(&mut want, &ops, clip, t);
                 }
             }
-            let fb = slot.get();
-            assert!(fb.color == want.color, "colour, {threads} threads");
-            assert!(fb.depth == want.depth, "depth, {threads} threads");
+            apply(&mut want, &clears[2]);
+            for threads in [1, 2, 3] {
+                pool::set_thread_count(Some(threads));
+                let mut slot = FrameSlot::new(w, h, 24);
+                slot.async_after = 0;
+                for (k, chunk) in tris.chunks(2500).enumerate() {
+                    slot.clear(clears[k % 4]);
+                    if k == 1 {
+                        let empty = slot.bin(ops, clip);
+                        slot.queue(empty);
+                        slot.clear(clears[3]);
+                    }
+                    for part in chunk.chunks(1000) {
+                        let mut bin = slot.bin(ops, clip);
+                        for t in part {
+                            bin.push([&t[0], &t[1], &t[2]], Shading::Smooth, None);
+                        }
+                        slot.queue(bin);
+                    }
+                }
+                slot.clear(clears[2]);
+                let fb = slot.get();
+                assert!(
+                    fb.color == want.color,
+                    "colour, size {size}, {threads} threads"
+                );
+                assert!(
+                    fb.depth == want.depth,
+                    "depth, size {size}, {threads} threads"
+                );
+            }
         }
         pool::set_thread_count(None);
     }

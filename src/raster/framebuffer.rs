@@ -9,6 +9,16 @@ use super::color_buffer::ColorBuffer;
 use super::span::Plain;
 use super::triangle::Covered;
 use super::Rect;
+use rayon::prelude::*;
+use rayon::ThreadPool;
+
+/// A `glClear` (section 4.2.3): the rectangle, the colour with its mask, the depth.
+#[derive(Clone, Copy, Debug)]
+pub struct Clear {
+    pub rect: Rect,
+    pub color: Option<([u8; 4], [bool; 4])>,
+    pub depth: Option<f32>,
+}
 
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
@@ -47,6 +57,49 @@ fn zero_fill<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
         *v = vec![T::default(); n];
     } else {
         v.resize(n, T::default());
+    }
+}
+
+/// Carries out `clear` on `fb`; with a pool and a large full-width region, one
+/// band of rows per task (each pixel is written once either way).
+pub fn clear_in(fb: &mut Framebuffer, clear: &Clear, pool: Option<&ThreadPool>) {
+    let r = clear.rect.intersect(&fb.bounds());
+    if r.is_empty() {
+        return;
+    }
+    let w = fb.width as usize;
+    let full_rows = r.x0 == 0 && r.x1 == fb.width;
+    let big =
+        (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= super::frame::PARALLEL_CLEAR_PIXELS;
+    let rows = r.y0 as usize * w..r.y1 as usize * w;
+    match pool {
+        Some(pool) if full_rows && big => {
+            const BAND: usize = 64;
+            let depth = clear
+                .depth
+                .filter(|_| fb.has_depth())
+                .map(|d| fb.depth_to_fixed(d));
+            pool.install(|| {
+                if let Some((value, mask)) = clear.color {
+                    fb.color[rows.clone()]
+                        .par_chunks_mut(BAND * w)
+                        .for_each(|band| fill_masked(band, value, mask));
+                }
+                if let Some(v) = depth {
+                    fb.depth[rows.clone()]
+                        .par_chunks_mut(BAND * w)
+                        .for_each(|band| band.fill(v));
+                }
+            });
+        }
+        _ => {
+            if let Some((value, mask)) = clear.color {
+                fb.clear_color(r, value, mask);
+            }
+            if let Some(d) = clear.depth {
+                fb.clear_depth(r, d);
+            }
+        }
     }
 }
 
@@ -205,6 +258,40 @@ pub struct Band<'a> {
 }
 
 impl Band<'_> {
+    /// `clear` within the band's rows (the colour under its mask, the depth
+    /// when there is a depth buffer): what [`clear_in`] writes there.
+    pub fn clear(&mut self, clear: &Clear) {
+        let r = clear.rect.intersect(&self.bounds_rows());
+        if r.is_empty() {
+            return;
+        }
+        let w = self.width as usize;
+        let depth = clear
+            .depth
+            .filter(|_| self.depth_bits > 0)
+            .map(|d| depth_to_fixed(self.depth_bits, d));
+        for y in r.y0..r.y1 {
+            let at = y as usize * w - self.base;
+            let (x0, x1) = (at + r.x0 as usize, at + r.x1 as usize);
+            if let Some((value, mask)) = clear.color {
+                fill_masked(&mut self.color[x0..x1], value, mask);
+            }
+            if let Some(v) = depth {
+                self.depth[x0..x1].fill(v);
+            }
+        }
+    }
+
+    /// The band's pixels.
+    fn bounds_rows(&self) -> Rect {
+        Rect {
+            x0: 0,
+            y0: self.y0,
+            x1: self.width,
+            y1: self.y1,
+        }
+    }
+
     /// The first row and one past the last.
     pub fn rows(&self) -> (i32, i32) {
         (self.y0, self.y1)
