@@ -736,13 +736,11 @@ mod tests {
                 }
                 slot.clear(clears[2]);
                 let fb = slot.get();
-                assert!(
-                    fb.color == want.color,
-                    "colour, size {size}, {threads} threads"
-                );
-                assert!(
-                    fb.depth == want.depth,
-                    "depth, size {size}, {threads} threads"
+                let same = (fb.color == want.color, fb.depth == want.depth);
+                assert_eq!(
+                    same,
+                    (true, true),
+                    "colour, depth: size {size}, {threads} threads"
                 );
             }
         }
