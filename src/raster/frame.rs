@@ -24,8 +24,8 @@
 
 use super::bin::{RowsDone, TriangleBin};
 use super::fragment::FragmentOps;
-pub use super::framebuffer::Clear;
 use super::framebuffer::{clear_in, Framebuffer};
+pub use super::framebuffer::{Clear, PARALLEL_CLEAR_PIXELS};
 use super::{pool, Rect};
 use rayon::ThreadPool;
 use std::sync::mpsc::{channel, Receiver, Sender, TryRecvError};
@@ -62,10 +62,6 @@ pub const WAIT_SPIN: Duration = Duration::from_micros(50);
 /// triangles: starting the queue thread and the pool costs more than a small
 /// frame (about 1.5 ms of a 6 ms process that draws one 256 x 256 frame).
 pub const ASYNC_AFTER_TRIANGLES: u64 = 64 * 1024;
-
-/// A framebuffer region of at least this many pixels is cleared by the workers,
-/// band by band.
-pub const PARALLEL_CLEAR_PIXELS: usize = 256 * 1024;
 
 /// What a job sends back when it is over: the emptied bin (its storage is
 /// reused) if it drew one.

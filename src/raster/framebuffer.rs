@@ -12,6 +12,10 @@ use super::Rect;
 use rayon::prelude::*;
 use rayon::ThreadPool;
 
+/// A framebuffer region of at least this many pixels is cleared by the workers,
+/// band by band ([`clear_in`]).
+pub const PARALLEL_CLEAR_PIXELS: usize = 256 * 1024;
+
 /// A `glClear` (section 4.2.3): the rectangle, the colour with its mask, the depth.
 #[derive(Clone, Copy, Debug)]
 pub struct Clear {
@@ -69,8 +73,7 @@ pub fn clear_in(fb: &mut Framebuffer, clear: &Clear, pool: Option<&ThreadPool>) 
     }
     let w = fb.width as usize;
     let full_rows = r.x0 == 0 && r.x1 == fb.width;
-    let big =
-        (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= super::frame::PARALLEL_CLEAR_PIXELS;
+    let big = (r.x1 - r.x0) as usize * (r.y1 - r.y0) as usize >= PARALLEL_CLEAR_PIXELS;
     let rows = r.y0 as usize * w..r.y1 as usize * w;
     match pool {
         Some(pool) if full_rows && big => {
@@ -261,7 +264,7 @@ impl Band<'_> {
     /// `clear` within the band's rows (the colour under its mask, the depth
     /// when there is a depth buffer): what [`clear_in`] writes there.
     pub fn clear(&mut self, clear: &Clear) {
-        let r = clear.rect.intersect(&self.bounds_rows());
+        let r = clear.rect.intersect(&PixelTarget::bounds(self));
         if r.is_empty() {
             return;
         }
@@ -279,16 +282,6 @@ impl Band<'_> {
             if let Some(v) = depth {
                 self.depth[x0..x1].fill(v);
             }
-        }
-    }
-
-    /// The band's pixels.
-    fn bounds_rows(&self) -> Rect {
-        Rect {
-            x0: 0,
-            y0: self.y0,
-            x1: self.width,
-            y1: self.y1,
         }
     }
 
