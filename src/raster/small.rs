@@ -9,6 +9,10 @@
 //! setup. [`fill`] then runs the fragments of the common state
 //! ([`super::span::Plain`]) at the covered centres only, through
 //! [`super::span::Plain`]'s per-pixel path, so the bytes are the same.
+//!
+//! A box of up to [`MEDIUM`] x [`MEDIUM`] pixels takes the same path
+//! ([`coverage_medium`], [`fill_medium`]): its rows are a few pixels long, and
+//! the span loop's set-up per row costs more than those pixels.
 
 use super::framebuffer::PixelTarget;
 use super::span::Plain;
@@ -83,6 +87,100 @@ fn edge_row(xa: i32, ya: i32, xb: i32, yb: i32) -> ([i32; 4], i32) {
     ([c, c + a, c + a + a, c + a + a + a], dx * ONE as i32)
 }
 
+/// Largest width and height (pixels) of a medium triangle's snapped bounding
+/// box: one too large for [`fits`] but whose covered centres [`coverage_medium`]
+/// still finds at once, for the per-pixel path (rows of a few pixels cost the
+/// span loop more per row than their pixels).
+pub const MEDIUM: i32 = 6;
+
+/// Whether snapped bounding box `b` is at most [`MEDIUM`] x [`MEDIUM`] pixels.
+#[inline]
+pub(crate) fn fits_medium(b: &Rect) -> bool {
+    b.x1 - b.x0 <= MEDIUM && b.y1 - b.y0 <= MEDIUM
+}
+
+/// [`coverage`] of a box that [`fits_medium`]: bit `MEDIUM * j + i` for pixel
+/// `(r.x0 + i, r.y0 + j)`. Every vertex lies less than `MEDIUM + 1` pixels from
+/// the box's first pixel centre, so every edge value in the box is below 2^25
+/// in magnitude and 32 bits hold them.
+#[inline(always)]
+pub(crate) fn coverage_medium(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u64 {
+    let rows = edge_rows(xs, ys, r);
+    #[cfg(target_arch = "x86_64")]
+    let outside = if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked on this line), the only
+        // requirement of a `#[target_feature(enable = "avx2")]` function.
+        unsafe { outside_medium_avx2(&rows) }
+    } else {
+        outside_medium_portable(&rows)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let outside = outside_medium_portable(&rows);
+    let (w, h) = (r.x1 - r.x0, r.y1 - r.y0);
+    let cols = (1u64 << w) - 1;
+    let rows_in = if h >= 8 {
+        u64::MAX
+    } else {
+        (1u64 << (8 * h)) - 1
+    };
+    !outside & (cols * 0x0101_0101_0101_0101) & rows_in
+}
+
+/// Bit `8 j + i` set where some edge function is negative at centre `(i, j)`
+/// of an 8 x 8 box, from [`edge_rows`] (whose four first-row values step by
+/// `row[1] - row[0]` from centre to centre).
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn outside_medium_portable(rows: &[([i32; 4], i32); 3]) -> u64 {
+    let mut bits = 0u64;
+    for j in 0..8 {
+        for i in 0..8 {
+            let e = rows.map(|(row, dy)| row[0] + (row[1] - row[0]) * i + dy * j);
+            bits |= (((e[0] | e[1] | e[2]) < 0) as u64) << (8 * j + i);
+        }
+    }
+    bits
+}
+
+/// [`outside_medium_portable`] with AVX2: one row of eight centres per register.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+fn outside_medium_avx2(rows: &[([i32; 4], i32); 3]) -> u64 {
+    use std::arch::x86_64::*;
+    let steps = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let (row0, d0) = rows[0];
+    let (row1, d1) = rows[1];
+    let (row2, d2) = rows[2];
+    // (No closure: one would not inherit the target feature.)
+    let mut e0 = _mm256_add_epi32(
+        _mm256_set1_epi32(row0[0]),
+        _mm256_mullo_epi32(steps, _mm256_set1_epi32(row0[1] - row0[0])),
+    );
+    let mut e1 = _mm256_add_epi32(
+        _mm256_set1_epi32(row1[0]),
+        _mm256_mullo_epi32(steps, _mm256_set1_epi32(row1[1] - row1[0])),
+    );
+    let mut e2 = _mm256_add_epi32(
+        _mm256_set1_epi32(row2[0]),
+        _mm256_mullo_epi32(steps, _mm256_set1_epi32(row2[1] - row2[0])),
+    );
+    let (d0, d1, d2) = (
+        _mm256_set1_epi32(d0),
+        _mm256_set1_epi32(d1),
+        _mm256_set1_epi32(d2),
+    );
+    let mut bits = 0u64;
+    for j in 0..8 {
+        let or = _mm256_or_si256(_mm256_or_si256(e0, e1), e2);
+        bits |= (_mm256_movemask_ps(_mm256_castsi256_ps(or)) as u8 as u64) << (8 * j);
+        e0 = _mm256_add_epi32(e0, d0);
+        e1 = _mm256_add_epi32(e1, d1);
+        e2 = _mm256_add_epi32(e2, d2);
+    }
+    bits
+}
+
 /// Bit `4 j + i` set where some edge function is negative at centre `(i, j)`.
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 #[inline(always)]
@@ -128,14 +226,27 @@ fn outside_sse2(rows: &[([i32; 4], i32); 3]) -> u32 {
 
 /// The fragments of the covered centres `mask` ([`coverage`] of box `r`) in the
 /// plain state `p`, each by [`super::span::Plain`]'s per-pixel path.
-#[inline]
-pub(crate) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, r: Rect, mut mask: u32) {
+#[inline(always)]
+pub(crate) fn fill<T: PixelTarget>(p: &Plain, fb: &mut T, r: Rect, mask: u32) {
+    fill_bits::<T, 2>(p, fb, r, mask as u64)
+}
+
+/// [`fill`] of a medium box's centres `mask` ([`coverage_medium`] of box `r`).
+#[inline(always)]
+pub(crate) fn fill_medium<T: PixelTarget>(p: &Plain, fb: &mut T, r: Rect, mask: u64) {
+    fill_bits::<T, 3>(p, fb, r, mask)
+}
+
+/// The pixels of `mask`, whose rows are `1 << ROW_BITS` bits apart.
+#[inline(always)]
+fn fill_bits<T: PixelTarget, const ROW_BITS: i32>(p: &Plain, fb: &mut T, r: Rect, mut mask: u64) {
     let (width, height) = (fb.width() as usize, fb.height());
     let depth = fb.depth_bits() > 0;
+    let col = (1 << ROW_BITS) - 1;
     while mask != 0 {
         let l = mask.trailing_zeros() as i32;
         mask &= mask - 1;
-        let (x, y) = (r.x0 + (l & 3), r.y0 + (l >> 2));
+        let (x, y) = (r.x0 + (l & col), r.y0 + (l >> ROW_BITS));
         let pyd = height - 1 - y;
         let idx = y as usize * width + x as usize;
         if depth && !p.depth_pass(pyd, x, fb.depth_mut(idx)) {
@@ -168,6 +279,97 @@ mod tests {
             }
         }
         bits
+    }
+
+    /// [`brute_force`] for a medium box (rows 8 bits apart).
+    fn brute_force_medium(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u64 {
+        let edges = [0, 1, 2].map(|k| {
+            let n = (k + 1) % 3;
+            Edge::new(xs[k], ys[k], xs[n], ys[n])
+        });
+        let mut bits = 0;
+        for py in r.y0..r.y1 {
+            for px in r.x0..r.x1 {
+                let (cx, cy) = (px as i64 * 256 + 128, py as i64 * 256 + 128);
+                if edges.iter().all(|e| e.at(cx, cy) >= 0) {
+                    bits |= 1 << ((py - r.y0) * 8 + (px - r.x0));
+                }
+            }
+        }
+        bits
+    }
+
+    #[test]
+    fn medium_coverage_matches_the_edge_functions_with_and_without_avx2() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let (mut cases, mut covered, mut clipped, mut wide) = (0, 0, 0, 0);
+        for _ in 0..200_000 {
+            let far = [0i64, 1 << 12, -(1 << 27), 1 << 27][rng.int(0, 3) as usize];
+            let (cx, cy) = (far + rng.int(-2000, 2000), far + rng.int(-2000, 2000));
+            let spread = [300i64, 700, 1100, 1600][rng.int(0, 3) as usize];
+            let mut xs = [0i64; 3];
+            let mut ys = [0i64; 3];
+            for k in 0..3 {
+                xs[k] = cx + rng.int(-spread, spread);
+                ys[k] = cy + rng.int(-spread, spread);
+                match rng.int(0, 7) {
+                    // On pixel centres (ties), axis-aligned edges.
+                    0 => {
+                        xs[k] = (xs[k] >> 8 << 8) + 128;
+                        ys[k] = (ys[k] >> 8 << 8) + 128;
+                    }
+                    1 => ys[k] = (ys[k] >> 8 << 8) + 128,
+                    2 if k > 0 => xs[k] = xs[k - 1],
+                    3 if k > 0 => ys[k] = ys[k - 1],
+                    _ => {}
+                }
+            }
+            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+            if area == 0 {
+                continue;
+            }
+            if area < 0 {
+                xs.swap(1, 2);
+                ys.swap(1, 2);
+            }
+            let b = snapped_bounds(&xs, &ys);
+            if !fits_medium(&b) {
+                continue;
+            }
+            let r = if rng.int(0, 3) == 0 {
+                clipped += 1;
+                let (x0, y0) = (b.x0 + rng.int(0, 3) as i32, b.y0 + rng.int(0, 3) as i32);
+                Rect {
+                    x0,
+                    y0,
+                    x1: (x0 + rng.int(0, 5) as i32).min(b.x1),
+                    y1: (y0 + rng.int(0, 5) as i32).min(b.y1),
+                }
+            } else {
+                b
+            };
+            if r.is_empty() {
+                continue;
+            }
+            cases += 1;
+            wide += (r.x1 - r.x0 > SIZE || r.y1 - r.y0 > SIZE) as u32;
+            let want = brute_force_medium(&xs, &ys, r);
+            covered += (want != 0) as u32;
+            assert_eq!(
+                coverage_medium(&xs, &ys, r),
+                want,
+                "{xs:?} {ys:?} box {r:?}"
+            );
+            // The portable loop alone (the AVX2 one above, where the CPU has it).
+            let rows = edge_rows(&xs, &ys, r);
+            let (w, h) = (r.x1 - r.x0, r.y1 - r.y0);
+            let inside = (((1u64 << w) - 1) * 0x0101_0101_0101_0101) & ((1u64 << (8 * h)) - 1);
+            assert_eq!(!outside_medium_portable(&rows) & inside, want);
+        }
+        assert!(
+            cases > 50_000 && covered > 20_000 && clipped > 10_000 && wide > 20_000,
+            "{cases} {covered} {clipped} {wide}"
+        );
     }
 
     #[test]

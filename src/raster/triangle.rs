@@ -576,15 +576,21 @@ fn draw<T: PixelTarget>(
     }
     // Most triangles of a finely tessellated mesh cover no pixel centre at all:
     // they end here, before any plane setup.
-    let small = matches!(path, Path::Fastest | Path::Portable) && small::fits(&bbox);
+    let fast = matches!(path, Path::Fastest | Path::Portable);
     let mut r = r;
     // Built in place and lent on: the spans are large, and each move of them a copy.
-    let mut covered = if small {
+    let mut covered = if fast && small::fits(&bbox) {
         let mask = small::coverage(&xs, &ys, r);
         if mask == 0 {
             return;
         }
         Covered::Small(mask)
+    } else if fast && small::fits_medium(&bbox) {
+        let mask = small::coverage_medium(&xs, &ys, r);
+        if mask == 0 {
+            return;
+        }
+        Covered::Medium(mask)
     } else {
         Covered::Spans(Spans::new(&edges_of(&xs, &ys), r))
     };
@@ -670,6 +676,11 @@ fn draw_covered<T: PixelTarget>(
                 fb.fill_plain(&p, &mut Covered::Small(mask), r, simd);
                 return;
             }
+        } else if let Covered::Medium(mask) = *covered {
+            if let Some(p) = plain() {
+                fb.fill_plain(&p, &mut Covered::Medium(mask), r, simd);
+                return;
+            }
         } else if let Some(p) = plain() {
             fb.fill_plain(&p, covered, r, simd);
             return;
@@ -680,7 +691,7 @@ fn draw_covered<T: PixelTarget>(
     fb.settle();
     let spans = match covered {
         Covered::Spans(spans) => *spans,
-        Covered::Small(_) => Spans::new(&edges_of(xs, ys), r),
+        Covered::Small(_) | Covered::Medium(_) => Spans::new(&edges_of(xs, ys), r),
     };
     let (flat_c, flat_s) = match shading {
         Shading::Flat { color, spec } => (color, spec),
@@ -752,6 +763,8 @@ fn draw_covered<T: PixelTarget>(
 pub enum Covered {
     /// A `small` triangle's, in its box.
     Small(u32),
+    /// A medium triangle's (`small::fits_medium`), in its box.
+    Medium(u64),
     /// A larger one's runs, from the first row with a covered centre on.
     Spans(Spans),
 }
@@ -763,6 +776,7 @@ impl Covered {
     pub(crate) fn fill<T: PixelTarget>(&mut self, p: &Plain, fb: &mut T, r: Rect, simd: bool) {
         match self {
             Covered::Small(mask) => small::fill(p, fb, r, *mask),
+            Covered::Medium(mask) => small::fill_medium(p, fb, r, *mask),
             Covered::Spans(spans) => p.fill(fb, spans, r, simd),
         }
     }
@@ -1467,9 +1481,9 @@ mod tests {
     }
 
     #[test]
-    fn small_path_matches_the_span_and_general_paths_on_random_small_triangles() {
+    fn small_and_medium_paths_match_the_span_and_general_paths_on_random_small_triangles() {
         let mut rng = Rng(0x6a09_e667_f3bc_c908);
-        let (mut small, mut drawn) = (0u32, 0u32);
+        let (mut small, mut medium, mut drawn) = (0u32, 0u32, 0u32);
         for case in 0..1500 {
             let (w, h) = (rng.range(1.0, 40.0) as i32, rng.range(1.0, 30.0) as i32);
             let bits = rng.pick(&[0u32, 16, 24, 32]);
@@ -1481,7 +1495,9 @@ mod tests {
                     let clip = random_clip(&mut rng, start.bounds(), 2.0, 6.0);
                     let t = random_small_triangle(&mut rng, w as f32, h as f32);
                     if let Some((xs, ys)) = snap_vertices_portable(&[&t[0], &t[1], &t[2]]) {
-                        small += small::fits(&snapped_bounds(&xs, &ys)) as u32;
+                        let b = snapped_bounds(&xs, &ys);
+                        small += small::fits(&b) as u32;
+                        medium += (!small::fits(&b) && small::fits_medium(&b)) as u32;
                     }
                     (t, shading, clip)
                 })
@@ -1513,8 +1529,8 @@ mod tests {
             }
         }
         assert!(
-            small > 30_000 && drawn > 15_000,
-            "{small} small, {drawn} pixels"
+            small > 30_000 && medium > 5_000 && drawn > 15_000,
+            "{small} small, {medium} medium, {drawn} pixels"
         );
     }
 
