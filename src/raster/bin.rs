@@ -1172,6 +1172,16 @@ mod tests {
             if i.is_multiple_of(17) {
                 t[0].inv_w *= 40.0; // beyond the plane ratio: the general path
             }
+            if i % 5 == 1 {
+                // Shrunk about its first vertex to a few pixels: a small or
+                // medium box (`small`), deferred by the per-pixel path.
+                let (x0, y0) = (t[0].x, t[0].y);
+                let k = [0.004, 0.008, 0.012][i % 3];
+                for v in t.iter_mut() {
+                    v.x = x0 + (v.x - x0) * k;
+                    v.y = y0 + (v.y - y0) * k;
+                }
+            }
         }
         let shading = |i: usize| {
             if i.is_multiple_of(3) {
