@@ -29,7 +29,7 @@ use super::fragment::FragmentOps;
 use super::framebuffer::{clear_in, Band, Clear, Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
 use super::span::Plain;
-use super::triangle::{draw_inline, draw_lit_triangle, draw_small};
+use super::triangle::{draw_inline, draw_lit_triangle, draw_small, SmallSmooth};
 use super::{area3, pool, reject, FaceRule, Rect, Shading, TexStage, WinVertex};
 use crate::core::light::{ColorMaterial, Light, LightModel, Materials};
 use crate::core::lighting::later::{light_now, DrawnVertices, LightLater, MeshVertices};
@@ -549,6 +549,7 @@ impl<'a> TriangleBin<'a> {
         // (The positions are every vertex's: recorded together.)
         let simd = reject::available() && self.store.xy.len() == self.store.verts.len();
         let clip = self.clip.intersect(&fb.bounds());
+        let smooth = SmallSmooth::new(&self.ops, fb.depth_bits(), self.tex.is_some());
         let mut i = 0;
         while i < tris.len() {
             let group = tris.get(i..i + reject::LANES).filter(|_| simd);
@@ -570,11 +571,24 @@ impl<'a> TriangleBin<'a> {
             }
             let p = reject::positions(&self.store.xy, &ids);
             let verdict = reject::maybe_drawn(&p, mesh.rule, !mesh.facing.two_side, clip);
+            // Smooth small triangles by the bin's plain state.
+            let smooth = smooth.filter(|_| !mesh.facing.flat);
             let mut keep = verdict.keep;
             while keep != 0 {
                 let l = keep.trailing_zeros() as usize;
                 keep &= keep - 1;
                 if verdict.small & (1 << l) != 0 {
+                    if let (Some(k), Some(v)) = (&smooth, self.vertices(&group[l])) {
+                        let v = if verdict.cw & (1 << l) != 0 {
+                            [v[0], v[2], v[1]]
+                        } else {
+                            v
+                        };
+                        let (_, _, r, mask) = verdict.small_triangle(l);
+                        if k.draw(fb, v, r, mask) {
+                            continue;
+                        }
+                    }
                     self.draw_mesh_small(fb, &group[l], mesh, &verdict, l);
                 } else {
                     self.draw_mesh_triangle(fb, &group[l], mesh);
@@ -1035,7 +1049,6 @@ mod tests {
     /// a plain triangle or by the next mesh.
     #[test]
     fn meshes_drawn_through_rejection_equal_each_triangle_drawn_alone() {
-        let ops = FragmentOps::simple(Some(CompareFunc::Less));
         let (w, h) = (96, 80);
         let clip = Rect {
             x0: 2,
@@ -1071,6 +1084,19 @@ mod tests {
             verts[37].x = f32::NAN;
             verts[100].y = f32::INFINITY;
             verts[200] = verts[201];
+            // The colour sum with a secondary colour, a colour mask, and 1/w
+            // too far apart for planes (the weights) now and then.
+            let mut ops = FragmentOps::simple(Some(CompareFunc::Less));
+            ops.color_sum = case % 3 != 1;
+            if case % 5 == 2 {
+                ops.color_mask = [true, false, true, true];
+            }
+            for (i, v) in verts.iter_mut().enumerate() {
+                v.spec = Vec4::new(0.3, 0.1 * (i % 5) as f32, 0.6, 0.0);
+                if i % 13 == 4 {
+                    v.inv_w *= 3e4;
+                }
+            }
             let back = |v: WinVertex| WinVertex {
                 color: Vec4::new(v.color.z, v.color.x, 0.25, 1.0),
                 ..v

@@ -24,7 +24,7 @@ use super::fragment::{Fragment, FragmentOps};
 use super::framebuffer::{Framebuffer, PixelTarget};
 use super::shade::{FragmentLighting, LitVertex};
 use super::small;
-use super::span::{Plain, Spans, NARROW};
+use super::span::{Plain, PlainColor, Spans, NARROW};
 use super::{Rect, Shading, TexStage, WinVertex};
 use glam::Vec4;
 
@@ -537,6 +537,75 @@ pub(crate) fn draw_small<T: PixelTarget>(
         &xs,
         &ys,
     );
+}
+
+/// The part of a small smooth triangle's [`Plain`] state that is the same for
+/// every triangle of a bin (what `Plain::of` works out from the fragment
+/// operations), found once: [`SmallSmooth::draw`] then builds each triangle's
+/// plain state as [`draw_small`] does, without deciding it all again.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SmallSmooth {
+    depth: Option<(crate::core::types::CompareFunc, bool, u32)>,
+    mask: u32,
+    color_sum: bool,
+}
+
+impl SmallSmooth {
+    /// The state for `ops` into a target with `depth_bits` of depth, or `None`
+    /// where [`draw_small`]'s triangles would not take the plain path (a
+    /// texture, polygon offset, or an operation [`Plain`] leaves to the
+    /// general path).
+    pub(crate) fn new(ops: &FragmentOps, depth_bits: u32, textured: bool) -> Option<SmallSmooth> {
+        let plain = !textured && ops.offset.is_none() && Plain::allows(ops, depth_bits > 0);
+        plain.then(|| SmallSmooth {
+            depth: ops.depth_func.map(|f| (f, ops.depth_write, depth_bits)),
+            // As `Plain::of`: a byte of 1 per channel let through, times 0xff.
+            mask: u32::from_le_bytes(ops.color_mask.map(u8::from)) * 0xff,
+            color_sum: ops.color_sum,
+        })
+    }
+
+    /// [`draw_small`] of smooth-shaded `v` (its box `r` within the clip
+    /// rectangle and the target, covered centres `mask`), with the planes and
+    /// state `draw_covered` builds; false, and nothing drawn, where the
+    /// vertices' 1/w are not well conditioned (the caller then draws it by
+    /// [`draw_small`], which takes the weights).
+    #[inline]
+    pub(crate) fn draw<T: PixelTarget>(
+        &self,
+        fb: &mut T,
+        v: [&WinVertex; 3],
+        r: Rect,
+        mask: u32,
+    ) -> bool {
+        let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+        let (qmin, qmax) = (q[0].min(q[1]).min(q[2]), q[0].max(q[1]).max(q[2]));
+        if !(qmin > 0.0 && qmax <= qmin * MAX_PLANE_RATIO) {
+            return false;
+        }
+        let d = Deltas::new(v, fb.height() as f32);
+        let zq = Plane::new4([0, 1, 2].map(|i| Vec4::new(v[i].z, q[i], 0.0, 0.0)), &d);
+        let planes_of = |a: [Vec4; 3]| {
+            Plane::new4(
+                [a[0] * v[0].inv_w, a[1] * v[1].inv_w, a[2] * v[2].inv_w],
+                &d,
+            )
+        };
+        let p = Plain {
+            depth: self.depth,
+            z: zq.lane(0),
+            mask: self.mask,
+            color: PlainColor::Smooth {
+                q: zq.lane(1),
+                color: planes_of([v[0].color, v[1].color, v[2].color]),
+                spec: self
+                    .color_sum
+                    .then(|| planes_of([v[0].spec, v[1].spec, v[2].spec])),
+            },
+        };
+        fb.fill_plain(&p, &mut Covered::Small(mask), r, true);
+        true
+    }
 }
 
 /// [`draw_lit_triangle`] through the pixel loops `path` allows.
