@@ -263,8 +263,9 @@ mod tests {
     use crate::raster::triangle::{snapped_bounds, Edge};
 
     /// Every centre of `r` tested with the 64-bit edge functions (written out
-    /// independently of [`coverage`]).
-    fn brute_force(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u32 {
+    /// independently of [`coverage`]): bit `(j << row_bits) + i` for pixel
+    /// `(r.x0 + i, r.y0 + j)`.
+    fn brute_force(xs: &[i64; 3], ys: &[i64; 3], r: Rect, row_bits: i32) -> u64 {
         let edges = [0, 1, 2].map(|k| {
             let n = (k + 1) % 3;
             Edge::new(xs[k], ys[k], xs[n], ys[n])
@@ -274,29 +275,99 @@ mod tests {
             for px in r.x0..r.x1 {
                 let (cx, cy) = (px as i64 * 256 + 128, py as i64 * 256 + 128);
                 if edges.iter().all(|e| e.at(cx, cy) >= 0) {
-                    bits |= 1 << ((py - r.y0) * SIZE + (px - r.x0));
+                    bits |= 1 << (((py - r.y0) << row_bits) + (px - r.x0));
                 }
             }
         }
         bits
     }
 
-    /// [`brute_force`] for a medium box (rows 8 bits apart).
-    fn brute_force_medium(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u64 {
-        let edges = [0, 1, 2].map(|k| {
-            let n = (k + 1) % 3;
-            Edge::new(xs[k], ys[k], xs[n], ys[n])
-        });
-        let mut bits = 0;
-        for py in r.y0..r.y1 {
-            for px in r.x0..r.x1 {
-                let (cx, cy) = (px as i64 * 256 + 128, py as i64 * 256 + 128);
-                if edges.iter().all(|e| e.at(cx, cy) >= 0) {
-                    bits |= 1 << ((py - r.y0) * 8 + (px - r.x0));
+    /// A random counter-clockwise triangle (snapped, 1/256 pixel) whose vertices
+    /// lie up to one of `spreads` from a centre, with ties (vertices on pixel
+    /// centres and corners, axis-aligned edges) and large coordinates now and
+    /// then, if its snapped box passes `fits`: with the whole box, or (the
+    /// bool) a part of it starting up to `shift` pixels in and up to `len`
+    /// long, which may be empty.
+    fn random_case(
+        rng: &mut Rng,
+        spreads: [i64; 4],
+        fits: fn(&Rect) -> bool,
+        shift: i64,
+        len: i64,
+    ) -> Option<([i64; 3], [i64; 3], Rect, bool)> {
+        // Far from the origin now and then (large coordinates, negative ones).
+        let far = [0i64, 1 << 12, -(1 << 27), 1 << 27][rng.int(0, 3) as usize];
+        let (cx, cy) = (far + rng.int(-2000, 2000), far + rng.int(-2000, 2000));
+        let spread = spreads[rng.int(0, 3) as usize];
+        let mut xs = [0i64; 3];
+        let mut ys = [0i64; 3];
+        for k in 0..3 {
+            xs[k] = cx + rng.int(-spread, spread);
+            ys[k] = cy + rng.int(-spread, spread);
+            match rng.int(0, 7) {
+                // On pixel centres and pixel corners (ties), axis-aligned edges.
+                0 => {
+                    xs[k] = (xs[k] >> 8 << 8) + 128;
+                    ys[k] = (ys[k] >> 8 << 8) + 128;
                 }
+                1 => ys[k] = (ys[k] >> 8 << 8) + 128,
+                2 if k > 0 => xs[k] = xs[k - 1],
+                3 if k > 0 => ys[k] = ys[k - 1],
+                _ => {}
             }
         }
-        bits
+        let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+        if area == 0 {
+            return None;
+        }
+        if area < 0 {
+            xs.swap(1, 2);
+            ys.swap(1, 2);
+        }
+        let b = snapped_bounds(&xs, &ys);
+        if !fits(&b) {
+            return None;
+        }
+        // The whole box, or a clipped part of it.
+        if rng.int(0, 3) == 0 {
+            let (x0, y0) = (
+                b.x0 + rng.int(0, shift) as i32,
+                b.y0 + rng.int(0, shift) as i32,
+            );
+            let r = Rect {
+                x0,
+                y0,
+                x1: (x0 + rng.int(0, len) as i32).min(b.x1),
+                y1: (y0 + rng.int(0, len) as i32).min(b.y1),
+            };
+            Some((xs, ys, r, true))
+        } else {
+            Some((xs, ys, b, false))
+        }
+    }
+
+    #[test]
+    fn coverage_matches_the_edge_functions_on_random_small_triangles() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let (mut cases, mut covered, mut clipped) = (0, 0, 0);
+        for _ in 0..200_000 {
+            let Some((xs, ys, r, part)) = random_case(&mut rng, [64, 256, 600, 1100], fits, 2, 3)
+            else {
+                continue;
+            };
+            clipped += part as u32;
+            if r.is_empty() {
+                continue;
+            }
+            cases += 1;
+            let want = brute_force(&xs, &ys, r, 2) as u32;
+            covered += (want != 0) as u32;
+            assert_eq!(coverage(&xs, &ys, r), want, "{xs:?} {ys:?} box {r:?}");
+        }
+        assert!(
+            cases > 50_000 && covered > 20_000 && clipped > 10_000,
+            "{cases} {covered} {clipped}"
+        );
     }
 
     #[test]
@@ -304,56 +375,17 @@ mod tests {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
         let (mut cases, mut covered, mut clipped, mut wide) = (0, 0, 0, 0);
         for _ in 0..200_000 {
-            let far = [0i64, 1 << 12, -(1 << 27), 1 << 27][rng.int(0, 3) as usize];
-            let (cx, cy) = (far + rng.int(-2000, 2000), far + rng.int(-2000, 2000));
-            let spread = [300i64, 700, 1100, 1600][rng.int(0, 3) as usize];
-            let mut xs = [0i64; 3];
-            let mut ys = [0i64; 3];
-            for k in 0..3 {
-                xs[k] = cx + rng.int(-spread, spread);
-                ys[k] = cy + rng.int(-spread, spread);
-                match rng.int(0, 7) {
-                    // On pixel centres (ties), axis-aligned edges.
-                    0 => {
-                        xs[k] = (xs[k] >> 8 << 8) + 128;
-                        ys[k] = (ys[k] >> 8 << 8) + 128;
-                    }
-                    1 => ys[k] = (ys[k] >> 8 << 8) + 128,
-                    2 if k > 0 => xs[k] = xs[k - 1],
-                    3 if k > 0 => ys[k] = ys[k - 1],
-                    _ => {}
-                }
-            }
-            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
-            if area == 0 {
+            let spreads = [300, 700, 1100, 1600];
+            let Some((xs, ys, r, part)) = random_case(&mut rng, spreads, fits_medium, 3, 5) else {
                 continue;
-            }
-            if area < 0 {
-                xs.swap(1, 2);
-                ys.swap(1, 2);
-            }
-            let b = snapped_bounds(&xs, &ys);
-            if !fits_medium(&b) {
-                continue;
-            }
-            let r = if rng.int(0, 3) == 0 {
-                clipped += 1;
-                let (x0, y0) = (b.x0 + rng.int(0, 3) as i32, b.y0 + rng.int(0, 3) as i32);
-                Rect {
-                    x0,
-                    y0,
-                    x1: (x0 + rng.int(0, 5) as i32).min(b.x1),
-                    y1: (y0 + rng.int(0, 5) as i32).min(b.y1),
-                }
-            } else {
-                b
             };
+            clipped += part as u32;
             if r.is_empty() {
                 continue;
             }
             cases += 1;
             wide += (r.x1 - r.x0 > SIZE || r.y1 - r.y0 > SIZE) as u32;
-            let want = brute_force_medium(&xs, &ys, r);
+            let want = brute_force(&xs, &ys, r, 3);
             covered += (want != 0) as u32;
             assert_eq!(
                 coverage_medium(&xs, &ys, r),
@@ -369,75 +401,6 @@ mod tests {
         assert!(
             cases > 50_000 && covered > 20_000 && clipped > 10_000 && wide > 20_000,
             "{cases} {covered} {clipped} {wide}"
-        );
-    }
-
-    #[test]
-    fn coverage_matches_the_edge_functions_on_random_small_triangles() {
-        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
-        let (mut cases, mut covered, mut clipped) = (0, 0, 0);
-        for _ in 0..200_000 {
-            // Far from the origin now and then (large coordinates, negative ones).
-            let far = [0i64, 1 << 12, -(1 << 27), 1 << 27][rng.int(0, 3) as usize];
-            let (cx, cy) = (far + rng.int(-2000, 2000), far + rng.int(-2000, 2000));
-            let spread = [64i64, 256, 600, 1100][rng.int(0, 3) as usize];
-            let mut xs = [0i64; 3];
-            let mut ys = [0i64; 3];
-            for k in 0..3 {
-                xs[k] = cx + rng.int(-spread, spread);
-                ys[k] = cy + rng.int(-spread, spread);
-                match rng.int(0, 7) {
-                    // On pixel centres and pixel corners (ties), axis-aligned edges.
-                    0 => {
-                        xs[k] = (xs[k] >> 8 << 8) + 128;
-                        ys[k] = (ys[k] >> 8 << 8) + 128;
-                    }
-                    1 => ys[k] = (ys[k] >> 8 << 8) + 128,
-                    2 if k > 0 => xs[k] = xs[k - 1],
-                    3 if k > 0 => ys[k] = ys[k - 1],
-                    _ => {}
-                }
-            }
-            let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
-            if area == 0 {
-                continue;
-            }
-            if area < 0 {
-                xs.swap(1, 2);
-                ys.swap(1, 2);
-            }
-            let b = snapped_bounds(&xs, &ys);
-            if !fits(&b) {
-                continue;
-            }
-            // The whole box, or a clipped part of it.
-            let r = if rng.int(0, 3) == 0 {
-                clipped += 1;
-                let (x0, y0) = (b.x0 + rng.int(0, 2) as i32, b.y0 + rng.int(0, 2) as i32);
-                Rect {
-                    x0,
-                    y0,
-                    x1: (x0 + rng.int(0, 3) as i32).min(b.x1),
-                    y1: (y0 + rng.int(0, 3) as i32).min(b.y1),
-                }
-            } else {
-                b
-            };
-            if r.is_empty() {
-                continue;
-            }
-            cases += 1;
-            let want = brute_force(&xs, &ys, r);
-            covered += (want != 0) as u32;
-            assert_eq!(
-                coverage(&xs, &ys, r),
-                want,
-                "{xs:?} {ys:?} box {r:?} (bounds {b:?})"
-            );
-        }
-        assert!(
-            cases > 50_000 && covered > 20_000 && clipped > 10_000,
-            "{cases} {covered} {clipped}"
         );
     }
 }
