@@ -550,6 +550,8 @@ impl<'a> TriangleBin<'a> {
         let simd = reject::available() && self.store.xy.len() == self.store.verts.len();
         let clip = self.clip.intersect(&fb.bounds());
         let smooth = SmallSmooth::new(&self.ops, fb.depth_bits(), self.tex.is_some());
+        // Reused from group to group (written in place, not copied).
+        let (mut p, mut verdict) = (reject::Positions::default(), reject::Verdict::default());
         let mut i = 0;
         while i < tris.len() {
             let group = tris.get(i..i + reject::LANES).filter(|_| simd);
@@ -569,8 +571,8 @@ impl<'a> TriangleBin<'a> {
                     ids[l] = v;
                 }
             }
-            let p = reject::positions(&self.store.xy, &ids);
-            let verdict = reject::maybe_drawn(&p, mesh.rule, !mesh.facing.two_side, clip);
+            reject::positions(&self.store.xy, &ids, &mut p);
+            reject::maybe_drawn(&p, mesh.rule, !mesh.facing.two_side, clip, &mut verdict);
             // Smooth small triangles by the bin's plain state.
             let smooth = smooth.filter(|_| !mesh.facing.flat);
             let mut keep = verdict.keep;

@@ -63,6 +63,14 @@ pub struct Verdict {
 }
 
 impl Verdict {
+    /// Keeps the triangles `keep`, none of them small.
+    #[inline]
+    fn keep(&mut self, keep: u8) {
+        self.keep = keep;
+        self.small = 0;
+        self.cw = 0;
+    }
+
     /// Keeps every triangle, knowing nothing more.
     const ALL: Verdict = Verdict {
         keep: 0xff,
@@ -79,6 +87,7 @@ impl Verdict {
 
     /// The scalar path's snapped vertices (counter-clockwise), box within the
     /// clip rectangle and covered centres of small kept triangle `l`.
+    #[inline]
     pub fn small_triangle(&self, l: usize) -> ([i64; 3], [i64; 3], Rect, u32) {
         let r = Rect {
             x0: self.x0[l],
@@ -100,16 +109,19 @@ impl Verdict {
 /// `coverage`: whether the positions are those the triangles are drawn with
 /// (not so for the back-facing triangles of a two-sided mesh, which take the
 /// back-face vertices), which the bounds and coverage tests need.
+///
+/// The verdict goes into `out` (reused from group to group: its 340 bytes are
+/// not copied), whose per-lane fields are set for the `small` lanes only.
 #[inline]
-pub fn maybe_drawn(p: &Positions, rule: FaceRule, coverage: bool, clip: Rect) -> Verdict {
+pub fn maybe_drawn(p: &Positions, rule: FaceRule, coverage: bool, clip: Rect, out: &mut Verdict) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
         // requirement of a `#[target_feature(enable = "avx2")]` function.
-        return unsafe { avx2::maybe_drawn(p, rule, coverage, clip) };
+        return unsafe { avx2::maybe_drawn(p, rule, coverage, clip, out) };
     }
     let _ = (p, rule, coverage, clip);
-    Verdict::ALL
+    out.keep(Verdict::ALL.keep);
 }
 
 /// Whether [`maybe_drawn`] rejects anything on this CPU (else it need not be called).
@@ -128,18 +140,17 @@ pub fn available() -> bool {
 /// The positions of the vertices `ids` (`ids[k][l]`: vertex `k` of triangle
 /// `l`) among `xy` (every vertex's window `x`, `y`); NaN for an id that is
 /// not in `xy` ([`maybe_drawn`] rejects such a triangle, and the scalar path
-/// draws nothing for it either).
+/// draws nothing for it either). Into `p` (reused: not copied).
 #[inline]
-pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3]) -> Positions {
+pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3], p: &mut Positions) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
         // requirement of a `#[target_feature(enable = "avx2")]` function.
-        if let Some(p) = unsafe { avx2::positions(xy, ids) } {
-            return p;
+        if unsafe { avx2::positions(xy, ids, p) } {
+            return;
         }
     }
-    let mut p = Positions::default();
     for k in 0..3 {
         for l in 0..LANES {
             let v = xy.get(ids[k][l] as usize);
@@ -147,7 +158,6 @@ pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3]) -> Positions {
             p.y[k][l] = v.map_or(f32::NAN, |v| v[1]);
         }
     }
-    p
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -166,7 +176,13 @@ mod avx2 {
     }
 
     #[target_feature(enable = "avx2")]
-    pub fn maybe_drawn(p: &Positions, rule: FaceRule, coverage: bool, clip: Rect) -> Verdict {
+    pub fn maybe_drawn(
+        p: &Positions,
+        rule: FaceRule,
+        coverage: bool,
+        clip: Rect,
+        out: &mut Verdict,
+    ) {
         let x = [load(&p.x[0]), load(&p.x[1]), load(&p.x[2])];
         let y = [load(&p.y[0]), load(&p.y[1]), load(&p.y[2])];
         let zero = _mm256_setzero_ps();
@@ -196,10 +212,7 @@ mod avx2 {
         };
         let mut keep = _mm256_or_ps(drawn(1.0, ccw), drawn(-1.0, cw));
         if !coverage || _mm256_movemask_ps(keep) == 0 {
-            return Verdict {
-                keep: _mm256_movemask_ps(keep) as u8,
-                ..Verdict::ALL
-            };
+            return out.keep(_mm256_movemask_ps(keep) as u8);
         }
         // placeable: |v| <= MAX_COORD (ordered: false for NaN).
         let abs = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff));
@@ -252,10 +265,7 @@ mod avx2 {
         let bits = |m: __m256i| _mm256_movemask_ps(_mm256_castsi256_ps(m)) as u8;
         if bits(_mm256_and_si256(keep, fits)) == 0 {
             // No small box among the triangles kept so far.
-            return Verdict {
-                keep: bits(keep),
-                ..Verdict::ALL
-            };
+            return out.keep(bits(keep));
         }
         // Relative to the clipped box's first pixel centre (small in the
         // lanes that fit).
@@ -324,14 +334,11 @@ mod avx2 {
             _mm256_or_si256(_mm256_andnot_si256(fits, ones), small_drawn),
         );
         let small = bits(_mm256_and_si256(keep, fits));
-        let mut out = Verdict {
-            keep: bits(keep),
-            small,
-            cw: bits(cw),
-            ..Verdict::ALL
-        };
+        out.keep = bits(keep);
+        out.small = small;
+        out.cw = bits(cw);
         if small == 0 {
-            return out;
+            return;
         }
         let store = |d: &mut [i32; LANES], v: __m256i| {
             // SAFETY: an unaligned 32-byte store into eight `i32`s.
@@ -372,7 +379,6 @@ mod avx2 {
             let at_top = _mm_sll_epi64(c, _mm_cvtsi32_si128(7 - l as i32));
             out.mask[l as usize] = _mm_movemask_epi8(at_top) as u16;
         }
-        out
     }
 
     /// The centres of the first `N` columns and rows of every lane's box (`w`
@@ -413,31 +419,26 @@ mod avx2 {
         (all, centres)
     }
 
-    /// [`super::positions`] by gathers, once every id is known to be in
-    /// `xy`; `None` when one is not.
+    /// [`super::positions`] by gathers into `p`, once every id is known to
+    /// be in `xy`; false, and `p` untouched, when one is not.
     #[target_feature(enable = "avx2")]
-    pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3]) -> Option<Positions> {
-        let id = ids.map(|v| {
-            _mm256_setr_epi32(
-                v[0] as i32,
-                v[1] as i32,
-                v[2] as i32,
-                v[3] as i32,
-                v[4] as i32,
-                v[5] as i32,
-                v[6] as i32,
-                v[7] as i32,
-            )
-        });
+    pub fn positions(xy: &[[f32; 2]], ids: &[[u32; LANES]; 3], p: &mut Positions) -> bool {
+        // SAFETY: unaligned 32-byte loads of eight `u32`s each.
+        let id = unsafe {
+            [
+                _mm256_loadu_si256(ids[0].as_ptr().cast()),
+                _mm256_loadu_si256(ids[1].as_ptr().cast()),
+                _mm256_loadu_si256(ids[2].as_ptr().cast()),
+            ]
+        };
         // Unsigned: every id below the count, and every index below 2^31.
         let len = xy.len().min(i32::MAX as usize / 2) as i32;
         let max = _mm256_max_epu32(_mm256_max_epu32(id[0], id[1]), id[2]);
         let over = _mm256_cmpeq_epi32(_mm256_max_epu32(max, _mm256_set1_epi32(len)), max);
         if _mm256_movemask_epi8(over) != 0 {
-            return None;
+            return false;
         }
         let base = xy.as_ptr().cast::<f32>();
-        let mut p = Positions::default();
         for k in 0..3 {
             let at = _mm256_slli_epi32::<1>(id[k]);
             // SAFETY: every id is below `xy.len()` (checked above), so floats
@@ -450,7 +451,7 @@ mod avx2 {
                 _mm256_storeu_ps(p.y[k].as_mut_ptr(), y);
             }
         }
-        Some(p)
+        true
     }
 }
 
@@ -588,6 +589,7 @@ mod tests {
             let xy: Vec<[f32; 2]> = (0..n)
                 .map(|i| [special[i % 4], rng.range(-9.0, 9.0)])
                 .collect();
+            let mut p = Positions::default();
             for case in 0..200 {
                 let wild = case % 3 == 0;
                 let ids: [[u32; LANES]; 3] = std::array::from_fn(|_| {
@@ -597,7 +599,8 @@ mod tests {
                         _ => rng.int(0, n.max(1) as i64 - 1) as u32,
                     })
                 });
-                let p = positions(&xy, &ids);
+                // Over what an earlier case left (every position is written).
+                positions(&xy, &ids, &mut p);
                 for k in 0..3 {
                     for l in 0..LANES {
                         let want = xy.get(ids[k][l] as usize).map_or([f32::NAN; 2], |v| *v);
@@ -627,6 +630,7 @@ mod tests {
             FaceRule::new(FrontFace::Ccw, Some(Face::FrontAndBack)),
         ];
         let (mut small_empty, mut rejected) = (0, 0);
+        let mut verdict = Verdict::default();
         for case in 0..3000 {
             let rule = rules[case % rules.len()];
             let clip = if rng.chance(70) {
@@ -670,7 +674,8 @@ mod tests {
             }
             let (want, fits) = scalar(&p, rule, clip);
             for coverage in [true, false] {
-                let verdict = maybe_drawn(&p, rule, coverage, clip);
+                // Over the last case's verdict (only the small lanes' fields are read).
+                maybe_drawn(&p, rule, coverage, clip, &mut verdict);
                 let got = verdict.keep;
                 check_small(&p, &verdict, clip, case);
                 assert_eq!(
