@@ -586,7 +586,7 @@ impl<'a> TriangleBin<'a> {
                         } else {
                             v
                         };
-                        let (_, _, r, mask) = verdict.small_triangle(l);
+                        let (r, mask) = verdict.small_box(l);
                         if k.draw(fb, v, r, mask) {
                             continue;
                         }

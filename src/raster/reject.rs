@@ -89,18 +89,28 @@ impl Verdict {
     /// clip rectangle and covered centres of small kept triangle `l`.
     #[inline]
     pub fn small_triangle(&self, l: usize) -> ([i64; 3], [i64; 3], Rect, u32) {
+        let (r, mask) = self.small_box(l);
+        // Element by element (`array::map` here was a call per array).
+        let (xs, ys) = (&self.xs, &self.ys);
+        (
+            [xs[0][l] as i64, xs[1][l] as i64, xs[2][l] as i64],
+            [ys[0][l] as i64, ys[1][l] as i64, ys[2][l] as i64],
+            r,
+            mask,
+        )
+    }
+
+    /// The box within the clip rectangle and covered centres of small kept
+    /// triangle `l` (of [`Verdict::small_triangle`]).
+    #[inline]
+    pub fn small_box(&self, l: usize) -> (Rect, u32) {
         let r = Rect {
             x0: self.x0[l],
             y0: self.y0[l],
             x1: self.x1[l],
             y1: self.y1[l],
         };
-        (
-            self.xs.map(|v| v[l] as i64),
-            self.ys.map(|v| v[l] as i64),
-            r,
-            self.mask[l] as u32,
-        )
+        (r, self.mask[l] as u32)
     }
 }
 
