@@ -584,7 +584,7 @@ impl SmallSmooth {
             return false;
         }
         let d = Deltas::new(v, fb.height() as f32);
-        let zq = Plane::new4([0, 1, 2].map(|i| Vec4::new(v[i].z, q[i], 0.0, 0.0)), &d);
+        let zq = Plane::new4(zq_of(v), &d);
         let planes_of = |a: [Vec4; 3]| {
             Plane::new4(
                 [a[0] * v[0].inv_w, a[1] * v[1].inv_w, a[2] * v[2].inv_w],
@@ -606,6 +606,17 @@ impl SmallSmooth {
         fb.fill_plain(&p, &mut Covered::Small(mask), r, true);
         true
     }
+}
+
+/// Depth and 1/w of the three vertices, one lane each, for a joint plane set-up
+/// (element by element: `array::map` here was a call per triangle).
+#[inline(always)]
+fn zq_of(v: [&WinVertex; 3]) -> [Vec4; 3] {
+    [
+        Vec4::new(v[0].z, v[0].inv_w, 0.0, 0.0),
+        Vec4::new(v[1].z, v[1].inv_w, 0.0, 0.0),
+        Vec4::new(v[2].z, v[2].inv_w, 0.0, 0.0),
+    ]
 }
 
 /// [`draw_lit_triangle`] through the pixel loops `path` allows.
@@ -707,7 +718,7 @@ fn draw_covered<T: PixelTarget>(
     let q = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     // Depth and 1/w set up together, one lane each: the operations of two
     // scalar set-ups, so their values.
-    let zq = Plane::new4([0, 1, 2].map(|i| Vec4::new(v[i].z, q[i], 0.0, 0.0)), &d);
+    let zq = Plane::new4(zq_of(v), &d);
     let (mut zplane, qplane) = (zq.lane(0), zq.lane(1));
     if let Some((factor, units)) = ops.offset {
         // Section 3.5.5: o = m * factor + r * units, with m the larger depth slope.
