@@ -37,10 +37,8 @@ pub(crate) fn fits(b: &Rect) -> bool {
 #[inline(always)]
 pub(crate) fn coverage(xs: &[i64; 3], ys: &[i64; 3], r: Rect) -> u32 {
     let rows = edge_rows(xs, ys, r);
-    // SAFETY: SSE2 is part of every x86-64 CPU (the target's baseline), the
-    // only requirement of the `#[target_feature(enable = "sse2")]` function.
     #[cfg(target_arch = "x86_64")]
-    let outside = unsafe { outside_sse2(&rows) };
+    let outside = outside_sse2(&rows);
     #[cfg(not(target_arch = "x86_64"))]
     let outside = outside_portable(&rows);
     let (w, h) = (r.x1 - r.x0, r.y1 - r.y0);
@@ -197,31 +195,35 @@ fn outside_portable(rows: &[([i32; 4], i32); 3]) -> u32 {
 }
 
 /// [`outside_portable`] with SSE2 (part of every x86-64 CPU): one row of four
-/// centres per register.
+/// centres per register. Not a `#[target_feature]` function, which the
+/// compiler would not always inline into its callers (a call per triangle).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "sse2")]
-#[inline]
+#[inline(always)]
 fn outside_sse2(rows: &[([i32; 4], i32); 3]) -> u32 {
     use std::arch::x86_64::*;
-    let load = |k: usize| {
-        let (row, dy) = rows[k];
-        (
-            _mm_set_epi32(row[3], row[2], row[1], row[0]),
-            _mm_set1_epi32(dy),
-        )
-    };
-    let ((mut e0, d0), (mut e1, d1), (mut e2, d2)) = (load(0), load(1), load(2));
-    let mut or = [_mm_setzero_si128(); 4];
-    for o in &mut or {
-        *o = _mm_or_si128(_mm_or_si128(e0, e1), e2);
-        e0 = _mm_add_epi32(e0, d0);
-        e1 = _mm_add_epi32(e1, d1);
-        e2 = _mm_add_epi32(e2, d2);
+    // SAFETY: SSE2 is part of every x86-64 CPU (the target's baseline), the
+    // only requirement of these intrinsics.
+    unsafe {
+        let load = |k: usize| {
+            let (row, dy) = rows[k];
+            (
+                _mm_set_epi32(row[3], row[2], row[1], row[0]),
+                _mm_set1_epi32(dy),
+            )
+        };
+        let ((mut e0, d0), (mut e1, d1), (mut e2, d2)) = (load(0), load(1), load(2));
+        let mut or = [_mm_setzero_si128(); 4];
+        for o in &mut or {
+            *o = _mm_or_si128(_mm_or_si128(e0, e1), e2);
+            e0 = _mm_add_epi32(e0, d0);
+            e1 = _mm_add_epi32(e1, d1);
+            e2 = _mm_add_epi32(e2, d2);
+        }
+        // Saturating packs keep the signs; one bit per centre, row-major.
+        let lo = _mm_packs_epi32(or[0], or[1]);
+        let hi = _mm_packs_epi32(or[2], or[3]);
+        _mm_movemask_epi8(_mm_packs_epi16(lo, hi)) as u32
     }
-    // Saturating packs keep the signs; one bit per centre, row-major.
-    let lo = _mm_packs_epi32(or[0], or[1]);
-    let hi = _mm_packs_epi32(or[2], or[3]);
-    _mm_movemask_epi8(_mm_packs_epi16(lo, hi)) as u32
 }
 
 /// The fragments of the covered centres `mask` ([`coverage`] of box `r`) in the
