@@ -580,18 +580,7 @@ impl<'a> TriangleBin<'a> {
                 let l = keep.trailing_zeros() as usize;
                 keep &= keep - 1;
                 if verdict.small & (1 << l) != 0 {
-                    if let (Some(k), Some(v)) = (&smooth, self.vertices(&group[l])) {
-                        let v = if verdict.cw & (1 << l) != 0 {
-                            [v[0], v[2], v[1]]
-                        } else {
-                            v
-                        };
-                        let (r, mask) = verdict.small_box(l);
-                        if k.draw(fb, v, r, mask) {
-                            continue;
-                        }
-                    }
-                    self.draw_mesh_small(fb, &group[l], mesh, &verdict, l);
+                    self.draw_mesh_small(fb, &group[l], mesh, &verdict, l, smooth.as_ref());
                 } else {
                     self.draw_mesh_triangle(fb, &group[l], mesh);
                 }
@@ -602,7 +591,9 @@ impl<'a> TriangleBin<'a> {
 
     /// [`Self::draw_mesh_triangle`] of small triangle `l` of `verdict`, kept
     /// by [`reject::maybe_drawn`] for a mesh without two-sided lighting (so
-    /// it takes its front-face vertices), from the verdict's coverage on.
+    /// it takes its front-face vertices), from the verdict's coverage on; by
+    /// `smooth` (the bin's plain state, for a smooth mesh) where it can.
+    #[inline(always)]
     fn draw_mesh_small(
         &self,
         fb: &mut Framebuffer,
@@ -610,16 +601,23 @@ impl<'a> TriangleBin<'a> {
         m: &Mesh,
         verdict: &reject::Verdict,
         l: usize,
+        smooth: Option<&SmallSmooth>,
     ) {
         let Some(v) = self.vertices(t) else {
             return;
         };
-        let shading = self.mesh_shading(m, t.flat);
         let v = if verdict.cw & (1 << l) != 0 {
             [v[0], v[2], v[1]]
         } else {
             v
         };
+        if let Some(k) = smooth {
+            let (r, mask) = verdict.small_box(l);
+            if k.draw(fb, v, r, mask) {
+                return;
+            }
+        }
+        let shading = self.mesh_shading(m, t.flat);
         let small = verdict.small_triangle(l);
         draw_small(fb, &self.ops, v, shading, self.tex, small);
     }

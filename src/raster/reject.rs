@@ -71,20 +71,6 @@ impl Verdict {
         self.cw = 0;
     }
 
-    /// Keeps every triangle, knowing nothing more.
-    const ALL: Verdict = Verdict {
-        keep: 0xff,
-        small: 0,
-        cw: 0,
-        xs: [[0; LANES]; 3],
-        ys: [[0; LANES]; 3],
-        x0: [0; LANES],
-        y0: [0; LANES],
-        x1: [0; LANES],
-        y1: [0; LANES],
-        mask: [0; LANES],
-    };
-
     /// The scalar path's snapped vertices (counter-clockwise), box within the
     /// clip rectangle and covered centres of small kept triangle `l`.
     #[inline]
@@ -131,7 +117,8 @@ pub fn maybe_drawn(p: &Positions, rule: FaceRule, coverage: bool, clip: Rect, ou
         return unsafe { avx2::maybe_drawn(p, rule, coverage, clip, out) };
     }
     let _ = (p, rule, coverage, clip);
-    out.keep(Verdict::ALL.keep);
+    // Every triangle kept, knowing nothing more.
+    out.keep(0xff);
 }
 
 /// Whether [`maybe_drawn`] rejects anything on this CPU (else it need not be called).

@@ -97,7 +97,7 @@ pub(crate) fn fits_medium(b: &Rect) -> bool {
     b.x1 - b.x0 <= MEDIUM && b.y1 - b.y0 <= MEDIUM
 }
 
-/// [`coverage`] of a box that [`fits_medium`]: bit `MEDIUM * j + i` for pixel
+/// [`coverage`] of a box that [`fits_medium`]: bit `8 j + i` for pixel
 /// `(r.x0 + i, r.y0 + j)`. Every vertex lies less than `MEDIUM + 1` pixels from
 /// the box's first pixel centre, so every edge value in the box is below 2^25
 /// in magnitude and 32 bits hold them.
@@ -147,27 +147,16 @@ fn outside_medium_portable(rows: &[([i32; 4], i32); 3]) -> u64 {
 fn outside_medium_avx2(rows: &[([i32; 4], i32); 3]) -> u64 {
     use std::arch::x86_64::*;
     let steps = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let (row0, d0) = rows[0];
-    let (row1, d1) = rows[1];
-    let (row2, d2) = rows[2];
-    // (No closure: one would not inherit the target feature.)
-    let mut e0 = _mm256_add_epi32(
-        _mm256_set1_epi32(row0[0]),
-        _mm256_mullo_epi32(steps, _mm256_set1_epi32(row0[1] - row0[0])),
-    );
-    let mut e1 = _mm256_add_epi32(
-        _mm256_set1_epi32(row1[0]),
-        _mm256_mullo_epi32(steps, _mm256_set1_epi32(row1[1] - row1[0])),
-    );
-    let mut e2 = _mm256_add_epi32(
-        _mm256_set1_epi32(row2[0]),
-        _mm256_mullo_epi32(steps, _mm256_set1_epi32(row2[1] - row2[0])),
-    );
-    let (d0, d1, d2) = (
-        _mm256_set1_epi32(d0),
-        _mm256_set1_epi32(d1),
-        _mm256_set1_epi32(d2),
-    );
+    // Edge `k` at the first row's eight centres, and its step per row.
+    let first = |k: usize| {
+        let (row, dy) = rows[k];
+        let dx = _mm256_set1_epi32(row[1] - row[0]);
+        (
+            _mm256_add_epi32(_mm256_set1_epi32(row[0]), _mm256_mullo_epi32(steps, dx)),
+            _mm256_set1_epi32(dy),
+        )
+    };
+    let ((mut e0, d0), (mut e1, d1), (mut e2, d2)) = (first(0), first(1), first(2));
     let mut bits = 0u64;
     for j in 0..8 {
         let or = _mm256_or_si256(_mm256_or_si256(e0, e1), e2);
