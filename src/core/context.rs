@@ -223,6 +223,10 @@ pub struct Context {
     /// queued for the frame and drawn on a worker (`raster/frame.rs`); off, each
     /// batch draws its own at its end (tests compare the two).
     pub queue_triangles: bool,
+    /// Whether a strip queued as a mesh shares the vertices it has in common
+    /// with the strip before it (`core::shared_vertices`); off, every strip
+    /// records and lights its own (tests compare the two).
+    pub share_strip_vertices: bool,
     pub(crate) pipe: PipelineBuffers,
     pub(crate) scratch: Scratch,
     /// The framebuffer, with the triangles queued for it (`raster/frame.rs`).
@@ -313,6 +317,7 @@ impl Context {
             batch: Batch::default(),
             batch_chunk: BATCH_CHUNK,
             queue_triangles: true,
+            share_strip_vertices: true,
             pipe: PipelineBuffers::default(),
             scratch: Scratch::default(),
             fb: FrameSlot::new(width, height, depth_bits),

@@ -19,6 +19,7 @@ pub mod matrix;
 pub mod pipeline;
 pub mod rasterpos;
 mod record;
+pub mod shared_vertices;
 pub mod texture;
 pub mod transform;
 pub mod types;

@@ -21,6 +21,7 @@ use super::lighting::later::DrawnVertices;
 use super::lighting::{clamp01, general, normalize_or_zero, LitColor, Vertices};
 use super::matrix::inverse_or_identity;
 use super::record::{record_kept, record_triangles};
+use super::shared_vertices::{Kept, Probe, SharedVertices};
 use super::types::{PolygonMode, Primitive, ShadeModel};
 use super::window::{self, outcode, WindowMap};
 use crate::raster::bin::{Facing, TriangleBin, VertexId};
@@ -92,6 +93,11 @@ struct AssemblyScratch {
     /// ([`may_light_later`]), and whether it lights them right away.
     light_later: bool,
     light_now: bool,
+    /// The vertices the previous strip recorded, for the next one to share
+    /// (`core::shared_vertices`), and whether this batch's are to be kept
+    /// (their key is).
+    shared: SharedVertices,
+    keep_shared: bool,
 }
 
 /// A batch vertex not recorded in the queued bin yet.
@@ -126,6 +132,8 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         }
     } else {
         scratch.positioned = false;
+        // Not this batch's: texture generation computes them if it needs them.
+        pipe.normals.clear();
         pipe.front.clear();
         pipe.front.extend(ctx.batch.colors.iter().map(|c| LitColor {
             primary: clamp01(*c),
@@ -142,6 +150,16 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
         rasterize(ctx, &pipe, prim, &mut pre, &mut scratch);
     }
     pipe.pre = pre;
+    if std::mem::take(&mut scratch.keep_shared) {
+        let s = &mut scratch;
+        s.shared.keep(Kept {
+            pos: &mut s.pos,
+            eye: &mut pipe.eye,
+            normals: &mut pipe.normals,
+            drawn: &mut s.drawn,
+            remap: &mut s.remap,
+        });
+    }
     pipe.assembly = scratch;
     ctx.pipe = pipe;
 }
@@ -691,6 +709,8 @@ fn rasterize<const N: usize>(
         kept_list,
         light_later,
         light_now,
+        shared,
+        keep_shared,
         ..
     } = scratch;
     let positioned = std::mem::take(positioned);
@@ -751,6 +771,7 @@ fn rasterize<const N: usize>(
     let split = quad_split(ctx, pipe, prim);
     // Per-fragment lighting: the state every filled polygon is lit with.
     let lit_state = (N == NUM_LIT_ATTRS).then(|| ctx.lighting().clone());
+    let share = ctx.share_strip_vertices;
     let frame = &mut ctx.fb;
     // Filled triangles are recorded and drawn on the worker pool (raster/bin.rs),
     // flushed before any line or point and at the end, so primitive order holds.
@@ -863,11 +884,35 @@ fn rasterize<const N: usize>(
                 order.clear();
                 remap.clear();
                 remap.resize(n, 0);
+                // A one-sided strip lit later without colour material keeps its
+                // vertices for the next strip, and shares the previous one's.
+                let place = bin.place();
+                let front = place.vertices() as VertexId;
+                // (Ids stay below `VertexId::MAX`, so none wraps around.)
+                let room = place.vertices().saturating_add(n) < VertexId::MAX as usize;
+                let key = later.as_ref().filter(|(lighting, _)| {
+                    share
+                        && prim == Primitive::TriangleStrip
+                        && indices.is_none()
+                        && room
+                        && !two_side
+                        && !lighting.reads_colors()
+                });
                 for (i, (&d, r)) in drawn[..n].iter().zip(remap.iter_mut()).enumerate() {
                     *r = order.len() as u32;
                     if d != 0 {
                         order.push(i as u32);
                     }
+                }
+                if key
+                    .is_some_and(|(lighting, materials)| shared.admits(place, lighting, materials))
+                {
+                    let probe = Probe {
+                        pos: &pos[..n],
+                        eye: &pipe.eye[..n],
+                        normals: &pipe.normals[..n],
+                    };
+                    shared.share(probe, front, order, remap);
                 }
                 let mesh = if let Some((lighting, materials)) = &later {
                     // Unlit (`may_light_later` made sure the mesh is plain):
@@ -914,6 +959,11 @@ fn rasterize<const N: usize>(
                     _ => count.saturating_sub(2),
                 };
                 bin.note_culled(all.saturating_sub(bin.len() - before));
+                if let Some((lighting, materials)) = key {
+                    // The vertices are kept by `draw_batch`, once it has the arrays.
+                    shared.keep_key(bin.place(), lighting, materials, front);
+                    *keep_shared = true;
+                }
                 mesh
             } else if plain {
                 let (pos, front) = (&pos[..n], &pipe.front[..n]);
@@ -1233,3 +1283,7 @@ fn flush<'f>(
     }
     fb
 }
+
+#[cfg(test)]
+#[path = "shared_vertices_tests.rs"]
+mod shared_vertices_tests;

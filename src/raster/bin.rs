@@ -172,9 +172,30 @@ struct LitTri {
     back: bool,
 }
 
+/// Where a bin's next recorded vertex goes ([`TriangleBin::place`]): equal
+/// places are the same storage between two clears with the same vertices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BinPlace {
+    epoch: u64,
+    vertices: usize,
+}
+
+impl BinPlace {
+    /// The id the next recorded vertex takes.
+    pub fn vertices(&self) -> usize {
+        self.vertices
+    }
+}
+
+/// The next [`Storage::epoch`].
+static EPOCH: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
 /// Reusable record storage.
 #[derive(Default)]
 struct Storage {
+    /// Unique to the records since the last clear: their vertex ids are valid
+    /// while it stays the same.
+    epoch: u64,
     /// Triangles culled before they were recorded ([`TriangleBin::note_culled`]).
     culled: usize,
     verts: Vec<WinVertex>,
@@ -217,6 +238,7 @@ impl Storage {
     }
 
     fn clear(&mut self) {
+        self.epoch = EPOCH.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         self.culled = 0;
         self.verts.clear();
         self.xy.clear();
@@ -289,6 +311,15 @@ impl<'a> TriangleBin<'a> {
         self.clip = clip;
         self.clear = None;
         self.store.clear();
+    }
+
+    /// Where the next recorded vertex goes: a vertex recorded from one place
+    /// keeps its id while the bin's place has not changed since.
+    pub fn place(&self) -> BinPlace {
+        BinPlace {
+            epoch: self.store.epoch,
+            vertices: self.store.verts.len(),
+        }
     }
 
     /// The number of triangles recorded.

@@ -86,3 +86,48 @@ fn culled_triangles_count_as_seen_and_not_as_drawn() {
     bin.store.clear();
     assert_eq!(bin.seen(), 0);
 }
+
+/// A bin's place (`core::shared_vertices` keys kept vertex ids on it) moves
+/// with every vertex recorded and is never the same after the bin is emptied,
+/// even with as many vertices recorded again, nor in another bin.
+#[test]
+fn a_place_is_not_repeated_once_the_bin_is_emptied() {
+    use crate::raster::fragment::FragmentOps;
+    let ops = FragmentOps::simple(None);
+    let clip = Rect {
+        x0: 0,
+        y0: 0,
+        x1: 8,
+        y1: 8,
+    };
+    let v = WinVertex {
+        x: 1.0,
+        y: 1.0,
+        z: 0.5,
+        inv_w: 1.0,
+        color: glam::Vec4::ONE,
+        spec: glam::Vec4::ZERO,
+        fog: 0.0,
+        tex: glam::Vec4::ZERO,
+    };
+    let mut bin = TriangleBin::new(ops, clip, None);
+    let other = TriangleBin::new(ops, clip, None);
+    let empty = bin.place();
+    assert_eq!(empty.vertices(), 0);
+    assert_ne!(empty, other.place());
+    bin.vertex(v);
+    bin.vertex(v);
+    let two = bin.place();
+    assert_eq!(two.vertices(), 2);
+    assert_ne!(two, empty);
+    assert_eq!(bin.place(), two, "the same until something is recorded");
+    bin.reset(ops, clip);
+    assert_ne!(bin.place(), empty);
+    bin.vertex(v);
+    bin.vertex(v);
+    assert_eq!(bin.place().vertices(), 2);
+    assert_ne!(bin.place(), two, "emptied and refilled");
+    let (refilled, mut fb) = (bin.place(), Framebuffer::new(8, 8, 24));
+    bin.flush(&mut fb);
+    assert_ne!(bin.place(), refilled, "flushed");
+}

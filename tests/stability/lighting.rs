@@ -545,3 +545,83 @@ fn grazing_light_does_not_flicker_between_neighbouring_frames() {
     let base = rgb8(base_colour());
     assert_between(&a, base, brightest(), 1, "grazing frame");
 }
+
+// ---- texture coordinates from normals (section 2.10.4) ----
+
+// Table 6.21 and section 2.10.4 (not in the project's gl.h subset of enums).
+const GL_TEXTURE_MIN_FILTER: GLenum = 0x2801;
+const GL_TEXTURE_MAG_FILTER: GLenum = 0x2800;
+const GL_NEAREST: GLint = 0x2600;
+const GL_S: GLenum = 0x2000;
+const GL_T: GLenum = 0x2001;
+const GL_TEXTURE_GEN_MODE: GLenum = 0x2500;
+const GL_SPHERE_MAP: GLint = 0x2402;
+const GL_TEXTURE_GEN_T: GLenum = 0x0C61;
+
+/// Sphere-map texture coordinates of an unlit batch come from its own
+/// normals, also right after a lit batch of as many vertices (whose
+/// transformed normals the pipeline kept).
+#[test]
+fn sphere_map_of_an_unlit_batch_after_a_lit_one_takes_its_own_normals() {
+    let _s = serial();
+    let draw = |lit_first: bool| {
+        let t = Target::new(32, 32);
+        ortho2d();
+        // A 16 x 16 ramp: s in red, t in green.
+        let mut texels = Vec::with_capacity(16 * 16 * 4);
+        for y in 0..16u8 {
+            for x in 0..16u8 {
+                texels.extend_from_slice(&[x * 16, y * 16, 128, 255]);
+            }
+        }
+        // SAFETY: a 16 x 16 RGBA texture, 16 * 16 * 4 bytes.
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                GL_RGBA as GLint,
+                16,
+                16,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                texels.as_ptr() as *const GLvoid,
+            )
+        };
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glEnable(GL_TEXTURE_2D);
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+        let triangle = |x: f32, n: [f32; 3]| {
+            glBegin(GL_TRIANGLES);
+            for (dx, y) in [(-0.8, -0.8), (0.8, -0.8), (0.0, 0.8)] {
+                glNormal3f(n[0], n[1], n[2]);
+                glVertex2f(x + dx, y);
+            }
+            glEnd();
+        };
+        if lit_first {
+            // Off screen, facing the viewer.
+            standard_lighting();
+            triangle(5.0, [0.0, 0.0, 1.0]);
+            glDisable(GL_LIGHTING);
+        }
+        triangle(0.0, [0.6, 0.3, 0.74]);
+        assert_eq!(errors(), vec![], "GL errors while drawing");
+        t.finish()
+    };
+    let (after, alone) = (draw(true), draw(false));
+    assert!(
+        alone.count_non_bg() > 200,
+        "the triangle covers {} pixels",
+        alone.count_non_bg()
+    );
+    assert_eq!(
+        after.max_diff(&alone),
+        0,
+        "the lit batch's normals were used"
+    );
+}

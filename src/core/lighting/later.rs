@@ -47,6 +47,10 @@ struct Gathered {
     colors: Vec<Vec4>,
 }
 
+/// [`Gathered::gather`] copies runs of vertices as slices when they are this
+/// long on average, else vertex by vertex.
+const MIN_MEAN_RUN: usize = 8;
+
 impl Gathered {
     fn clear(&mut self) {
         self.eye.clear();
@@ -70,8 +74,24 @@ impl Gathered {
         if order.iter().any(|&i| i as usize >= n) {
             return false;
         }
-        // Runs of consecutive vertices (the visible side of a strip or a mesh
-        // is mostly one), each copied as a slice.
+        // Runs of consecutive vertices (the visible side of a mesh is mostly
+        // a few) are copied as slices; short runs (a strip that shares every
+        // other vertex with the one before, `core::shared_vertices`) vertex by
+        // vertex instead, not a `memcpy` call each.
+        let breaks = order
+            .windows(2)
+            .filter(|w| w[1] != w[0].wrapping_add(1))
+            .count();
+        if breaks.saturating_mul(MIN_MEAN_RUN) >= order.len() {
+            self.eye.extend(order.iter().map(|&i| eye[i as usize]));
+            self.normals
+                .extend(order.iter().map(|&i| normals[i as usize]));
+            if reads_colors {
+                self.colors
+                    .extend(order.iter().map(|&i| colors[i as usize]));
+            }
+            return true;
+        }
         let mut j = 0;
         while j < order.len() {
             let a = order[j] as usize;
