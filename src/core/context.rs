@@ -227,7 +227,9 @@ pub struct Context {
     /// with the strip before it (`core::shared_vertices`); off, every strip
     /// records and lights its own (tests compare the two).
     pub share_strip_vertices: bool,
-    pub(crate) pipe: PipelineBuffers,
+    /// Boxed, so that `draw_batch` takes it out (and puts it back) as a
+    /// pointer, not a copy of every array's header; `None` only while it does.
+    pub(crate) pipe: Option<Box<PipelineBuffers>>,
     pub(crate) scratch: Scratch,
     /// The framebuffer, with the triangles queued for it (`raster/frame.rs`).
     pub fb: FrameSlot,
@@ -318,7 +320,7 @@ impl Context {
             batch_chunk: BATCH_CHUNK,
             queue_triangles: true,
             share_strip_vertices: true,
-            pipe: PipelineBuffers::default(),
+            pipe: Some(Box::default()),
             scratch: Scratch::default(),
             fb: FrameSlot::new(width, height, depth_bits),
             textures: Default::default(),

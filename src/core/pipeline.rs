@@ -46,8 +46,9 @@ pub struct PipelineBuffers {
     /// Window-space vertices and clip outcodes, computed once per vertex so that
     /// triangles needing no clipping (nearly all) skip the clipper entirely.
     pre: Vec<Win>,
-    /// Per-vertex scratch of primitive assembly.
-    assembly: AssemblyScratch,
+    /// Per-vertex scratch of primitive assembly (boxed and taken out as
+    /// [`Context::pipe`] is).
+    assembly: Option<Box<AssemblyScratch>>,
     /// Texture coordinates after generation and the texture matrix (section 2.10.2).
     texcoords: Vec<Vec4>,
     /// Per-fragment lighting (`LightingPath::PerPixel`): `pre` with the lighting
@@ -112,8 +113,8 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
     if n == 0 {
         return;
     }
-    let mut pipe = std::mem::take(&mut ctx.pipe);
-    let mut scratch = std::mem::take(&mut pipe.assembly);
+    let mut pipe = ctx.pipe.take().unwrap_or_default();
+    let mut scratch = pipe.assembly.take().unwrap_or_default();
     transform(ctx, &mut pipe);
     user_clip_distances(ctx, &mut pipe);
     if ctx.lighting().enabled {
@@ -160,8 +161,8 @@ pub fn draw_batch(ctx: &mut Context, prim: Primitive) {
             remap: &mut s.remap,
         });
     }
-    pipe.assembly = scratch;
-    ctx.pipe = pipe;
+    pipe.assembly = Some(scratch);
+    ctx.pipe = Some(pipe);
 }
 
 fn transform(ctx: &Context, pipe: &mut PipelineBuffers) {

@@ -62,18 +62,17 @@ fn same_material(a: &Material, b: &Material) -> bool {
         && a.shininess.to_bits() == b.shininess.to_bits()
 }
 
-/// Whether kept vertex `j` (of `kept` and `drawn`, all of one length) is
-/// drawn and has the position, eye point and normal `v`.
+/// Whether kept vertex `j` (of `kept` and `drawn`) is drawn and has the
+/// position, eye point and normal of vertex `i` of `cur` (read only as far
+/// as they agree).
 #[inline(always)]
-fn same(kept: Probe<'_>, drawn: &[u8], j: usize, v: (Vec4, Vec4, Vec3)) -> bool {
-    j < drawn.len()
-        && j < kept.pos.len()
-        && j < kept.eye.len()
-        && j < kept.normals.len()
-        && drawn[j] != 0
-        && same4(kept.pos[j], v.0)
-        && same4(kept.eye[j], v.1)
-        && same3(kept.normals[j], v.2)
+fn same(kept: Probe<'_>, drawn: &[u8], j: usize, cur: Probe<'_>, i: usize) -> bool {
+    let at = |v: Probe<'_>, k: usize| Some((*v.pos.get(k)?, *v.eye.get(k)?, *v.normals.get(k)?));
+    drawn.get(j).is_some_and(|&d| d != 0)
+        && match (at(kept, j), at(cur, i)) {
+            (Some(a), Some(b)) => same4(a.0, b.0) && same4(a.1, b.1) && same3(a.2, b.2),
+            _ => false,
+        }
 }
 
 /// The previous mesh's vertices, kept by swapping arrays with the pipeline's
@@ -162,21 +161,15 @@ impl SharedVertices {
         let mut q = 0;
         for k in 0..order.len() {
             let i = order[k] as usize;
-            let (Some(&p), Some(&e), Some(&n)) =
-                (cur.pos.get(i), cur.eye.get(i), cur.normals.get(i))
-            else {
-                continue;
-            };
-            let v = (p, e, n);
             let j = match pattern {
                 Some((parity, step)) => {
                     let j = i.wrapping_add(step);
-                    (i & 1 == parity && same(kept, kd, j, v)).then_some(j)
+                    (i & 1 == parity && same(kept, kd, j, cur, i)).then_some(j)
                 }
                 None => {
                     let j = [i + 1, i.wrapping_sub(1)]
                         .into_iter()
-                        .find(|&j| same(kept, kd, j, v));
+                        .find(|&j| same(kept, kd, j, cur, i));
                     if let Some(j) = j {
                         pattern = Some((i & 1, j.wrapping_sub(i)));
                     }

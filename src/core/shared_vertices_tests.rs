@@ -150,7 +150,11 @@ fn render(s: Setup, share: bool) -> (Vec<[u8; 4]>, u64) {
         c.pop_matrix().unwrap();
     }
     assert_eq!(c.take_error(), None);
-    let shared = c.pipe.assembly.shared.shared;
+    let shared = c
+        .pipe
+        .as_ref()
+        .and_then(|p| p.assembly.as_ref())
+        .map_or(0, |a| a.shared.shared);
     (c.fb.get().color.to_vec(), shared)
 }
 
