@@ -78,10 +78,12 @@ impl Gathered {
         // a few) are copied as slices; short runs (a strip that shares every
         // other vertex with the one before, `core::shared_vertices`) vertex by
         // vertex instead, not a `memcpy` call each.
-        let breaks = order
-            .windows(2)
-            .filter(|w| w[1] != w[0].wrapping_add(1))
-            .count();
+        // (A sum over two shifted slices: one vectorized pass.)
+        let breaks: usize = order
+            .iter()
+            .zip(order.get(1..).unwrap_or_default())
+            .map(|(&a, &b)| usize::from(b != a.wrapping_add(1)))
+            .sum();
         if breaks.saturating_mul(MIN_MEAN_RUN) >= order.len() {
             self.eye.extend(order.iter().map(|&i| eye[i as usize]));
             self.normals
