@@ -812,8 +812,6 @@ fn rasterize<const N: usize>(
         }
     };
     pre.clear();
-    ids.clear();
-    ids.resize(batch.len(), [NO_ID; 2]);
     if matches!(
         prim,
         Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
@@ -882,9 +880,9 @@ fn rasterize<const N: usize>(
             let mesh = if let Some(kept) = kept {
                 // Culled before lighting: only the drawn vertices are recorded,
                 // and the kept triangles refer to them by their place in order.
-                order.clear();
-                remap.clear();
+                // (Every element is written below, so neither is cleared.)
                 remap.resize(n, 0);
+                order.resize(n, 0);
                 // A one-sided strip lit later without colour material keeps its
                 // vertices for the next strip, and shares the previous one's.
                 let place = bin.place();
@@ -899,12 +897,17 @@ fn rasterize<const N: usize>(
                         && !two_side
                         && !lighting.reads_colors()
                 });
+                // Without a branch on `d`: every vertex is written at the end
+                // of the list, which only grows past a drawn one.
+                let mut len = 0;
                 for (i, (&d, r)) in drawn[..n].iter().zip(remap.iter_mut()).enumerate() {
-                    *r = order.len() as u32;
-                    if d != 0 {
-                        order.push(i as u32);
+                    *r = len as u32;
+                    if let Some(o) = order.get_mut(len) {
+                        *o = i as u32;
                     }
+                    len += usize::from(d != 0);
                 }
+                order.truncate(len);
                 if key
                     .is_some_and(|(lighting, materials)| shared.admits(place, lighting, materials))
                 {
@@ -988,6 +991,9 @@ fn rasterize<const N: usize>(
             return;
         }
     }
+    // No vertex is in the bin yet (a mesh, above, needs no ids).
+    ids.clear();
+    ids.resize(batch.len(), [NO_ID; 2]);
     // Only a batch recorded as a mesh above is left unlit.
     debug_assert!(
         later.is_none(),

@@ -50,10 +50,10 @@ pub fn positions(
     codes: &mut Vec<u16>,
     pos: &mut Vec<Vec4>,
 ) {
-    codes.clear();
-    pos.clear();
     #[cfg(target_arch = "x86_64")]
     if planes.user_mask == 0 && std::arch::is_x86_feature_detected!("avx2") {
+        // Every element is overwritten: arrays already of the batch's length
+        // (batches repeat their lengths) are not filled first.
         codes.resize(clip.len(), 0);
         pos.resize(clip.len(), Vec4::ZERO);
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
