@@ -633,6 +633,7 @@ fn drawn_vertices(
         kept_valid,
         ..
     } = scratch;
+    // Inside the view volume (every vertex, below): x and y as positioned.
     window::positions(
         &window_map(ctx),
         &triangle_planes(ctx),
@@ -640,12 +641,8 @@ fn drawn_vertices(
         &pipe.dist,
         codes,
         pos,
+        Some(window::Xy { xs, ys }),
     );
-    // Inside the view volume (every vertex, below): x and y as positioned.
-    xs.clear();
-    ys.clear();
-    xs.extend(pos.iter().map(|p| p.x));
-    ys.extend(pos.iter().map(|p| p.y));
     scratch.positioned = true;
     if codes.iter().any(|&c| c != 0) {
         return false;
@@ -823,7 +820,7 @@ fn rasterize<const N: usize>(
         // Queued triangles: positions and outcodes only (computed before
         // lighting when culling was decided there).
         if !positioned {
-            window::positions(&map, &planes, &pipe.clip, &pipe.dist, codes, pos);
+            window::positions(&map, &planes, &pipe.clip, &pipe.dist, codes, pos, None);
         }
     } else {
         codes.clear();
@@ -865,7 +862,9 @@ fn rasterize<const N: usize>(
     if let Some(bin) = queued.as_mut() {
         let fill = raster.polygon_mode(true) == PolygonMode::Fill
             && raster.polygon_mode(false) == PolygonMode::Fill;
-        if fill && !codes.is_empty() && codes.iter().all(|&c| c == 0) {
+        // (Culling decided first, `kept`, found every vertex inside.)
+        let inside = kept.is_some() || codes.iter().all(|&c| c == 0);
+        if fill && !codes.is_empty() && inside {
             let facing = Facing {
                 front_face: raster.front_face,
                 cull: raster.cull_enabled.then_some(raster.cull_face),

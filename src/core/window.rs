@@ -49,6 +49,7 @@ pub fn positions(
     dist: &[[f32; MAX_CLIP_PLANES]],
     codes: &mut Vec<u16>,
     pos: &mut Vec<Vec4>,
+    xy: Option<Xy<'_>>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if planes.user_mask == 0 && std::arch::is_x86_feature_detected!("avx2") {
@@ -56,12 +57,31 @@ pub fn positions(
         // (batches repeat their lengths) are not filled first.
         codes.resize(clip.len(), 0);
         pos.resize(clip.len(), Vec4::ZERO);
+        let xy = xy.map(|xy| {
+            xy.xs.resize(clip.len(), 0.0);
+            xy.ys.resize(clip.len(), 0.0);
+            (&mut xy.xs[..], &mut xy.ys[..])
+        });
         // SAFETY: the CPU supports AVX2 (checked on this line), the only
         // requirement of a `#[target_feature(enable = "avx2")]` function.
-        unsafe { avx2::positions(map, planes, clip, codes, pos) };
+        unsafe { avx2::positions(map, planes, clip, codes, pos, xy) };
         return;
     }
     positions_each(map, planes, clip, dist, codes, pos);
+    if let Some(xy) = xy {
+        xy.xs.clear();
+        xy.ys.clear();
+        xy.xs.extend(pos.iter().map(|p| p.x));
+        xy.ys.extend(pos.iter().map(|p| p.y));
+    }
+}
+
+/// Where [`positions`] also writes every vertex's window x and y (its
+/// position's, in arrays of their own: the facing decided before lighting,
+/// `core::cull`, reads them eight at a time).
+pub struct Xy<'a> {
+    pub xs: &'a mut Vec<f32>,
+    pub ys: &'a mut Vec<f32>,
 }
 
 /// [`positions`] one vertex at a time.
@@ -106,8 +126,12 @@ mod avx2 {
         clip: &[Vec4],
         codes: &mut [u16],
         pos: &mut [Vec4],
+        mut xy: Option<(&mut [f32], &mut [f32])>,
     ) {
         let n = clip.len().min(codes.len()).min(pos.len());
+        let n = xy
+            .as_ref()
+            .map_or(n, |(xs, ys)| n.min(xs.len()).min(ys.len()));
         let whole = n - n % 8;
         let splat = _mm256_set1_ps;
         let (gx, gy) = (splat(planes.guard_x), splat(planes.guard_y));
@@ -163,8 +187,18 @@ mod avx2 {
             let py = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(y, inv_w), sy), oy);
             let pz = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(z, inv_w), sz), oz);
             let keep = |v: __m256| _mm256_and_ps(v, _mm256_castsi256_ps(inside));
+            let (px, py) = (keep(px), keep(py));
+            if let Some((xs, ys)) = &mut xy {
+                let xs: &mut [f32; 8] = (&mut xs[k..k + 8]).try_into().expect("eight");
+                let ys: &mut [f32; 8] = (&mut ys[k..k + 8]).try_into().expect("eight");
+                // SAFETY: `xs` and `ys` are eight floats each, written unaligned.
+                unsafe {
+                    _mm256_storeu_ps(xs.as_mut_ptr(), px);
+                    _mm256_storeu_ps(ys.as_mut_ptr(), py);
+                }
+            }
             let out: &mut [Vec4; 8] = (&mut pos[k..k + 8]).try_into().expect("eight vertices");
-            transpose_out([keep(px), keep(py), keep(pz), keep(inv_w)], out);
+            transpose_out([px, py, keep(pz), keep(inv_w)], out);
             let mut lanes = [0i32; 8];
             // SAFETY: `lanes` is 32 bytes, written unaligned.
             unsafe { _mm256_storeu_si256(lanes.as_mut_ptr() as *mut __m256i, code) };
@@ -186,6 +220,10 @@ mod avx2 {
             } else {
                 Vec4::ZERO
             };
+            if let Some((xs, ys)) = &mut xy {
+                xs[k] = pos[k].x;
+                ys[k] = pos[k].y;
+            }
         }
     }
 
@@ -287,14 +325,39 @@ mod tests {
             };
             for n in [0, 1, 7, 8, 9, 100, 1003] {
                 let clip = vertices(n, n as u64 + 17);
-                let (mut c0, mut p0, mut c1, mut p1) = (vec![], vec![], vec![], vec![]);
+                let (mut c0, mut p0) = (vec![], vec![]);
                 positions_each(&map, &planes, &clip, &[], &mut c0, &mut p0);
-                positions(&map, &planes, &clip, &[], &mut c1, &mut p1);
-                assert_eq!(c0, c1, "codes, n {n}");
                 let bits = |p: &[Vec4]| -> Vec<[u32; 4]> {
                     p.iter().map(|v| v.to_array().map(f32::to_bits)).collect()
                 };
-                assert_eq!(bits(&p0), bits(&p1), "positions, n {n}");
+                // Into arrays that hold another batch's values (longer and
+                // shorter): every element is overwritten.
+                for stale in [n / 2, n + 5] {
+                    let (mut c1, mut p1) = (vec![7u16; stale], vec![Vec4::splat(3.0); stale]);
+                    let (mut xs, mut ys) = (vec![9.0f32; stale], vec![9.0f32; stale]);
+                    let xy = Some(Xy {
+                        xs: &mut xs,
+                        ys: &mut ys,
+                    });
+                    positions(&map, &planes, &clip, &[], &mut c1, &mut p1, xy);
+                    assert_eq!(c0, c1, "codes, n {n}");
+                    assert_eq!(bits(&p0), bits(&p1), "positions, n {n}");
+                    let x: Vec<u32> = p0.iter().map(|p| p.x.to_bits()).collect();
+                    let y: Vec<u32> = p0.iter().map(|p| p.y.to_bits()).collect();
+                    assert_eq!(
+                        xs.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        x,
+                        "xs, n {n}"
+                    );
+                    assert_eq!(
+                        ys.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        y,
+                        "ys, n {n}"
+                    );
+                    let (mut c2, mut p2) = (vec![1u16; stale], vec![Vec4::ONE; stale]);
+                    positions(&map, &planes, &clip, &[], &mut c2, &mut p2, None);
+                    assert_eq!((c2, bits(&p2)), (c1, bits(&p1)), "without xy, n {n}");
+                }
                 if n == 1003 {
                     // The set covers inside, outside and not-finite vertices.
                     assert!(c0.contains(&0) && c0.contains(&u16::MAX));
@@ -321,7 +384,7 @@ mod tests {
             Vec4::new(0.0, 0.0, 0.0, f32::NAN),
         ];
         let (mut codes, mut pos) = (vec![], vec![]);
-        positions(&map, &planes, &clip, &[], &mut codes, &mut pos);
+        positions(&map, &planes, &clip, &[], &mut codes, &mut pos, None);
         assert_eq!(codes[0], 0);
         assert_eq!(pos[0], Vec4::new(75.0, 12.5, 0.5, 1.0));
         assert_eq!(codes[1], 1 << 3, "outside x <= w only");
