@@ -71,7 +71,10 @@ pub(super) fn record_kept(
     let ks = |_: usize| list.iter().map(|&k| k as usize);
     // Every vertex is below `remap.len()` (`drawn_vertices` checked the
     // indices; the closed forms stay below the count).
-    let to = |(v, p): ([usize; 3], usize)| (v.map(|i| remap[i] as usize), remap[p] as usize);
+    let to = |(v, p): ([usize; 3], usize)| {
+        let r = |i: usize| remap[i] as usize;
+        ([r(v[0]), r(v[1]), r(v[2])], r(p))
+    };
     match (prim, indices) {
         (Primitive::Triangles, None) => {
             tris.extend(drawn, ks(count / 3).map(list_triangle).map(to))
@@ -81,8 +84,10 @@ pub(super) fn record_kept(
             tris.extend(
                 drawn,
                 list.iter().map(|&k| {
-                    let k = 3 * k as usize;
-                    let v = [ix[k], ix[k + 1], ix[k + 2]].map(|i| remap[i as usize] as usize);
+                    // (Element by element: `array::map` may stay a call.)
+                    let c = &ix[3 * k as usize..3 * k as usize + 3];
+                    let r = |i: u32| remap[i as usize] as usize;
+                    let v = [r(c[0]), r(c[1]), r(c[2])];
                     (v, v[2])
                 }),
             )

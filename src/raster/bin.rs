@@ -147,7 +147,7 @@ impl MeshTriangles<'_> {
             // (wrapping, so that a wrong `bound` could never panic).
             let id = move |i: usize| front.wrapping_add(i as VertexId);
             self.tris.extend(tris.map(move |(v, p)| Tri {
-                v: v.map(id),
+                v: [id(v[0]), id(v[1]), id(v[2])],
                 flat: id(p),
                 lit: u32::MAX,
                 mesh,
