@@ -47,25 +47,9 @@ fn mesh_triangles_extend_is_push() {
 #[test]
 fn culled_triangles_count_as_seen_and_not_as_drawn() {
     use crate::core::types::{Face, FrontFace};
-    use crate::raster::fragment::FragmentOps;
-    let ops = FragmentOps::simple(None);
-    let clip = Rect {
-        x0: 0,
-        y0: 0,
-        x1: 64,
-        y1: 64,
-    };
+    let (ops, clip) = square_bin_state(64);
     let mut bin = TriangleBin::new(ops, clip, None);
-    let v = |x: f32, y: f32| WinVertex {
-        x,
-        y,
-        z: 0.5,
-        inv_w: 1.0,
-        color: glam::Vec4::ONE,
-        spec: glam::Vec4::ZERO,
-        fog: 0.0,
-        tex: glam::Vec4::ZERO,
-    };
+    let v = white_vertex;
     let verts = [v(0.0, 0.0), v(16.0, 0.0), v(0.0, 16.0)];
     let facing = Facing {
         front_face: FrontFace::Ccw,
@@ -92,24 +76,8 @@ fn culled_triangles_count_as_seen_and_not_as_drawn() {
 /// even with as many vertices recorded again, nor in another bin.
 #[test]
 fn a_place_is_not_repeated_once_the_bin_is_emptied() {
-    use crate::raster::fragment::FragmentOps;
-    let ops = FragmentOps::simple(None);
-    let clip = Rect {
-        x0: 0,
-        y0: 0,
-        x1: 8,
-        y1: 8,
-    };
-    let v = WinVertex {
-        x: 1.0,
-        y: 1.0,
-        z: 0.5,
-        inv_w: 1.0,
-        color: glam::Vec4::ONE,
-        spec: glam::Vec4::ZERO,
-        fog: 0.0,
-        tex: glam::Vec4::ZERO,
-    };
+    let (ops, clip) = square_bin_state(8);
+    let v = white_vertex(1.0, 1.0);
     let mut bin = TriangleBin::new(ops, clip, None);
     let other = TriangleBin::new(ops, clip, None);
     let empty = bin.place();
@@ -130,4 +98,29 @@ fn a_place_is_not_repeated_once_the_bin_is_emptied() {
     let (refilled, mut fb) = (bin.place(), Framebuffer::new(8, 8, 24));
     bin.flush(&mut fb);
     assert_ne!(bin.place(), refilled, "flushed");
+}
+
+/// The plain fragment operations and a `size` x `size` clip rectangle.
+fn square_bin_state(size: i32) -> (crate::raster::fragment::FragmentOps, Rect) {
+    let clip = Rect {
+        x0: 0,
+        y0: 0,
+        x1: size,
+        y1: size,
+    };
+    (crate::raster::fragment::FragmentOps::simple(None), clip)
+}
+
+/// A white vertex at window `x`, `y`, depth 0.5.
+fn white_vertex(x: f32, y: f32) -> WinVertex {
+    WinVertex {
+        x,
+        y,
+        z: 0.5,
+        inv_w: 1.0,
+        color: glam::Vec4::ONE,
+        spec: glam::Vec4::ZERO,
+        fog: 0.0,
+        tex: glam::Vec4::ZERO,
+    }
 }

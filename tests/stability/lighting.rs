@@ -548,10 +548,7 @@ fn grazing_light_does_not_flicker_between_neighbouring_frames() {
 
 // ---- texture coordinates from normals (section 2.10.4) ----
 
-// Table 6.21 and section 2.10.4 (not in the project's gl.h subset of enums).
-const GL_TEXTURE_MIN_FILTER: GLenum = 0x2801;
-const GL_TEXTURE_MAG_FILTER: GLenum = 0x2800;
-const GL_NEAREST: GLint = 0x2600;
+// Section 2.10.4 (not in the project's gl.h subset of enums).
 const GL_S: GLenum = 0x2000;
 const GL_T: GLenum = 0x2001;
 const GL_TEXTURE_GEN_MODE: GLenum = 0x2500;
@@ -574,23 +571,7 @@ fn sphere_map_of_an_unlit_batch_after_a_lit_one_takes_its_own_normals() {
                 texels.extend_from_slice(&[x * 16, y * 16, 128, 255]);
             }
         }
-        // SAFETY: a 16 x 16 RGBA texture, 16 * 16 * 4 bytes.
-        unsafe {
-            glTexImage2D(
-                GL_TEXTURE_2D,
-                0,
-                GL_RGBA as GLint,
-                16,
-                16,
-                0,
-                GL_RGBA,
-                GL_UNSIGNED_BYTE,
-                texels.as_ptr() as *const GLvoid,
-            )
-        };
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glEnable(GL_TEXTURE_2D);
+        nearest_texture(GL_RGBA, 16, 16, &texels);
         glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
         glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
         glEnable(GL_TEXTURE_GEN_S);

@@ -12,10 +12,6 @@ const GL_LIGHT_MODEL_COLOR_CONTROL: GLenum = 0x81F8;
 const GL_SEPARATE_SPECULAR_COLOR: GLint = 0x81FA;
 const GL_COLOR_MATERIAL: GLenum = 0x0B57;
 const GL_FLAT: GLenum = 0x1D00;
-const GL_TEXTURE_2D: GLenum = 0x0DE1;
-const GL_TEXTURE_MIN_FILTER: GLenum = 0x2801;
-const GL_TEXTURE_MAG_FILTER: GLenum = 0x2800;
-const GL_NEAREST: GLint = 0x2600;
 const GL_RGB: GLenum = 0x1907;
 const GL_FOG_MODE: GLenum = 0x0B65;
 const GL_FOG_START: GLenum = 0x0B63;
@@ -164,25 +160,7 @@ fn constant_normal_agrees_with_separate_specular_colour_material_texture_and_fog
         glEnable(GL_COLOR_MATERIAL);
         glColor3f(0.2, 0.7, 0.4);
         let texels: [u8; 12] = [255, 128, 0, 0, 255, 128, 128, 0, 255, 255, 255, 255];
-        // GL_UNPACK_ALIGNMENT 1: the rows are 6 bytes.
-        glPixelStorei(0x0CF5, 1);
-        // SAFETY: a 2x2 RGB texture, 12 bytes, tightly packed.
-        unsafe {
-            glTexImage2D(
-                GL_TEXTURE_2D,
-                0,
-                GL_RGB as GLint,
-                2,
-                2,
-                0,
-                GL_RGB,
-                GL_UNSIGNED_BYTE,
-                texels.as_ptr() as *const GLvoid,
-            )
-        };
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glEnable(GL_TEXTURE_2D);
+        nearest_texture(GL_RGB, 2, 2, &texels);
         glEnable(GL_FOG);
         glFogi(GL_FOG_MODE, GL_LINEAR);
         glFogf(GL_FOG_START, -1.0);

@@ -22,6 +22,41 @@ pub const GL_STACK_UNDERFLOW: GLenum = 0x0504;
 pub const GL_LESS: GLenum = 0x0201;
 pub const GL_LINE: GLenum = 0x1B01;
 
+/// A `w` x `h` texture of `format` (`GL_RGB` or `GL_RGBA`, unsigned bytes,
+/// rows tightly packed) as level 0 of `GL_TEXTURE_2D`, filtered `GL_NEAREST`,
+/// and `GL_TEXTURE_2D` enabled.
+pub fn nearest_texture(format: GLenum, w: usize, h: usize, texels: &[u8]) {
+    const GL_TEXTURE_MIN_FILTER: GLenum = 0x2801;
+    const GL_TEXTURE_MAG_FILTER: GLenum = 0x2800;
+    const GL_NEAREST: GLint = 0x2600;
+    const GL_UNPACK_ALIGNMENT: GLenum = 0x0CF5;
+    let texel = if format == GL_RGB { 3 } else { 4 };
+    assert_eq!(
+        texels.len(),
+        w * h * texel,
+        "the texels of a {w} x {h} texture"
+    );
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // SAFETY: `texels` holds the w x h texels of `format`, rows tightly packed
+    // (unpack alignment 1).
+    unsafe {
+        glTexImage2D(
+            GL_TEXTURE_2D,
+            0,
+            format as GLint,
+            w as GLsizei,
+            h as GLsizei,
+            0,
+            format,
+            GL_UNSIGNED_BYTE,
+            texels.as_ptr() as *const GLvoid,
+        )
+    };
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_2D);
+}
+
 /// Material and light colours of the lighting cases (the C programs use the same).
 pub const EMISSION: [f32; 3] = [0.1, 0.0, 0.0];
 pub const AMBIENT: [f32; 3] = [0.5, 0.5, 0.5];
