@@ -14,6 +14,7 @@
 //! |---|---|---|---|
 //! | zero-length normal, no GL_NORMALIZE | N.L = 0: emission + ambient terms only | Mesa, spec arithmetic | `zero_normal_without_normalize_*` |
 //! | zero-length normal, GL_NORMALIZE / GL_RESCALE_NORMAL | stays zero (no NaN): emission + ambient only | Mesa | `zero_normal_with_*`, `sphere_with_some_zero_normals_*` |
+//! | sphere-map texture coordinates of an unlit batch right after a lit one of as many vertices | from its own normals (the pipeline had kept the lit batch's transformed normals and used them) | spec 2.10.4 | `sphere_map_of_an_unlit_batch_*` |
 //! | positional light exactly at a vertex | VP = 0: no diffuse/specular, ambient scaled by attenuation with d = 0 | Mesa (without a linear term; with one Mesa computes d = 0 * inf = NaN and stores white: documented departure) | `light_exactly_at_a_vertex_*` |
 //! | spotlight exactly at a vertex | VP = 0 is outside every cone: nothing, not even its ambient | Mesa | `spotlight_exactly_at_a_vertex_*` |
 //! | all attenuation constants zero | 1/0 kept finite (f32::MAX): lit terms saturate, terms whose colour is 0 stay 0 | documented: Mesa computes 0 * inf = NaN and stores 255 (white) there, which is garbage | `all_attenuation_constants_zero_*`, `zero_constant_attenuation_*` |
