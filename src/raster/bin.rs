@@ -313,8 +313,9 @@ impl<'a> TriangleBin<'a> {
         self.store.clear();
     }
 
-    /// Where the next recorded vertex goes: a vertex recorded from one place
-    /// keeps its id while the bin's place has not changed since.
+    /// Where the next recorded vertex goes. While the bin is at a place, the
+    /// ids of every vertex recorded before it are valid (a clear moves the bin
+    /// to a place never seen before, `BinPlace::epoch`).
     pub fn place(&self) -> BinPlace {
         BinPlace {
             epoch: self.store.epoch,

@@ -59,8 +59,8 @@ impl Gathered {
     }
 
     /// Appends the eye points, normals and (`reads_colors`) current colours
-    /// of the vertices `order`, run by run; appends nothing and says so if an
-    /// index is past any of the arrays.
+    /// of the vertices `order`, run by run or, where runs are short, vertex by
+    /// vertex; appends nothing and says so if an index is past any of the arrays.
     fn gather(
         &mut self,
         reads_colors: bool,
@@ -77,8 +77,8 @@ impl Gathered {
         // Runs of consecutive vertices (the visible side of a mesh is mostly
         // a few) are copied as slices; short runs (a strip that shares every
         // other vertex with the one before, `core::shared_vertices`) vertex by
-        // vertex instead, not a `memcpy` call each.
-        // (A sum over two shifted slices: one vectorized pass.)
+        // vertex instead, not a `memcpy` call each. (The runs are counted in
+        // one vectorized pass, a sum over two shifted slices.)
         let breaks: usize = order
             .iter()
             .zip(order.get(1..).unwrap_or_default())
